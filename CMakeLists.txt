@@ -1,0 +1,134 @@
+cmake_minimum_required(VERSION 3.10)
+project(laser_moving_obstacles)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp
+  nodelet
+  pluginlib
+  sensor_msgs
+  geometry_msgs
+  nav_msgs
+  std_msgs
+  visualization_msgs
+  tf2
+  tf2_ros
+  tf2_geometry_msgs
+  rosbag
+  message_generation
+)
+find_package(Eigen3 REQUIRED)
+find_package(mrpt-slam REQUIRED)
+find_package(mrpt-maps REQUIRED)
+find_package(mrpt-obs REQUIRED)
+find_package(nanoflann QUIET)
+
+catkin_python_setup()
+
+add_message_files(FILES MovingObstacle.msg MovingObstacleArray.msg)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES laser_moving_obstacles_core laser_moving_obstacles_nodelet
+  CATKIN_DEPENDS roscpp nodelet sensor_msgs geometry_msgs nav_msgs std_msgs visualization_msgs
+                 tf2 tf2_ros message_runtime
+  DEPENDS EIGEN3
+)
+
+# ---------------------------------------------------------------------------
+# ROS-free core: everything under src/core, no ROS header allowed.
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/core/*.cpp)
+add_library(laser_moving_obstacles_core ${CORE_SOURCES})
+target_include_directories(laser_moving_obstacles_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(laser_moving_obstacles_core PUBLIC mrpt::slam mrpt::maps mrpt::obs)
+if(TARGET nanoflann::nanoflann)
+  target_link_libraries(laser_moving_obstacles_core PUBLIC nanoflann::nanoflann)
+endif()
+target_compile_options(laser_moving_obstacles_core PRIVATE -Wall -Wextra -Wpedantic -Werror)
+set_target_properties(laser_moving_obstacles_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# ---------------------------------------------------------------------------
+# ROS wrapper: one class shared by the nodelet and the node.
+file(GLOB ROS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/ros/*.cpp)
+list(FILTER ROS_SOURCES EXCLUDE REGEX ".*_main\\.cpp$")
+add_library(laser_moving_obstacles_nodelet ${ROS_SOURCES})
+target_include_directories(laser_moving_obstacles_nodelet PUBLIC
+  ${PROJECT_SOURCE_DIR}/include ${catkin_INCLUDE_DIRS})
+target_link_libraries(laser_moving_obstacles_nodelet laser_moving_obstacles_core ${catkin_LIBRARIES})
+add_dependencies(laser_moving_obstacles_nodelet ${PROJECT_NAME}_generate_messages_cpp)
+target_compile_options(laser_moving_obstacles_nodelet PRIVATE -Wall -Wextra)
+
+add_executable(detector_node src/ros/detector_node_main.cpp)
+target_include_directories(detector_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(detector_node ${catkin_LIBRARIES})
+
+# ---------------------------------------------------------------------------
+# Offline tools.
+add_executable(process_bag src/tools/process_bag.cpp)
+target_include_directories(process_bag PRIVATE ${PROJECT_SOURCE_DIR}/include ${catkin_INCLUDE_DIRS})
+target_link_libraries(process_bag laser_moving_obstacles_nodelet laser_moving_obstacles_core ${catkin_LIBRARIES})
+add_dependencies(process_bag ${PROJECT_NAME}_generate_messages_cpp)
+target_compile_options(process_bag PRIVATE -Wall -Wextra)
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(benchmark_perception src/tools/benchmark_perception.cpp)
+  target_link_libraries(benchmark_perception laser_moving_obstacles_core benchmark::benchmark)
+else()
+  message(STATUS "Google Benchmark not found: benchmark_perception is not built (apt-get install libbenchmark-dev)")
+endif()
+
+# ---------------------------------------------------------------------------
+# Python entry points (relays with /usr/bin/python3 in devel/lib).
+file(GLOB PYTHON_SCRIPTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/*.py)
+file(GLOB PYTHON_TOOLS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/tools/*)
+catkin_install_python(PROGRAMS ${PYTHON_TOOLS}
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+file(GLOB PYTHON_TEST_NODES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/ros/*.py)
+catkin_install_python(PROGRAMS ${PYTHON_TEST_NODES}
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# ---------------------------------------------------------------------------
+install(TARGETS laser_moving_obstacles_core laser_moving_obstacles_nodelet
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(TARGETS detector_node process_bag
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch config rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# ---------------------------------------------------------------------------
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  find_package(roslaunch REQUIRED)
+
+  file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/core/*.cpp)
+  catkin_add_gtest(core_tests ${CORE_TEST_SOURCES})
+  target_link_libraries(core_tests laser_moving_obstacles_core)
+
+  file(GLOB LAUNCH_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/launch/*.launch)
+  foreach(launch_file ${LAUNCH_FILES})
+    roslaunch_add_file_check(${launch_file} USE_TEST_DEPENDENCIES)
+  endforeach()
+
+  file(GLOB ROSTESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/ros/*.test)
+  foreach(rostest_file ${ROSTESTS})
+    add_rostest(${rostest_file} DEPENDENCIES detector_node laser_moving_obstacles_nodelet)
+  endforeach()
+
+  # Python unit tests (pytest), reported as JUnit XML next to the other results.
+  set(PYTEST_RESULTS ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-python.xml)
+  catkin_run_tests_target("pytest" "python" "pytest-python.xml"
+    COMMAND "/usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/test/python --junitxml=${PYTEST_RESULTS}"
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()

@@ -1,0 +1,65 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+namespace laser_moving_obstacles {
+
+using Point2 = Eigen::Vector2f;
+
+/// A half-open range [begin, end) of indices into one of ScanFeatures' pools.
+struct IndexRange {
+  std::uint32_t begin = 0;
+  std::uint32_t end = 0;
+  std::uint32_t size() const { return end - begin; }
+  bool empty() const { return end == begin; }
+};
+
+/// Where a significant point comes from (paper, "Segmentation of data points").
+enum class SignificantPointKind : std::uint8_t {
+  FirstOutline,  ///< the object's first beam (eqs. 6-7)
+  LastOutline,   ///< the object's last beam (eqs. 6, 8)
+  InnerCorner,   ///< a change of direction of the polyline (eqs. 9-10)
+  Eccentric,     ///< the farthest point from the chord of a round object (eccentricity test)
+};
+
+/// A point that characterises an object and can be matched between scans.
+struct SignificantPoint {
+  Point2 position;              ///< m, sensor frame
+  std::uint32_t beam = 0;       ///< index of the beam it lies on
+  std::uint32_t object = 0;     ///< index into ScanFeatures::objects
+  SignificantPointKind kind = SignificantPointKind::FirstOutline;
+  /// True for an outline point whose neighbourhood is all nearer to the sensor: the object goes on
+  /// behind an occluder (or beyond the field of view), so this is not where it really ends.
+  bool apparent = false;
+};
+
+/// One segment of the scan: an object in the paper's partial segmentation.
+struct ScanObject {
+  IndexRange beams;               ///< into ScanFeatures::segment_beams, in scan order, gaps excluded
+  IndexRange polyline;            ///< into ScanFeatures::polyline_beams: the simplified outline
+  IndexRange significant_points;  ///< into ScanFeatures::significant_points
+  std::uint32_t merged_gaps = 0;  ///< small gaps bridged by the reconnection of eq. 1
+};
+
+/// Everything the per-scan perception finds in one scan, in the sensor frame. The pools are
+/// reused from scan to scan, so a steady stream of scans allocates nothing.
+struct ScanFeatures {
+  std::vector<Point2> points;                         ///< one per beam; NaN where the beam is invalid
+  std::vector<std::uint32_t> segment_beams;           ///< beam indices of all objects
+  std::vector<std::uint32_t> polyline_beams;          ///< beam indices of the simplified outlines
+  std::vector<SignificantPoint> significant_points;   ///< of all objects, grouped by object
+  std::vector<ScanObject> objects;
+
+  void clear() {
+    points.clear();
+    segment_beams.clear();
+    polyline_beams.clear();
+    significant_points.clear();
+    objects.clear();
+  }
+  const Point2& point(std::uint32_t beam) const { return points[beam]; }
+};
+
+}  // namespace laser_moving_obstacles

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <vector>
+
+#include "laser_moving_obstacles/core/range_noise_model.h"
+#include "laser_moving_obstacles/core/scan_features.h"
+#include "laser_moving_obstacles/core/scan_view.h"
+#include "laser_moving_obstacles/core/segmentation.h"
+#include "laser_moving_obstacles/core/significant_points.h"
+#include "laser_moving_obstacles/core/simplification.h"
+
+namespace laser_moving_obstacles {
+
+struct PerceptionParams {
+  RangeNoiseModel noise;
+  SegmentationParams segmentation;
+  SimplificationParams simplification;
+  SignificantPointParams significant_points;
+};
+
+/// The paper's per-scan perception: points, segmentation, simplification, significant points.
+/// Keeps the beam directions of the last scan geometry and reuses its buffers, so that a stream
+/// of scans of one geometry costs no allocation and no trigonometry per beam.
+class ScanPerception {
+ public:
+  explicit ScanPerception(const PerceptionParams& params = PerceptionParams()) : params_(params) {}
+
+  const PerceptionParams& params() const { return params_; }
+  void setParams(const PerceptionParams& params) { params_ = params; }
+
+  /// Processes one scan. The result stays valid until the next call. A scan that
+  /// describeScanProblem() rejects gives an empty result.
+  const ScanFeatures& process(const ScanView& scan);
+  const ScanFeatures& features() const { return features_; }
+
+ private:
+  void updateBeamDirections(const ScanView& scan);
+  void computePoints(const ScanView& scan);
+
+  PerceptionParams params_;
+  ScanFeatures features_;
+  std::vector<Point2> beam_directions_;  // unit vectors, one per beam
+  ScanGeometry directions_geometry_;
+};
+
+}  // namespace laser_moving_obstacles

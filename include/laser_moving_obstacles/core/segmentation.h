@@ -1,0 +1,35 @@
+#pragma once
+
+#include "laser_moving_obstacles/core/range_noise_model.h"
+#include "laser_moving_obstacles/core/scan_features.h"
+#include "laser_moving_obstacles/core/scan_view.h"
+
+namespace laser_moving_obstacles {
+
+/// Parameters of the segmentation (paper: "Segmentation of data points", Figs. 1-5, eq. 1).
+struct SegmentationParams {
+  /// rad. Neighbouring points stay in one segment while their distance is below the adaptive
+  /// breakpoint threshold: the spacing of a surface seen at this grazing angle, plus
+  /// break_noise_sigmas range sigmas (Borges and Aldon's adaptive breakpoint detector).
+  double break_grazing_angle = 10.0 * M_PI / 180.0;
+  double break_noise_sigmas = 3.0;
+  /// Segments separated by at most this many beams are reconnected when eq. 1 holds.
+  int max_gap_beams = 3;
+  /// Semi-axes of the reconnection ellipse of eq. 1, in sigmas.
+  double gap_ellipse_sigmas = 1.5;
+  /// Objects with fewer beams are dropped (isolated returns, mixed pixels).
+  int min_object_beams = 2;
+};
+
+/// m, largest distance between the points of two beams `beam_separation` beams apart (angle
+/// `angle_between` rad) on one surface at range `range`: the surface may be seen as obliquely as
+/// the grazing angle, and each range carries the sensor's noise.
+double breakpointThreshold(double range, double angle_between, const SegmentationParams& params,
+                           const RangeNoiseModel& noise);
+
+/// Splits the valid beams into objects (fills features.segment_beams and features.objects[].beams,
+/// clears the rest). features.points must hold one point per beam of `scan`.
+void segmentScan(const ScanView& scan, const SegmentationParams& params,
+                 const RangeNoiseModel& noise, ScanFeatures& features);
+
+}  // namespace laser_moving_obstacles

@@ -1,0 +1,32 @@
+#pragma once
+
+#include "laser_moving_obstacles/core/scan_features.h"
+#include "laser_moving_obstacles/core/scan_view.h"
+
+namespace laser_moving_obstacles {
+
+/// Parameters of the significant points (eqs. 6-10 and the eccentricity test).
+struct SignificantPointParams {
+  /// Beams beyond an outline point that decide whether it is real or apparent (eqs. 7-8: 5).
+  int outline_neighbourhood = 5;
+  /// m, mLen of eq. 9: both legs of an inner corner must be at least this long.
+  double min_leg_length = 0.10;
+  /// rad, [delta_m, delta_M] of eq. 9: interior angles of an inner corner (Table 1: 40-140 deg).
+  double min_corner_angle = 40.0 * M_PI / 180.0;
+  double max_corner_angle = 140.0 * M_PI / 180.0;
+  /// An object without inner corner gets its farthest point from the chord between its outline
+  /// points when that distance exceeds this fraction of the chord (the paper: 1/5).
+  double eccentricity_ratio = 0.2;
+};
+
+/// Whether an outline point on `beam` is apparent (eqs. 6-8): `direction` is -1 for the first
+/// outline point (neighbourhood before it) and +1 for the last one (after it).
+bool isApparentOutline(const ScanView& scan, std::uint32_t beam, int direction,
+                       const SignificantPointParams& params);
+
+/// Fills features.significant_points and features.objects[].significant_points from the
+/// polylines: the two outline points, the inner corners, and an eccentric point where needed.
+void findSignificantPoints(const ScanView& scan, const SignificantPointParams& params,
+                           ScanFeatures& features);
+
+}  // namespace laser_moving_obstacles

@@ -1,0 +1,30 @@
+#pragma once
+
+#include "laser_moving_obstacles/core/scan_features.h"
+#include "laser_moving_obstacles/core/scan_view.h"
+
+namespace laser_moving_obstacles {
+
+/// Parameters of the polyline simplification (eqs. 2-5, Table 1).
+struct SimplificationParams {
+  /// rad, p: a point is dropped while the outline turns by less than this at it (Table 1: 25 deg).
+  double angle_threshold = 25.0 * M_PI / 180.0;
+  /// M: at most this many consecutive points are dropped (Table 1: 5).
+  int max_skipped = 5;
+  /// m: beams over which the direction of a leg is averaged (eq. 5; Table 1: 1).
+  int angle_beams = 1;
+  /// m. A leg shorter than this is extended beam by beam before its direction is measured, so
+  /// that range noise across closely spaced beams is not taken for a turn. 0 measures every leg
+  /// over exactly angle_beams beams, as the paper does.
+  double min_leg_length = 0.08;
+};
+
+/// Angle beta_{i,j} of eq. 2 (rad): between the leg from point i to point j and the beam of j,
+/// from the ranges l_i, l_j and the angle alpha between the two beams.
+double legBeamAngle(double range_i, double range_j, double alpha);
+
+/// Fills features.polyline_beams and features.objects[].polyline from the segments.
+void simplifyObjects(const ScanView& scan, const SimplificationParams& params,
+                     ScanFeatures& features);
+
+}  // namespace laser_moving_obstacles

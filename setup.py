@@ -1,0 +1,8 @@
+# Installs the Python package under src/ through catkin (do not run directly).
+from setuptools import setup
+from catkin_pkg.python_setup import generate_distutils_setup
+
+setup(**generate_distutils_setup(
+    packages=['laser_moving_obstacles'],
+    package_dir={'': 'src'},
+))
