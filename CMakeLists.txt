@@ -71,37 +71,48 @@ target_include_directories(detector_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(detector_node ${catkin_LIBRARIES})
 
 # ---------------------------------------------------------------------------
-# Offline tools.
-add_executable(process_bag src/tools/process_bag.cpp)
-target_include_directories(process_bag PRIVATE ${PROJECT_SOURCE_DIR}/include ${catkin_INCLUDE_DIRS})
-target_link_libraries(process_bag laser_moving_obstacles_nodelet laser_moving_obstacles_core ${catkin_LIBRARIES})
-add_dependencies(process_bag ${PROJECT_NAME}_generate_messages_cpp)
-target_compile_options(process_bag PRIVATE -Wall -Wextra)
+# Offline tools: each src/tools/<name>.cpp (but benchmarks) is an executable <name>.
+file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tools/*.cpp)
+list(FILTER TOOL_SOURCES EXCLUDE REGEX ".*/benchmark_[^/]*\\.cpp$")
+set(TOOL_TARGETS)
+foreach(tool_source ${TOOL_SOURCES})
+  get_filename_component(tool ${tool_source} NAME_WE)
+  add_executable(${tool} ${tool_source})
+  target_include_directories(${tool} PRIVATE ${PROJECT_SOURCE_DIR}/include ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${tool} laser_moving_obstacles_nodelet laser_moving_obstacles_core ${catkin_LIBRARIES})
+  add_dependencies(${tool} ${PROJECT_NAME}_generate_messages_cpp)
+  target_compile_options(${tool} PRIVATE -Wall -Wextra)
+  list(APPEND TOOL_TARGETS ${tool})
+endforeach()
 
+# Benchmarks: each src/tools/benchmark_<name>.cpp, on the core alone.
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
-  add_executable(benchmark_perception src/tools/benchmark_perception.cpp)
-  target_link_libraries(benchmark_perception laser_moving_obstacles_core benchmark::benchmark)
+  file(GLOB BENCHMARK_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tools/benchmark_*.cpp)
+  foreach(benchmark_source ${BENCHMARK_SOURCES})
+    get_filename_component(benchmark_name ${benchmark_source} NAME_WE)
+    add_executable(${benchmark_name} ${benchmark_source})
+    target_link_libraries(${benchmark_name} laser_moving_obstacles_core benchmark::benchmark)
+  endforeach()
 else()
   message(STATUS "Google Benchmark not found: benchmark_perception is not built (apt-get install libbenchmark-dev)")
 endif()
 
 # ---------------------------------------------------------------------------
 # Python entry points (relays with /usr/bin/python3 in devel/lib).
-file(GLOB PYTHON_SCRIPTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/*.py)
 file(GLOB PYTHON_TOOLS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/tools/*)
-catkin_install_python(PROGRAMS ${PYTHON_TOOLS}
-  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 file(GLOB PYTHON_TEST_NODES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/ros/*.py)
-catkin_install_python(PROGRAMS ${PYTHON_TEST_NODES}
-  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+if(PYTHON_TOOLS OR PYTHON_TEST_NODES)
+  catkin_install_python(PROGRAMS ${PYTHON_TOOLS} ${PYTHON_TEST_NODES}
+    DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
 
 # ---------------------------------------------------------------------------
 install(TARGETS laser_moving_obstacles_core laser_moving_obstacles_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS detector_node process_bag
+install(TARGETS detector_node ${TOOL_TARGETS}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
