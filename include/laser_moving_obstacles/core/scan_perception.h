@@ -38,6 +38,8 @@ class ScanPerception {
   void computePoints(const ScanView& scan);
 
   PerceptionParams params_;
+  ScanSegmenter segmenter_;
+  SignificantPointFinder significant_point_finder_;
   ScanFeatures features_;
   std::vector<Point2> beam_directions_;  // unit vectors, one per beam
   ScanGeometry directions_geometry_;

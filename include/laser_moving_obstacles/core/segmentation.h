@@ -1,5 +1,8 @@
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "laser_moving_obstacles/core/range_noise_model.h"
 #include "laser_moving_obstacles/core/scan_features.h"
 #include "laser_moving_obstacles/core/scan_view.h"
@@ -27,9 +30,21 @@ struct SegmentationParams {
 double breakpointThreshold(double range, double angle_between, const SegmentationParams& params,
                            const RangeNoiseModel& noise);
 
-/// Splits the valid beams into objects (fills features.segment_beams and features.objects[].beams,
-/// clears the rest). features.points must hold one point per beam of `scan`.
-void segmentScan(const ScanView& scan, const SegmentationParams& params,
-                 const RangeNoiseModel& noise, ScanFeatures& features);
+/// Splits the valid beams of a scan into objects. Keeps its working buffers between scans.
+class ScanSegmenter {
+ public:
+  /// Fills features.segment_beams and features.objects[].beams and clears the later stages.
+  /// features.points must hold one point per beam of `scan`.
+  void segment(const ScanView& scan, const SegmentationParams& params,
+               const RangeNoiseModel& noise, ScanFeatures& features);
+
+ private:
+  struct BeamRun {
+    std::uint32_t first;
+    std::uint32_t last;  // inclusive; every beam in between is valid
+  };
+  std::vector<BeamRun> runs_;
+  std::vector<std::uint8_t> run_used_;
+};
 
 }  // namespace laser_moving_obstacles

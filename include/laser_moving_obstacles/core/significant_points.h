@@ -1,5 +1,8 @@
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "laser_moving_obstacles/core/scan_features.h"
 #include "laser_moving_obstacles/core/scan_view.h"
 
@@ -24,9 +27,20 @@ struct SignificantPointParams {
 bool isApparentOutline(const ScanView& scan, std::uint32_t beam, int direction,
                        const SignificantPointParams& params);
 
-/// Fills features.significant_points and features.objects[].significant_points from the
-/// polylines: the two outline points, the inner corners, and an eccentric point where needed.
-void findSignificantPoints(const ScanView& scan, const SignificantPointParams& params,
-                           ScanFeatures& features);
+/// Finds the significant points of every object. Keeps its working buffer between scans.
+class SignificantPointFinder {
+ public:
+  /// Fills features.significant_points and features.objects[].significant_points from the
+  /// polylines: the two outline points, the inner corners, and an eccentric point where needed.
+  /// Within an object the points are in scan order.
+  void find(const ScanView& scan, const SignificantPointParams& params, ScanFeatures& features);
+
+ private:
+  struct CornerCandidate {
+    std::uint32_t beam;
+    double angle;  // rad, interior angle
+  };
+  std::vector<CornerCandidate> candidates_;
+};
 
 }  // namespace laser_moving_obstacles

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "laser_moving_obstacles/core/scan_features.h"
-#include "laser_moving_obstacles/core/scan_view.h"
+#include <cmath>
 
 namespace laser_moving_obstacles {
 
@@ -19,12 +19,7 @@ struct SimplificationParams {
   double min_leg_length = 0.08;
 };
 
-/// Angle beta_{i,j} of eq. 2 (rad): between the leg from point i to point j and the beam of j,
-/// from the ranges l_i, l_j and the angle alpha between the two beams.
-double legBeamAngle(double range_i, double range_j, double alpha);
-
 /// Fills features.polyline_beams and features.objects[].polyline from the segments.
-void simplifyObjects(const ScanView& scan, const SimplificationParams& params,
-                     ScanFeatures& features);
+void simplifyObjects(const SimplificationParams& params, ScanFeatures& features);
 
 }  // namespace laser_moving_obstacles

@@ -1,5 +1,9 @@
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
 #include "laser_moving_obstacles/core/scan_features.h"
 
 namespace laser_moving_obstacles {
@@ -8,10 +12,11 @@ namespace laser_moving_obstacles {
 /// ranges) from the line through the polyline vertices that bracket them.
 class SimplificationError {
  public:
-  /// Adds the squared distances of `reference` beams of one object from its polyline.
-  /// `reference_points` holds one point per beam (NaN where no reference), `polyline_beams` the
-  /// object's simplified outline (scan order), `object_beams` the beams the error is taken over.
-  void addObject(const std::vector<Point2>& reference_points, const std::uint32_t* polyline_beams,
+  /// Adds one object: the squared distances of its reference points (the noise-free ranges,
+  /// one point per beam, NaN where there is none) from the legs of its polyline, whose vertices
+  /// are taken from the measured points. `polyline_beams` and `object_beams` are in scan order.
+  void addObject(const std::vector<Point2>& reference_points,
+                 const std::vector<Point2>& measured_points, const std::uint32_t* polyline_beams,
                  std::size_t polyline_size, const std::uint32_t* object_beams,
                  std::size_t object_size);
   double rmse() const;

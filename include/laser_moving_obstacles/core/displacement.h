@@ -1,0 +1,64 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "laser_moving_obstacles/core/correspondence.h"
+#include "laser_moving_obstacles/core/scan_features.h"
+
+namespace laser_moving_obstacles {
+
+/// The orthogonal projection of p onto the line through a and b (a when a == b).
+Eigen::Vector2d projectOntoLine(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                                const Eigen::Vector2d& b);
+
+/// One end of a pair of significant points, in the current sensor frame.
+struct PairEnd {
+  Eigen::Vector2d position;
+  bool apparent = false;
+  /// The significant point next to it on its object, on the side where an apparent partner's
+  /// object is still visible; empty when the object has no other significant point.
+  std::optional<Eigen::Vector2d> adjacent;
+};
+
+/// m, displacement of a matched significant point from the previous scan (v1) to the current one
+/// (v2), both in the current sensor frame.
+/// Both real: eq. 11, v2 - v1.
+/// An apparent point slides along its object as the occluder or the sensor moves, so only its
+/// motion across that object's outline counts (eq. 12, Fig. 22): with o the perpendicular
+/// projection of the apparent point onto the line through its partner and the partner's adjacent
+/// significant point, v2 - o when v2 is apparent, o - v1 when only v1 is.
+/// The printed eqs. 13-14 have typographic errors: eq. 13 steps along (dy, dx), which is not
+/// perpendicular to the line's direction (dx, dy), and eq. 14 does not give the foot of the
+/// perpendicular; o is computed here as the orthogonal projection that Fig. 22 draws.
+/// Empty when an apparent point's partner has no adjacent significant point (no line).
+std::optional<Eigen::Vector2d> pairDisplacement(const PairEnd& v1, const PairEnd& v2);
+
+/// The displacement of one current object between two scans (eq. 15), in the current sensor frame.
+struct ObjectDisplacement {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();       ///< m, eq. 15 over all its pairs
+  Eigen::Vector2d real_mean = Eigen::Vector2d::Zero();  ///< m, eq. 15 over its real-real pairs
+  std::uint32_t pairs = 0;       ///< pairs with a displacement
+  std::uint32_t real_pairs = 0;  ///< of which both points are real
+};
+
+/// Displacements of every current object from the matched significant points (eqs. 11-15).
+/// Reuses its buffers.
+class DisplacementEstimator {
+ public:
+  /// `previous_points`: the previous scan's significant points (grouped by object, as in
+  /// ScanFeatures); `moved_previous`: the same in the current sensor frame; `current`: the current
+  /// scan's features; `pairs`: from SignificantPointMatcher. One result per current object.
+  const std::vector<ObjectDisplacement>& estimate(const std::vector<SignificantPoint>& previous_points,
+                                                  const std::vector<Point2>& moved_previous,
+                                                  const ScanFeatures& current,
+                                                  const std::vector<SignificantPointPair>& pairs);
+  const std::vector<ObjectDisplacement>& displacements() const { return displacements_; }
+
+ private:
+  std::vector<ObjectDisplacement> displacements_;
+};
+
+}  // namespace laser_moving_obstacles

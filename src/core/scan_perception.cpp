@@ -1,0 +1,43 @@
+#include "laser_moving_obstacles/core/scan_perception.h"
+
+#include <cmath>
+#include <limits>
+
+namespace laser_moving_obstacles {
+
+void ScanPerception::updateBeamDirections(const ScanView& scan) {
+  const ScanGeometry& geometry = scan.geometry();
+  if (beam_directions_.size() == scan.size() &&
+      directions_geometry_.angle_min == geometry.angle_min &&
+      directions_geometry_.angle_increment == geometry.angle_increment) {
+    return;
+  }
+  beam_directions_.resize(scan.size());
+  for (std::size_t beam = 0; beam < scan.size(); ++beam) {
+    const double angle = scan.angle(beam);
+    beam_directions_[beam] = Point2(static_cast<float>(std::cos(angle)), static_cast<float>(std::sin(angle)));
+  }
+  directions_geometry_ = geometry;
+}
+
+void ScanPerception::computePoints(const ScanView& scan) {
+  const float not_a_point = std::numeric_limits<float>::quiet_NaN();
+  features_.points.resize(scan.size());
+  for (std::size_t beam = 0; beam < scan.size(); ++beam) {
+    features_.points[beam] = scan.isValid(beam) ? Point2(beam_directions_[beam] * scan.range(beam))
+                                                : Point2(not_a_point, not_a_point);
+  }
+}
+
+const ScanFeatures& ScanPerception::process(const ScanView& scan) {
+  features_.clear();
+  if (!describeScanProblem(scan.geometry(), scan.size()).empty()) return features_;
+  updateBeamDirections(scan);
+  computePoints(scan);
+  segmenter_.segment(scan, params_.segmentation, params_.noise, features_);
+  simplifyObjects(params_.simplification, features_);
+  significant_point_finder_.find(scan, params_.significant_points, features_);
+  return features_;
+}
+
+}  // namespace laser_moving_obstacles

@@ -1,0 +1,134 @@
+// rawlog_dump: writes the 2D laser scans and odometry increments of an MRPT rawlog as a line-based
+// text stream that the Python package reads (laser_moving_obstacles.datasets.rawlog).
+//
+//   rawlog_dump INPUT.rawlog
+//
+// Stream, one record per line, fields separated by spaces:
+//   RAWLOG_DUMP 1
+//   SCAN <entry> <stamp s> <label> <x> <y> <z> <yaw> <pitch> <roll> <aperture rad>
+//        <max_range m> <n> <range_0> ... <range_n-1> <validity: n characters 0/1>
+//   ODOM <entry> <stamp s or nan> <dx> <dy> <dphi>      (mean of the pose change, robot frame)
+//   OTHER <entry> <class name>                          (an object that carries neither)
+//   ERROR <entry> <message>                             (unreadable entry: the stream stops here)
+//   END <entries read>
+// <entry> counts the serialized objects of the file from 0. Beams are written right to left
+// (counter-clockwise), whatever the order of the file. Exit status: 0 on a clean end, 2 when the
+// file cannot be opened, 3 after an ERROR line.
+
+#include <mrpt/io/CFileGZInputStream.h>
+#include <mrpt/obs/CActionCollection.h>
+#include <mrpt/obs/CActionRobotMovement2D.h>
+#include <mrpt/obs/CObservation2DRangeScan.h>
+#include <mrpt/obs/CSensoryFrame.h>
+#include <mrpt/serialization/CArchive.h>
+#include <mrpt/version.h>
+
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <string>
+
+namespace {
+
+std::string withoutSpaces(std::string text) {
+  for (char& c : text) {
+    if (c == ' ' || c == '\t' || c == '\n' || c == '\r') c = '_';
+  }
+  return text.empty() ? std::string("unnamed") : text;
+}
+
+void printStamp(mrpt::Clock::time_point stamp) {
+  if (stamp == INVALID_TIMESTAMP) {
+    std::printf(" nan");
+  } else {
+    std::printf(" %.9f", mrpt::Clock::toDouble(stamp));
+  }
+}
+
+void writeScan(std::size_t entry, const mrpt::obs::CObservation2DRangeScan& scan) {
+  const std::size_t n = scan.getScanSize();
+  const mrpt::poses::CPose3D& pose = scan.sensorPose;
+  std::printf("SCAN %zu", entry);
+  printStamp(scan.timestamp);
+  std::printf(" %s %.9g %.9g %.9g %.9g %.9g %.9g %.9g %.9g %zu",
+              withoutSpaces(scan.sensorLabel).c_str(), pose.x(), pose.y(), pose.z(), pose.yaw(),
+              pose.pitch(), pose.roll(), static_cast<double>(scan.aperture),
+              static_cast<double>(scan.maxRange), n);
+  std::string validity(n, '0');
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = scan.rightToLeft ? k : n - 1 - k;
+    std::printf(" %.9g", static_cast<double>(scan.getScanRange(i)));
+    validity[k] = scan.getScanRangeValidity(i) ? '1' : '0';
+  }
+  std::printf(" %s\n", n > 0 ? validity.c_str() : "-");
+}
+
+void writeOdometry(std::size_t entry, const mrpt::obs::CActionRobotMovement2D& movement) {
+  if (!movement.poseChange) return;
+  const mrpt::poses::CPose2D change = movement.poseChange->getMeanVal();
+  std::printf("ODOM %zu", entry);
+  printStamp(movement.timestamp);
+  std::printf(" %.9g %.9g %.9g\n", change.x(), change.y(), change.phi());
+}
+
+void writeObject(std::size_t entry, const mrpt::serialization::CSerializable::Ptr& object) {
+  using namespace mrpt::obs;
+  if (auto frame = std::dynamic_pointer_cast<CSensoryFrame>(object)) {
+    for (const auto& observation : *frame) {
+      if (auto scan = std::dynamic_pointer_cast<CObservation2DRangeScan>(observation)) {
+        writeScan(entry, *scan);
+      }
+    }
+  } else if (auto actions = std::dynamic_pointer_cast<CActionCollection>(object)) {
+    for (std::size_t i = 0; i < actions->size(); ++i) {
+      if (auto movement = std::dynamic_pointer_cast<CActionRobotMovement2D>(actions->get(i))) {
+        writeOdometry(entry, *movement);
+      }
+    }
+  } else if (auto scan = std::dynamic_pointer_cast<CObservation2DRangeScan>(object)) {
+    writeScan(entry, *scan);
+  } else if (auto movement = std::dynamic_pointer_cast<CActionRobotMovement2D>(object)) {
+    writeOdometry(entry, *movement);
+  } else {
+    std::printf("OTHER %zu %s\n", entry, object ? object->GetRuntimeClass()->className : "null");
+  }
+}
+
+std::string oneLine(const std::string& text) {
+  std::string line;
+  for (char c : text) line += (c == '\n' || c == '\r') ? ' ' : c;
+  return line;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: rawlog_dump INPUT.rawlog\n");
+    return 1;
+  }
+  mrpt::io::CFileGZInputStream file;
+  if (!file.open(argv[1])) {
+    std::fprintf(stderr, "rawlog_dump: cannot open %s\n", argv[1]);
+    return 2;
+  }
+  auto archive = mrpt::serialization::archiveFrom(file);
+  std::printf("RAWLOG_DUMP 1\n");
+  std::size_t entry = 0;
+  for (;; ++entry) {
+    mrpt::serialization::CSerializable::Ptr object;
+    try {
+      archive >> object;
+    } catch (const mrpt::serialization::CExceptionEOF&) {
+      break;
+    } catch (const std::exception& error) {
+      // A truncated last object reads as a plain error in some MRPT versions: report it as such.
+      std::printf("ERROR %zu %s\n", entry, oneLine(error.what()).c_str());
+      std::fflush(stdout);
+      return 3;
+    }
+    writeObject(entry, object);
+  }
+  std::printf("END %zu\n", entry);
+  return 0;
+}

@@ -1,0 +1,133 @@
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <set>
+
+#include "laser_moving_obstacles/core/scan_perception.h"
+#include "synthetic_scan.h"
+
+using namespace laser_moving_obstacles;
+using namespace laser_moving_obstacles::testing_support;
+
+namespace {
+
+const float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+/// Objects that hold at least one of the beams in [first, last].
+std::set<std::size_t> objectsCovering(const ScanFeatures& features, std::uint32_t first, std::uint32_t last) {
+  std::set<std::size_t> objects;
+  for (std::size_t o = 0; o < features.objects.size(); ++o) {
+    const IndexRange& beams = features.objects[o].beams;
+    for (std::uint32_t i = beams.begin; i < beams.end; ++i) {
+      const std::uint32_t beam = features.segment_beams[i];
+      if (beam >= first && beam <= last) objects.insert(o);
+    }
+  }
+  return objects;
+}
+
+struct WallScene {
+  SyntheticScanner scanner;
+  std::vector<float> ranges;
+  std::uint32_t first, last, gap_start;
+  WallScene(double noise, unsigned seed) {
+    scanner.noise_sigma = noise;
+    scanner.seed = seed;
+    // A wall 2 m ahead, seen head-on, 1.6 m wide.
+    ranges = scanner.scan({Shape::segment({2.0, -0.8}, {2.0, 0.8})});
+    first = scanner.beamAt(std::atan2(-0.79, 2.0));
+    last = scanner.beamAt(std::atan2(0.79, 2.0));
+    gap_start = scanner.beamAt(0.0);
+  }
+  ScanView view() const { return ScanView(ranges, scanner.geometry); }
+};
+
+}  // namespace
+
+TEST(Segmentation, WallBrokenByTwoInvalidBeamsIsOneSegment) {
+  WallScene scene(0.0, 1);
+  scene.ranges[scene.gap_start] = kNaN;
+  scene.ranges[scene.gap_start + 1] = std::numeric_limits<float>::infinity();
+  ScanPerception perception;
+  const ScanFeatures& features = perception.process(scene.view());
+  ASSERT_EQ(features.objects.size(), 1u);
+  EXPECT_EQ(features.objects[0].merged_gaps, 1u);
+  EXPECT_EQ(objectsCovering(features, scene.first, scene.last).size(), 1u);
+  std::uint32_t valid = 0;
+  for (std::size_t beam = 0; beam < scene.ranges.size(); ++beam) valid += scene.view().isValid(beam);
+  EXPECT_EQ(features.objects[0].beams.size(), valid);
+}
+
+TEST(Segmentation, WallBrokenByFiveBeamGapIsTwoSegments) {
+  WallScene scene(0.0, 1);
+  for (int i = 0; i < 5; ++i) scene.ranges[scene.gap_start + i] = kNaN;
+  ScanPerception perception;
+  const ScanFeatures& features = perception.process(scene.view());
+  EXPECT_EQ(features.objects.size(), 2u);
+  EXPECT_EQ(objectsCovering(features, scene.first, scene.last).size(), 2u);
+}
+
+TEST(Segmentation, WallBehindASmallNearObjectStaysOneSegmentWithTheObjectApart) {
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    WallScene scene(0.010, seed);
+    // Three beams hit a thin post 1 m ahead of the wall.
+    for (int i = 0; i < 3; ++i) scene.ranges[scene.gap_start + i] = 1.0f + 0.001f * i;
+    ScanPerception perception;
+    const ScanFeatures& features = perception.process(scene.view());
+    ASSERT_EQ(features.objects.size(), 2u) << "seed " << seed;
+    const auto wall = objectsCovering(features, scene.first, scene.gap_start - 1);
+    ASSERT_EQ(wall.size(), 1u);
+    EXPECT_EQ(objectsCovering(features, scene.gap_start + 3, scene.last), wall) << "seed " << seed;
+    const auto post = objectsCovering(features, scene.gap_start, scene.gap_start + 2);
+    ASSERT_EQ(post.size(), 1u);
+    EXPECT_NE(*post.begin(), *wall.begin());
+    EXPECT_EQ(features.objects[*post.begin()].beams.size(), 3u);
+  }
+}
+
+TEST(Segmentation, GapBetweenSurfacesAtDifferentDepthsIsNotBridged) {
+  SyntheticScanner scanner;
+  // Two walls side by side, 0.3 m apart in depth, with two beams of no return between them.
+  std::vector<float> ranges = scanner.scan({Shape::segment({2.0, -0.8}, {2.0, 0.0}),
+                                            Shape::segment({2.3, 0.0}, {2.3, 0.8})});
+  const std::uint32_t edge = scanner.beamAt(0.0);
+  ranges[edge] = kNaN;
+  ranges[edge + 1] = kNaN;
+  ScanPerception perception;
+  EXPECT_EQ(perception.process(ScanView(ranges, scanner.geometry)).objects.size(), 2u);
+}
+
+TEST(Segmentation, NoisyObliqueWallIsNotBrokenUp) {
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    SyntheticScanner scanner;
+    scanner.noise_sigma = 0.010;
+    scanner.seed = seed;
+    // A wall seen at 60 deg incidence, 1.5 to 4 m away.
+    const std::vector<float> ranges = scanner.scan({Shape::segment({1.5, -0.5}, {4.0, 3.83})});
+    ScanPerception perception;
+    EXPECT_EQ(perception.process(ScanView(ranges, scanner.geometry)).objects.size(), 1u) << "seed " << seed;
+  }
+}
+
+TEST(Segmentation, ObjectsAtDifferentDepthsAreSeparated) {
+  SyntheticScanner scanner;
+  const std::vector<float> ranges = scanner.scan({Shape::segment({3.0, -1.0}, {3.0, 1.0}),
+                                                  Shape::segment({1.0, -0.1}, {1.0, 0.1})});
+  ScanPerception perception;
+  EXPECT_EQ(perception.process(ScanView(ranges, scanner.geometry)).objects.size(), 3u);
+}
+
+TEST(Segmentation, BreakpointThresholdGrowsWithRangeAndAngle) {
+  SegmentationParams params;
+  RangeNoiseModel noise;
+  const double increment = degrees(0.25);
+  EXPECT_GT(breakpointThreshold(10.0, increment, params, noise), breakpointThreshold(2.0, increment, params, noise));
+  EXPECT_GT(breakpointThreshold(2.0, 4 * increment, params, noise), breakpointThreshold(2.0, increment, params, noise));
+  // At least the noise allowance, and at 2 m well below 0.2 m.
+  EXPECT_GE(breakpointThreshold(0.5, increment, params, noise), 3 * noise.sigma(0.5));
+  EXPECT_LT(breakpointThreshold(2.0, increment, params, noise), 0.2);
+  // Sigma follows the datasheet: 10 mm to 10 m, 30 mm at 30 m.
+  EXPECT_DOUBLE_EQ(noise.sigma(5.0), 0.010);
+  EXPECT_DOUBLE_EQ(noise.sigma(20.0), 0.020);
+  EXPECT_DOUBLE_EQ(noise.sigma(40.0), 0.030);
+}
