@@ -109,6 +109,8 @@ class ObjectTracker {
   void countVotes(const ScanFeatures& current, const std::vector<SignificantPoint>& previous_points,
                   const std::vector<SignificantPointPair>& pairs);
   void addSample(Track& track, double stamp, const Eigen::Vector2d& displacement, bool real) const;
+  /// Drops the samples that have left the window (time or scan count, by mode).
+  void expireSamples(Track& track, double stamp) const;
   void classify(Track& track, double stamp) const;
 
   ObjectTrackerParams params_;
