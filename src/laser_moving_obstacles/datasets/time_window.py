@@ -1,6 +1,10 @@
 """Selection of a time window of a message stream (start offset and duration, in seconds)."""
 
 
+# s, stamps within this of a window edge count as inside (stamps read from text lose the last digits).
+EDGE_TOLERANCE = 1e-6
+
+
 class TimeWindow:
     """Keeps the messages stamped within [first + start, first + start + duration]; latched topics
     (static TF) always pass, so a window that starts late still has the sensor mountings."""
@@ -23,9 +27,9 @@ class TimeWindow:
                 yield topic, message, stamp
                 continue
             offset = (stamp - first).to_sec()
-            if offset < self.start:
+            if offset < self.start - EDGE_TOLERANCE:
                 continue
-            if self.duration is not None and offset > self.start + self.duration:
+            if self.duration is not None and offset > self.start + self.duration + EDGE_TOLERANCE:
                 return
             yield topic, message, stamp
 
