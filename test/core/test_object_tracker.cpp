@@ -1,0 +1,296 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "feature_builder.h"
+#include "laser_moving_obstacles/core/correspondence.h"
+#include "laser_moving_obstacles/core/displacement.h"
+#include "laser_moving_obstacles/core/object_tracker.h"
+
+namespace laser_moving_obstacles {
+namespace {
+
+using testing_support::makeFeatures;
+using testing_support::realObject;
+using testing_support::translated;
+using testing_support::WorldObject;
+
+/// Matching, displacement and tracking over hand-made scans, the odometry known.
+class TrackingRun {
+ public:
+  explicit TrackingRun(const ObjectTrackerParams& params = ObjectTrackerParams()) : tracker_(params) {}
+
+  const std::vector<TrackedObject>& step(double stamp, const std::vector<WorldObject>& objects,
+                                         const Pose2& sensor_pose = Pose2()) {
+    ScanFeatures current = makeFeatures(objects, sensor_pose);
+    static const std::vector<SignificantPointPair> kNoPairs;
+    const std::vector<SignificantPointPair>* pairs = &kNoPairs;
+    if (has_previous_) {
+      pairs = &matcher_.match(previous_.significant_points, previous_pose_.inverse() * sensor_pose,
+                              current.significant_points, 0.5);
+    }
+    const auto& displacements =
+        estimator_.estimate(previous_.significant_points, matcher_.movedPrevious(), current, *pairs);
+    const auto& result =
+        tracker_.update(stamp, sensor_pose, current, previous_.significant_points, *pairs, displacements);
+    previous_ = current;
+    previous_pose_ = sensor_pose;
+    has_previous_ = true;
+    return result;
+  }
+  ObjectTracker& tracker() { return tracker_; }
+
+ private:
+  SignificantPointMatcher matcher_;
+  DisplacementEstimator estimator_;
+  ObjectTracker tracker_;
+  ScanFeatures previous_;
+  Pose2 previous_pose_;
+  bool has_previous_ = false;
+};
+
+const WorldObject kBox = realObject({{2.0, 1.0}, {2.4, 1.0}, {2.4, 1.4}, {2.0, 1.4}});
+const WorldObject kWall = realObject({{-3.0, 4.0}, {0.0, 4.0}, {3.0, 4.0}});
+
+ObjectTrackerParams paperParams() {
+  ObjectTrackerParams params;
+  params.mode = ClassificationMode::PaperFaithful;
+  return params;
+}
+
+TEST(ObjectTracker, StaticObjectIsUnknownThenStaticWithAStableId) {
+  TrackingRun run;
+  std::uint32_t id = 0;
+  for (int scan = 0; scan < 30; ++scan) {
+    const double stamp = 0.1 * scan;
+    const double noise = (scan % 2 ? 0.004 : -0.004);  // m, alternating jitter
+    const auto& objects = run.step(stamp, {translated(kBox, {noise, -noise})});
+    ASSERT_EQ(objects.size(), 1u);
+    if (scan == 0) id = objects[0].id;
+    EXPECT_EQ(objects[0].id, id);
+    EXPECT_EQ(objects[0].observations, static_cast<std::uint32_t>(scan + 1));
+    if (stamp < 0.2 - 1e-9) {
+      EXPECT_EQ(objects[0].state, ObstacleState::Unknown) << "scan " << scan;
+    } else {
+      EXPECT_EQ(objects[0].state, ObstacleState::Static) << "scan " << scan;
+      EXPECT_GT(objects[0].confidence, 0.9f);
+      EXPECT_LT(objects[0].velocity.norm(), 0.05);
+    }
+  }
+}
+
+/// Seconds from the onset of motion to the first MOVING, or a negative value if never.
+struct MotionRunResult {
+  double latency = -1.0;
+  bool moving_before_onset = false;
+  bool dropped_after_first_moving = false;
+  bool wall_ever_moving = false;
+  bool id_changed = false;
+  Eigen::Vector2d final_velocity = Eigen::Vector2d::Zero();
+};
+
+MotionRunResult runOnset(const ObjectTrackerParams& params, double rate, double speed,
+                         const Pose2& sensor_pose = Pose2()) {
+  TrackingRun run(params);
+  MotionRunResult result;
+  const double onset = 1.0, end = 3.0;
+  std::uint32_t box_id = 0;
+  for (int scan = 0; scan * (1.0 / rate) <= end + 1e-9; ++scan) {
+    const double stamp = scan / rate;
+    const double travelled = stamp > onset ? speed * (stamp - onset) : 0.0;
+    const auto& objects = run.step(stamp, {translated(kBox, {travelled, 0.0}), kWall}, sensor_pose);
+    if (objects.size() != 2u) {
+      ADD_FAILURE() << "expected 2 objects at " << stamp;
+      return result;
+    }
+    if (scan == 0) box_id = objects[0].id;
+    result.id_changed |= objects[0].id != box_id;
+    result.wall_ever_moving |= objects[1].state == ObstacleState::Moving;
+    const bool moving = objects[0].state == ObstacleState::Moving;
+    if (stamp <= onset) result.moving_before_onset |= moving;
+    if (moving && result.latency < 0.0) result.latency = stamp - onset;
+    if (!moving && result.latency >= 0.0) result.dropped_after_first_moving = true;
+    result.final_velocity = objects[0].velocity;
+  }
+  return result;
+}
+
+TEST(ObjectTracker, MovingObjectIsMovingWithinHalfASecondAtAnyScanRate) {
+  for (double rate : {10.0, 40.0}) {
+    for (double speed : {0.5, 1.0, 1.5}) {
+      SCOPED_TRACE(testing::Message() << rate << " Hz, " << speed << " m/s");
+      const MotionRunResult result = runOnset(ObjectTrackerParams(), rate, speed);
+      EXPECT_FALSE(result.moving_before_onset);
+      EXPECT_GE(result.latency, 0.0);
+      EXPECT_LE(result.latency, 0.5);
+      EXPECT_FALSE(result.dropped_after_first_moving);
+      EXPECT_FALSE(result.wall_ever_moving);
+      EXPECT_FALSE(result.id_changed);
+      EXPECT_NEAR(result.final_velocity.x(), speed, 0.02);
+      EXPECT_NEAR(result.final_velocity.y(), 0.0, 0.02);
+    }
+  }
+}
+
+TEST(ObjectTracker, VelocityIsInTheFixedFrameWhateverTheSensorPose) {
+  const MotionRunResult result = runOnset(ObjectTrackerParams(), 10.0, 1.0, Pose2(-1.0, 0.5, M_PI / 2));
+  EXPECT_GE(result.latency, 0.0);
+  EXPECT_LE(result.latency, 0.5);
+  EXPECT_NEAR(result.final_velocity.x(), 1.0, 0.02);
+  EXPECT_NEAR(result.final_velocity.y(), 0.0, 0.02);
+}
+
+TEST(ObjectTracker, PositionAndVelocityCovarianceOfAConstantVelocityObject) {
+  ObjectTrackerParams params;
+  TrackingRun run(params);
+  const Pose2 sensor(0.5, -1.0, 0.7);
+  TrackedObject last;
+  for (int scan = 0; scan <= 20; ++scan) {
+    const double stamp = 0.1 * scan;
+    last = run.step(stamp, {translated(kBox, {0.08 * scan, 0.0})}, sensor)[0];
+  }
+  // Centroid of the four corners, in the fixed frame.
+  EXPECT_NEAR(last.position.x(), 2.2 + 0.08 * 20, 1e-5);
+  EXPECT_NEAR(last.position.y(), 1.2, 1e-5);
+  EXPECT_NEAR(last.velocity.x(), 0.8, 1e-4);
+  EXPECT_NEAR(last.velocity.y(), 0.0, 1e-4);
+  // No scatter: Cov(v) = 2 sigma^2 / T^2, with T = 0.5 s, the window.
+  const double expected = 2.0 * params.position_sigma * params.position_sigma / (0.5 * 0.5);
+  EXPECT_NEAR(last.velocity_covariance(0, 0), expected, 1e-6);
+  EXPECT_NEAR(last.velocity_covariance(1, 1), expected, 1e-6);
+  EXPECT_NEAR(last.velocity_covariance(0, 1), 0.0, 1e-6);
+  EXPECT_NEAR(last.displacement, 0.08 * 5, 1e-5);
+}
+
+TEST(ObjectTracker, PaperModeFollowsEquation16) {
+  TrackingRun run(paperParams());
+  const double step = 0.045;  // m per scan
+  for (int scan = 0; scan < 20; ++scan) {
+    const auto& objects = run.step(0.1 * scan, {translated(kBox, {step * scan, 0.0})});
+    const TrackedObject& box = objects[0];
+    const std::uint32_t observations = static_cast<std::uint32_t>(scan + 1);
+    ASSERT_EQ(box.observations, observations);
+    // Displacement summed over the last (at most) 10 scans.
+    const double summed = step * std::min(scan, 10);
+    EXPECT_NEAR(box.displacement, summed, 1e-5) << "scan " << scan;
+    if (observations < 5) {
+      EXPECT_EQ(box.state, ObstacleState::Unknown) << "scan " << scan;
+    } else if (summed < 0.2) {
+      EXPECT_EQ(box.state, ObstacleState::Static) << "scan " << scan;  // 5th: 0.18 m
+    } else {
+      EXPECT_EQ(box.state, ObstacleState::Moving) << "scan " << scan;  // from the 6th: 0.225 m
+    }
+  }
+}
+
+TEST(ObjectTracker, PaperModeDependsOnTheScanRateTheDefaultDoesNot) {
+  // 0.5 m/s: 10 scans span 1 s at 10 Hz (0.5 m > 0.2 m) but 0.25 s at 40 Hz (0.125 m < 0.2 m).
+  EXPECT_GE(runOnset(paperParams(), 10.0, 0.5).latency, 0.0);
+  EXPECT_LT(runOnset(paperParams(), 40.0, 0.5).latency, 0.0);
+  EXPECT_GE(runOnset(ObjectTrackerParams(), 40.0, 0.5).latency, 0.0);
+}
+
+TEST(ObjectTracker, DisplacementSeenOnlyThroughApparentPointsIsNotMovingByDefault) {
+  // Hand-fed: an object whose pairs are all apparent and report 0.1 m per scan (an occlusion
+  // shadow's edge sweeping over a background). The paper counts it; the default does not.
+  for (ClassificationMode mode : {ClassificationMode::RateIndependent, ClassificationMode::PaperFaithful}) {
+    ObjectTrackerParams params;
+    params.mode = mode;
+    ObjectTracker tracker(params);
+    const ScanFeatures features = makeFeatures({kBox});
+    std::vector<SignificantPointPair> pairs;
+    for (std::uint32_t k = 0; k < features.significant_points.size(); ++k) pairs.push_back({k, k, 0.f});
+    ObjectDisplacement displacement;
+    displacement.mean = Eigen::Vector2d(0.1, 0.0);
+    displacement.pairs = static_cast<std::uint32_t>(pairs.size());
+    displacement.real_pairs = 0;
+    ObstacleState state = ObstacleState::Unknown;
+    tracker.update(0.0, Pose2(), features, {}, {}, {displacement});
+    for (int scan = 1; scan < 20; ++scan) {
+      state = tracker.update(0.1 * scan, Pose2(), features, features.significant_points, pairs,
+                             {displacement})[0].state;
+    }
+    EXPECT_EQ(state, mode == ClassificationMode::PaperFaithful ? ObstacleState::Moving
+                                                               : ObstacleState::Static);
+  }
+}
+
+TEST(ObjectTracker, SplitKeepsTheIdAndTheHistory) {
+  TrackingRun run;
+  // Two legs, points farther apart than a scan's motion (0.05 m at 0.5 m/s, 10 Hz).
+  const WorldObject left = realObject({{2.0, 1.0}, {2.15, 1.0}});
+  const WorldObject right = realObject({{2.45, 1.0}, {2.6, 1.0}});
+  WorldObject together = left;
+  together.insert(together.end(), right.begin(), right.end());
+  TrackedObject before_split;
+  int scan = 0;
+  for (; scan <= 10; ++scan) {
+    before_split = run.step(0.1 * scan, {translated(together, {0.05 * scan, 0.0})})[0];
+  }
+  ASSERT_EQ(before_split.state, ObstacleState::Moving);
+  const Eigen::Vector2d offset(0.05 * scan, 0.0);
+  const auto& after = run.step(0.1 * scan, {translated(left, offset), translated(right, offset)});
+  ASSERT_EQ(after.size(), 2u);
+  EXPECT_EQ(after[0].id, before_split.id);  // tie (two pairs each): the first object keeps it
+  EXPECT_NE(after[1].id, before_split.id);
+  for (const TrackedObject& part : after) {
+    EXPECT_EQ(part.state, ObstacleState::Moving);
+    EXPECT_EQ(part.observations, before_split.observations + 1);
+    EXPECT_DOUBLE_EQ(part.first_seen, before_split.first_seen);
+    EXPECT_NEAR(part.velocity.x(), 0.5, 0.02);
+  }
+}
+
+TEST(ObjectTracker, MergeKeepsTheIdWithMostPairs) {
+  TrackingRun run;
+  const WorldObject small = realObject({{2.0, 1.0}, {2.1, 1.05}});
+  const WorldObject large = realObject({{2.3, 1.0}, {2.35, 1.1}, {2.4, 1.05}});
+  std::uint32_t large_id = 0;
+  for (int scan = 0; scan < 5; ++scan) {
+    const auto& objects = run.step(0.1 * scan, {small, large});
+    ASSERT_EQ(objects.size(), 2u);
+    large_id = objects[1].id;
+  }
+  WorldObject merged = small;
+  merged.insert(merged.end(), large.begin(), large.end());
+  const auto& objects = run.step(0.5, {merged});
+  ASSERT_EQ(objects.size(), 1u);
+  EXPECT_EQ(objects[0].id, large_id);
+  EXPECT_EQ(objects[0].observations, 6u);
+}
+
+TEST(ObjectTracker, ObjectsAppearAndDisappear) {
+  TrackingRun run;
+  const WorldObject other = translated(kBox, {-4.0, 0.0});
+  const std::uint32_t box_id = run.step(0.0, {kBox})[0].id;
+  const auto& both = run.step(0.1, {kBox, other});
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(both[0].id, box_id);
+  EXPECT_NE(both[1].id, box_id);
+  EXPECT_EQ(both[1].state, ObstacleState::Unknown);
+  EXPECT_EQ(both[1].observations, 1u);
+  const std::uint32_t other_id = both[1].id;
+  const auto& only_other = run.step(0.2, {other});
+  ASSERT_EQ(only_other.size(), 1u);
+  EXPECT_EQ(only_other[0].id, other_id);
+  const auto& back = run.step(0.3, {kBox, other});  // the box's track ended: a new id
+  EXPECT_NE(back[0].id, box_id);
+  EXPECT_EQ(back[1].id, other_id);
+}
+
+TEST(ObjectTracker, ResetForgetsTracks) {
+  TrackingRun run;
+  std::uint32_t id = 0;
+  for (int scan = 0; scan < 5; ++scan) id = run.step(0.1 * scan, {kBox})[0].id;
+  run.tracker().reset();
+  const ScanFeatures features = makeFeatures({kBox});
+  const auto& objects = run.tracker().update(0.0, Pose2(), features, {}, {}, {ObjectDisplacement()});
+  ASSERT_EQ(objects.size(), 1u);
+  EXPECT_GT(objects[0].id, id);
+  EXPECT_EQ(objects[0].observations, 1u);
+  EXPECT_EQ(objects[0].state, ObstacleState::Unknown);
+}
+
+}  // namespace
+}  // namespace laser_moving_obstacles
