@@ -9,11 +9,12 @@ double breakpointThreshold(double range, double angle_between, const Segmentatio
                            const RangeNoiseModel& noise) {
   // Adaptive breakpoint: a surface seen at the grazing angle lambda spaces the points of two beams
   // angle_between apart by r sin(dphi) / sin(lambda - dphi). Wide angles (coarse scanners, long
-  // gaps) would make the denominator vanish, so it is held at sin(lambda / 2) at least.
+  // gaps) would make the denominator vanish, so it is held at sin(lambda / 2) at least. The noise
+  // allowance is for the difference of two noisy ranges: sqrt(2) sigma.
   const double lambda = params.break_grazing_angle;
   const double denominator = std::sin(std::max(lambda - angle_between, 0.5 * lambda));
   return range * std::sin(angle_between) / denominator +
-         params.break_noise_sigmas * noise.sigma(range);
+         params.break_noise_sigmas * std::sqrt(2.0) * noise.sigma(range);
 }
 
 namespace {

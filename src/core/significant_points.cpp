@@ -35,19 +35,44 @@ bool isApparentOutline(const ScanView& scan, std::uint32_t beam, int direction,
 
 namespace {
 
-/// rad, interior angle at `vertex` between the legs to `previous` and `next` (180 deg: straight).
-double interiorAngle(const Point2& previous, const Point2& vertex, const Point2& next) {
-  const Eigen::Vector2d a = (previous - vertex).cast<double>();
-  const Eigen::Vector2d b = (next - vertex).cast<double>();
-  return std::atan2(std::fabs(a.x() * b.y() - a.y() * b.x()), a.dot(b));
+/// Least-squares line through the points of a run of an object's beams: its centroid and its unit
+/// direction, oriented from `from` towards `towards`.
+struct FittedLine {
+  Eigen::Vector2d centroid;
+  Eigen::Vector2d direction;
+};
+
+FittedLine fitLine(const std::vector<Eigen::Matrix<double, 5, 1>>& sums, std::size_t first,
+                   std::size_t last, const Point2& from, const Point2& towards) {
+  const Eigen::Matrix<double, 5, 1> s = sums[last + 1] - sums[first];
+  const double n = static_cast<double>(last + 1 - first);
+  const double mx = s[0] / n, my = s[1] / n;
+  const double cxx = s[2] / n - mx * mx, cxy = s[3] / n - mx * my, cyy = s[4] / n - my * my;
+  const double angle = 0.5 * std::atan2(2.0 * cxy, cxx - cyy);
+  Eigen::Vector2d direction(std::cos(angle), std::sin(angle));
+  if (direction.dot((towards - from).cast<double>()) < 0.0) direction = -direction;
+  return {Eigen::Vector2d(mx, my), direction};
+}
+
+/// Where two fitted lines cross, or `fallback` when they are (nearly) parallel or cross farther
+/// than `max_distance` from it.
+Point2 intersection(const FittedLine& a, const FittedLine& b, const Point2& fallback, double max_distance) {
+  const double denominator = a.direction.x() * b.direction.y() - a.direction.y() * b.direction.x();
+  if (std::fabs(denominator) < 1e-6) return fallback;
+  const Eigen::Vector2d offset = b.centroid - a.centroid;
+  const double t = (offset.x() * b.direction.y() - offset.y() * b.direction.x()) / denominator;
+  const Eigen::Vector2d crossing = a.centroid + t * a.direction;
+  if ((crossing - fallback.cast<double>()).norm() > max_distance) return fallback;
+  return crossing.cast<float>();
 }
 
 }  // namespace
 
 // Eqs. 9-10. F_t compares the legs of the polyline at l_i that are longer than mLen: when the leg
 // to the next vertex is shorter, the next vertex after it is tried (k = k + 1, j = i + 1 + k).
-// gamma_{i,j} is the angle between the two legs, which we compute from their vectors (eq. 10's
-// sum of betas is that angle written with the angles of eq. 2). We read the backward leg the same
+// gamma_{i,j} is the angle between the two legs (eq. 10 writes it with the angles of eq. 2); we
+// take each leg's direction from a line fitted to its beams, and gamma between the two directions
+// pointing away from l_i, so that 180 deg is straight and 90 deg a square corner. We read the backward leg the same
 // way as the forward one (extended to earlier vertices until it is longer than mLen), since the
 // simplification keeps several close vertices around a noisy corner; of the vertices that then
 // qualify, the sharpest within mLen of each other is the corner.
@@ -56,6 +81,8 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
   features.significant_points.clear();
   const double min_leg_squared = params.min_leg_length * params.min_leg_length;
   std::vector<CornerCandidate>& candidates = candidates_;
+  std::vector<Eigen::Matrix<double, 5, 1>>& sums = leg_sums_;
+  std::vector<std::size_t>& vertex_positions = vertex_positions_;
   for (std::uint32_t object_index = 0; object_index < features.objects.size(); ++object_index) {
     ScanObject& object = features.objects[object_index];
     object.significant_points.begin = static_cast<std::uint32_t>(features.significant_points.size());
@@ -72,6 +99,22 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
     const std::uint32_t first = vertices[0];
     const std::uint32_t last = vertices[count - 1];
     add(first, SignificantPointKind::FirstOutline, isApparentOutline(scan, first, -1, params));
+
+    // Running sums of x, y, xx, xy, yy over the object's beams, and where each vertex lies among
+    // them, for the line fits of the legs.
+    const std::uint32_t* beams = features.segment_beams.data() + object.beams.begin;
+    sums.resize(object.beams.size() + 1);
+    sums[0].setZero();
+    vertex_positions.clear();
+    for (std::size_t k = 0; k < object.beams.size(); ++k) {
+      const Eigen::Vector2d p = features.point(beams[k]).cast<double>();
+      Eigen::Matrix<double, 5, 1> term;
+      term << p.x(), p.y(), p.x() * p.x(), p.x() * p.y(), p.y() * p.y();
+      sums[k + 1] = sums[k] + term;
+      if (vertex_positions.size() < count && beams[k] == vertices[vertex_positions.size()]) {
+        vertex_positions.push_back(k);
+      }
+    }
 
     candidates.clear();
     for (std::size_t i = 1; i + 1 < count; ++i) {
@@ -90,10 +133,19 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
           (features.point(vertices[next]) - here).squaredNorm() < min_leg_squared) {
         continue;  // a leg shorter than mLen: not a corner (eq. 9, first case)
       }
-      const double angle = interiorAngle(features.point(vertices[previous]), here,
-                                         features.point(vertices[next]));
+      // Each leg's direction is the line fitted to the beams it spans, so that the noise of
+      // single points does not make corners.
+      const FittedLine backward =
+          fitLine(sums, vertex_positions[previous], vertex_positions[i], here, features.point(vertices[previous]));
+      const FittedLine forward =
+          fitLine(sums, vertex_positions[i], vertex_positions[next], here, features.point(vertices[next]));
+      const double angle =
+          std::acos(std::max(-1.0, std::min(1.0, backward.direction.dot(forward.direction))));
       if (angle >= params.min_corner_angle && angle <= params.max_corner_angle) {
-        candidates.push_back({vertices[i], angle});
+        // The corner itself is where the two legs' lines cross, which the noise of the vertex's
+        // own range does not move.
+        candidates.push_back(
+            {vertices[i], angle, intersection(backward, forward, here, params.min_leg_length)});
       }
     }
     // The sharpest candidate wins over the others within mLen of it.
@@ -101,7 +153,7 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
               [](const CornerCandidate& a, const CornerCandidate& b) { return a.angle < b.angle; });
     const std::size_t inner_begin = features.significant_points.size();
     for (const CornerCandidate& candidate : candidates) {
-      const Point2& position = features.point(candidate.beam);
+      const Point2& position = candidate.position;
       bool suppressed = false;
       for (std::size_t k = inner_begin; k < features.significant_points.size(); ++k) {
         if ((features.significant_points[k].position - position).squaredNorm() < min_leg_squared) {
@@ -109,7 +161,10 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
           break;
         }
       }
-      if (!suppressed) add(candidate.beam, SignificantPointKind::InnerCorner, false);
+      if (!suppressed) {
+        features.significant_points.push_back(SignificantPoint{
+            candidate.position, candidate.beam, object_index, SignificantPointKind::InnerCorner, false});
+      }
     }
     std::sort(features.significant_points.begin() + static_cast<long>(inner_begin),
               features.significant_points.end(),

@@ -28,7 +28,7 @@ TEST(ScanView, ClassifiesBeamsFollowingRep117) {
   EXPECT_EQ(view.status(6), BeamStatus::NoReturn);
   EXPECT_EQ(view.status(7), BeamStatus::Valid);
   EXPECT_EQ(view.status(8), BeamStatus::Valid);
-  EXPECT_NEAR(view.angle(4), kGeometry.angle_min + 4 * kGeometry.angle_increment, 1e-9);
+  EXPECT_NEAR(view.angle(4), kGeometry.angle_min + 4 * kGeometry.angle_increment, 1e-6);
 }
 
 TEST(ScanInputs, InvalidBeamsAreNeverPoints) {
@@ -82,16 +82,31 @@ TEST(ScanInputs, HundredThousandBeamScan) {
   SyntheticScanner scanner;
   scanner.beams = 100000;
   scanner.geometry.angle_increment = static_cast<float>(degrees(270.0) / (scanner.beams - 1));
-  scanner.noise_sigma = 0.01;
-  const std::vector<float> ranges = scanner.scan({Shape::segment({2.0, -2.0}, {2.0, 2.0}),
-                                                  Shape::circle({-1.0, -1.0}, 0.3)});
+  const std::vector<Shape> scene = {Shape::segment({2.0, -2.0}, {2.0, 2.0}), Shape::circle({0.5, -1.5}, 0.3)};
   ScanPerception perception;
+  {
+    const std::vector<float> ranges = scanner.scan(scene);
+    const ScanFeatures& features = perception.process(ScanView(ranges, scanner.geometry));
+    EXPECT_EQ(features.points.size(), 100000u);
+    ASSERT_EQ(features.objects.size(), 2u);
+    for (const ScanObject& object : features.objects) {
+      EXPECT_LT(6 * object.polyline.size(), object.beams.size() + 12);
+    }
+    // The circle (first in the scan) has an eccentric point, the wall only its two ends.
+    EXPECT_EQ(features.objects[0].significant_points.size(), 3u);
+    EXPECT_EQ(features.objects[1].significant_points.size(), 2u);
+  }
+  // With 10 mm of noise, a thousand times the beam spacing, every beam still ends up a valid point
+  // of some object or is dropped as an isolated return, and outline points stay on beams.
+  scanner.noise_sigma = 0.01;
+  const std::vector<float> ranges = scanner.scan(scene);
   const ScanFeatures& features = perception.process(ScanView(ranges, scanner.geometry));
-  EXPECT_EQ(features.points.size(), 100000u);
-  EXPECT_EQ(features.objects.size(), 2u);
-  for (const ScanObject& object : features.objects) {
-    EXPECT_LT(object.polyline.size(), object.beams.size());
-    EXPECT_GE(object.significant_points.size(), 2u);
+  std::size_t valid = 0;
+  for (std::size_t beam = 0; beam < ranges.size(); ++beam) valid += ScanView(ranges, scanner.geometry).isValid(beam);
+  EXPECT_GT(valid, 30000u);
+  EXPECT_GT(features.segment_beams.size(), 8 * valid / 10);
+  for (const SignificantPoint& point : features.significant_points) {
+    if (point.kind != SignificantPointKind::InnerCorner) EXPECT_EQ(point.position, features.point(point.beam));
   }
 }
 

@@ -26,8 +26,10 @@ enum class SignificantPointKind : std::uint8_t {
 
 /// A point that characterises an object and can be matched between scans.
 struct SignificantPoint {
-  Point2 position;              ///< m, sensor frame
-  std::uint32_t beam = 0;       ///< index of the beam it lies on
+  /// m, sensor frame: the beam's point, except for an inner corner, which is where the lines
+  /// fitted to its two legs cross
+  Point2 position;
+  std::uint32_t beam = 0;       ///< index of the beam it lies on (nearest to it, for a corner)
   std::uint32_t object = 0;     ///< index into ScanFeatures::objects
   SignificantPointKind kind = SignificantPointKind::FirstOutline;
   /// True for an outline point whose neighbourhood is all nearer to the sensor: the object goes on

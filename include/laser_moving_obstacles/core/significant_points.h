@@ -37,10 +37,13 @@ class SignificantPointFinder {
 
  private:
   struct CornerCandidate {
-    std::uint32_t beam;
-    double angle;  // rad, interior angle
+    std::uint32_t beam;  // the polyline vertex
+    double angle;        // rad, interior angle
+    Point2 position;     // where the legs' lines cross
   };
   std::vector<CornerCandidate> candidates_;
+  std::vector<Eigen::Matrix<double, 5, 1>> leg_sums_;  // running sums over an object's beams
+  std::vector<std::size_t> vertex_positions_;          // index of each vertex among those beams
 };
 
 }  // namespace laser_moving_obstacles
