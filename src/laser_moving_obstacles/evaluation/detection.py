@@ -1,0 +1,196 @@
+"""Detection statistics of MOVING objects against truly moving objects, per scan pair
+(``objects.pair_scans``): precision/recall/F1, CLEAR-MOT, motion-onset latency, false MOVING
+objects in static scenes, velocity RMSE and the precision-recall curve over the moving threshold.
+
+A true object counts when it moves and beams hit it (``visible``). A MOVING detection near a moving
+object that no beam hits is neither a hit nor a false alarm: the detector may still carry it.
+"""
+import numpy as np
+
+from .matching import distance_matrix, gated_assignment
+
+DEFAULT_GATES = (0.5, 0.3)   # m, detection matching gates
+DEFAULT_MOT_GATE = 0.75      # m, CLEAR-MOT gate
+
+
+def _ratio(numerator, denominator):
+    return float(numerator) / denominator if denominator > 0 else None
+
+
+def moving_mask(detected, threshold=None):
+    """MOVING detections: the detector's state, or, for a threshold t (m), decided objects whose
+    displacement over the window exceeds t (eq. 16)."""
+    if threshold is None:
+        return detected.moving.copy()
+    if detected.score is None:
+        raise ValueError('detections carry no displacement to threshold')
+    return detected.decided & (detected.score > threshold)
+
+
+def match_moving(detected, truth, gate, threshold=None):
+    """Matches of one scan. Returns (matches as (detection, truth) index pairs into the full arrays,
+    false alarm detection indices, missed truth indices)."""
+    predicted = np.nonzero(moving_mask(detected, threshold))[0]
+    targets = np.nonzero(truth.moving & truth.visible)[0]
+    hidden = np.nonzero(truth.moving & ~truth.visible)[0]
+    local = gated_assignment(detected.positions[predicted], truth.positions[targets], gate)
+    matches = [(int(predicted[d]), int(targets[t])) for d, t in local]
+    matched_detections = {d for d, _ in matches}
+    unmatched = [int(d) for d in predicted if d not in matched_detections]
+    if len(hidden) and unmatched:
+        near_hidden = distance_matrix(detected.positions[unmatched], truth.positions[hidden]).min(axis=1) < gate
+        unmatched = [d for d, excused in zip(unmatched, near_hidden) if not excused]
+    matched_truth = {t for _, t in matches}
+    missed = [int(t) for t in targets if t not in matched_truth]
+    return matches, unmatched, missed
+
+
+def precision_recall(pairs, gate, threshold=None):
+    """Per-scan counts summed over the run: true positives, false positives, misses, and
+    precision, recall and F1 (None where undefined)."""
+    tp = fp = fn = 0
+    for detected, truth in pairs:
+        matches, false_alarms, missed = match_moving(detected, truth, gate, threshold)
+        tp, fp, fn = tp + len(matches), fp + len(false_alarms), fn + len(missed)
+    precision, recall = _ratio(tp, tp + fp), _ratio(tp, tp + fn)
+    f1 = (2.0 * precision * recall / (precision + recall)
+          if precision is not None and recall is not None and precision + recall > 0 else None)
+    return {'gate_m': gate, 'true_positives': tp, 'false_positives': fp, 'false_negatives': fn,
+            'precision': precision, 'recall': recall, 'f1': f1}
+
+
+def clear_mot(pairs, gate=DEFAULT_MOT_GATE):
+    """CLEAR-MOT (Bernardin and Stiefelhagen 2008) of MOVING detections on visible moving objects:
+    correspondences of the previous scan are kept while within the gate, the rest assigned by the
+    Hungarian method; an id switch is a true object matched to another detection id than before.
+    MOTA = 1 - (misses + false positives + switches) / true objects; MOTP = mean matched distance."""
+    last_match = {}
+    previous = {}
+    misses = false_positives = switches = objects = matches_count = 0
+    distance_sum = 0.0
+    for detected, truth in pairs:
+        predicted = np.nonzero(detected.moving)[0]
+        targets = np.nonzero(truth.moving & truth.visible)[0]
+        hidden = np.nonzero(truth.moving & ~truth.visible)[0]
+        objects += len(targets)
+        detection_by_id = {int(detected.ids[d]): int(d) for d in predicted}
+        matches, used_detections, used_targets = [], set(), set()
+        for t in targets:
+            true_id = int(truth.ids[t])
+            d = detection_by_id.get(previous.get(true_id, -1))
+            if d is not None and d not in used_detections and \
+                    np.linalg.norm(detected.positions[d] - truth.positions[t]) < gate:
+                matches.append((d, int(t)))
+                used_detections.add(d)
+                used_targets.add(int(t))
+        free_detections = [int(d) for d in predicted if int(d) not in used_detections]
+        free_targets = [int(t) for t in targets if int(t) not in used_targets]
+        for d, t in gated_assignment(detected.positions[free_detections], truth.positions[free_targets], gate):
+            matches.append((free_detections[d], free_targets[t]))
+        current = {}
+        matched_detections = set()
+        for d, t in matches:
+            true_id, detection_id = int(truth.ids[t]), int(detected.ids[d])
+            if true_id in last_match and last_match[true_id] != detection_id:
+                switches += 1
+            last_match[true_id] = detection_id
+            current[true_id] = detection_id
+            matched_detections.add(d)
+            distance_sum += float(np.linalg.norm(detected.positions[d] - truth.positions[t]))
+        previous = current
+        matches_count += len(matches)
+        misses += len(targets) - len(matches)
+        unmatched = [d for d in predicted if int(d) not in matched_detections]
+        if len(hidden) and unmatched:
+            near = distance_matrix(detected.positions[unmatched], truth.positions[hidden]).min(axis=1) < gate
+            unmatched = [d for d, excused in zip(unmatched, near) if not excused]
+        false_positives += len(unmatched)
+    mota = 1.0 - (misses + false_positives + switches) / objects if objects else None
+    return {'gate_m': gate, 'mota': mota, 'motp_m': _ratio(distance_sum, matches_count),
+            'id_switches': switches, 'misses': misses, 'false_positives': false_positives,
+            'matches': matches_count, 'true_objects': objects}
+
+
+def onset_latencies(pairs, gate=DEFAULT_GATES[0]):
+    """For every start of a motion (a true object moving and visible after being static or unseen),
+    the scans and seconds until a MOVING detection first matches it. Motions that end before one
+    does are listed as missed."""
+    was_moving, pending, events = {}, {}, []
+    for index, (detected, truth) in enumerate(pairs):
+        matched_truth = {t for _, t in match_moving(detected, truth, gate)[0]}
+        present = set()
+        for t, true_id in enumerate(truth.ids):
+            true_id = int(true_id)
+            present.add(true_id)
+            moving_now = bool(truth.moving[t])
+            if moving_now and truth.visible[t] and not was_moving.get(true_id, False) and true_id not in pending:
+                pending[true_id] = (index, truth.stamp)
+            if not moving_now and true_id in pending:
+                _, onset_stamp = pending.pop(true_id)
+                events.append({'id': true_id, 'onset_stamp': onset_stamp, 'detected': False})
+            if true_id in pending and t in matched_truth:
+                onset_index, onset_stamp = pending.pop(true_id)
+                events.append({'id': true_id, 'onset_stamp': onset_stamp, 'detected': True,
+                               'latency_scans': index - onset_index,
+                               'latency_s': float(truth.stamp - onset_stamp)})
+            if truth.visible[t] or not moving_now:
+                was_moving[true_id] = moving_now
+        for true_id in list(was_moving):
+            if true_id not in present:
+                was_moving[true_id] = False
+    for true_id, (_, onset_stamp) in pending.items():
+        events.append({'id': true_id, 'onset_stamp': onset_stamp, 'detected': False})
+    detected_events = [event for event in events if event['detected']]
+    scans = [event['latency_scans'] for event in detected_events]
+    seconds = [event['latency_s'] for event in detected_events]
+    return {
+        'gate_m': gate, 'onsets': len(events), 'detected_onsets': len(detected_events),
+        'mean_scans': float(np.mean(scans)) if scans else None,
+        'median_scans': float(np.median(scans)) if scans else None,
+        'max_scans': int(max(scans)) if scans else None,
+        'mean_s': float(np.mean(seconds)) if seconds else None,
+        'median_s': float(np.median(seconds)) if seconds else None,
+        'max_s': float(max(seconds)) if seconds else None,
+        'events': events,
+    }
+
+
+def false_moving_in_static_scenes(pairs):
+    """MOVING detections per 1000 scans over the scans in which no true object moves."""
+    static_scans = [(detected, truth) for detected, truth in pairs if not truth.moving.any()]
+    false_moving = int(sum(int(detected.moving.sum()) for detected, _ in static_scans))
+    return {'static_scans': len(static_scans), 'false_moving': false_moving,
+            'per_1000_scans': 1000.0 * false_moving / len(static_scans) if static_scans else None}
+
+
+def velocity_rmse(pairs, gate=DEFAULT_GATES[0]):
+    """RMSE (m/s) of the velocity of MOVING detections matched to moving objects."""
+    squared = []
+    for detected, truth in pairs:
+        if detected.velocities is None or truth.velocities is None:
+            continue
+        for d, t in match_moving(detected, truth, gate)[0]:
+            squared.append(float(np.sum((detected.velocities[d] - truth.velocities[t]) ** 2)))
+    return {'gate_m': gate, 'matches': len(squared),
+            'rmse_m_per_s': float(np.sqrt(np.mean(squared))) if squared else None}
+
+
+def precision_recall_curve(pairs, thresholds, gate=DEFAULT_GATES[0]):
+    """Precision and recall when MOVING means 'decided and displacement above t', for each t (m)."""
+    return [dict(precision_recall(pairs, gate, threshold), threshold_m=float(threshold))
+            for threshold in thresholds]
+
+
+def evaluate_detection(pairs, gates=DEFAULT_GATES, mot_gate=DEFAULT_MOT_GATE, thresholds=None):
+    """Every detection statistic in one dict."""
+    result = {
+        'scans': len(pairs),
+        'precision_recall': [precision_recall(pairs, gate) for gate in gates],
+        'clear_mot': clear_mot(pairs, mot_gate),
+        'latency': onset_latencies(pairs, gates[0]),
+        'static_scenes': false_moving_in_static_scenes(pairs),
+        'velocity': velocity_rmse(pairs, gates[0]),
+    }
+    if thresholds is not None and all(detected.score is not None for detected, _ in pairs):
+        result['precision_recall_curve'] = precision_recall_curve(pairs, thresholds, gates[0])
+    return result

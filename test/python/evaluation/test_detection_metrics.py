@@ -1,0 +1,125 @@
+"""Detection statistics on hand-made scans with known answers."""
+import numpy as np
+import pytest
+
+from laser_moving_obstacles.evaluation.detection import (
+    clear_mot, evaluate_detection, false_moving_in_static_scenes, onset_latencies, precision_recall,
+    precision_recall_curve, velocity_rmse)
+from laser_moving_obstacles.evaluation.matching import gated_assignment
+from laser_moving_obstacles.evaluation.objects import ScanObjects, pair_scans
+
+
+def scan(stamp, ids, positions, moving, **extra):
+    return ScanObjects(stamp, ids, positions, moving, **extra)
+
+
+def test_hungarian_matching_respects_the_gate_and_minimises_total_distance():
+    detected = np.array([[0.0, 0.0], [1.0, 0.0], [5.0, 5.0]])
+    true = np.array([[0.9, 0.0], [0.2, 0.0]])
+    assert sorted(gated_assignment(detected, true, 0.5)) == [(0, 1), (1, 0)]
+    assert gated_assignment(detected, np.array([[3.0, 3.0]]), 0.5) == []
+
+
+def test_known_false_positives_and_misses_give_exact_precision_and_recall():
+    truth = [scan(t, [1, 2], [[2.0, 0.0], [0.0, 3.0]], [True, True]) for t in range(10)]
+    detections = []
+    for t in range(10):
+        positions, moving = [[2.1, 0.0]], [True]           # object 1 found at 0.1 m every scan
+        if t < 4:
+            positions.append([0.0, 3.4]); moving.append(True)   # object 2 found at 0.4 m in 4 scans
+        if t % 5 == 0:
+            positions.append([-4.0, 0.0]); moving.append(True)  # a false MOVING object, twice
+        positions.append([1.0, 1.0]); moving.append(False)      # a static object: never counted
+        detections.append(scan(t, list(range(len(moving))), positions, moving))
+    pairs = list(zip(detections, truth))
+    loose = precision_recall(pairs, 0.5)
+    assert (loose['true_positives'], loose['false_positives'], loose['false_negatives']) == (14, 2, 6)
+    assert loose['precision'] == pytest.approx(14 / 16)
+    assert loose['recall'] == pytest.approx(14 / 20)
+    assert loose['f1'] == pytest.approx(2 * (14 / 16) * (14 / 20) / (14 / 16 + 14 / 20))
+    tight = precision_recall(pairs, 0.3)            # the 0.4 m detections no longer count
+    assert (tight['true_positives'], tight['false_positives'], tight['false_negatives']) == (10, 6, 10)
+
+
+def test_moving_detections_near_hidden_moving_objects_are_not_false_alarms():
+    truth = scan(0.0, [1], [[2.0, 0.0]], [True], visible=[False])
+    detected = scan(0.0, [7], [[2.1, 0.0]], [True])
+    result = precision_recall([(detected, truth)], 0.5)
+    assert (result['true_positives'], result['false_positives'], result['false_negatives']) == (0, 0, 0)
+
+
+def test_an_id_swap_counts_as_one_switch_per_object_and_lowers_mota():
+    pairs = []
+    for t in range(6):
+        ids = [10, 20] if t < 3 else [20, 10]                  # the tracker swaps ids at scan 3
+        truth = scan(t, [1, 2], [[1.0, 0.0], [1.0, 2.0]], [True, True])
+        detected = scan(t, ids, [[1.05, 0.0], [1.0, 2.05]], [True, True])
+        pairs.append((detected, truth))
+    result = clear_mot(pairs, 0.75)
+    assert result['id_switches'] == 2
+    assert result['misses'] == 0 and result['false_positives'] == 0
+    assert result['mota'] == pytest.approx(1.0 - 2 / 12)
+    assert result['motp_m'] == pytest.approx(0.05)
+
+
+def test_a_stable_track_has_no_switch_and_perfect_mota():
+    pairs = [(scan(t, [4], [[t * 0.1, 0.0]], [True]), scan(t, [1], [[t * 0.1, 0.0]], [True]))
+             for t in range(5)]
+    result = clear_mot(pairs)
+    assert (result['id_switches'], result['mota'], result['motp_m']) == (0, 1.0, 0.0)
+
+
+def test_latency_from_motion_onset_to_first_moving_is_measured_exactly():
+    period = 0.025
+    pairs = []
+    for index in range(20):
+        stamp = 100.0 + period * index
+        truth = scan(stamp, [1], [[3.0, 0.0]], [index >= 5])      # starts moving at scan 5
+        detected = scan(stamp, [9], [[3.1, 0.0]], [index >= 12])  # reported MOVING at scan 12
+        pairs.append((detected, truth))
+    result = onset_latencies(pairs)
+    assert (result['onsets'], result['detected_onsets']) == (1, 1)
+    assert result['events'][0]['latency_scans'] == 7
+    assert result['mean_s'] == pytest.approx(7 * period, abs=1e-9)
+
+
+def test_a_motion_never_reported_is_a_missed_onset():
+    pairs = [(scan(t, [], [], []), scan(t, [1], [[1.0, 1.0]], [2 <= t < 6])) for t in range(8)]
+    result = onset_latencies(pairs)
+    assert (result['onsets'], result['detected_onsets'], result['mean_s']) == (1, 0, None)
+
+
+def test_false_moving_per_1000_scans_counts_only_static_scenes():
+    pairs = []
+    for t in range(200):
+        moving_truth = t >= 150
+        truth = scan(t, [1], [[1.0, 0.0]], [moving_truth])
+        false_alarm = t in (10, 20, 30)                         # 3 in the 150 static scans
+        detected = scan(t, [5], [[4.0, 0.0]], [false_alarm or moving_truth])
+        pairs.append((detected, truth))
+    result = false_moving_in_static_scenes(pairs)
+    assert (result['static_scans'], result['false_moving']) == (150, 3)
+    assert result['per_1000_scans'] == pytest.approx(20.0)
+
+
+def test_velocity_rmse_of_matched_moving_objects():
+    pairs = [(scan(t, [1], [[1.0, 0.0]], [True], velocities=[[1.0, 0.3]]),
+              scan(t, [1], [[1.0, 0.0]], [True], velocities=[[1.0, -0.1]])) for t in range(4)]
+    assert velocity_rmse(pairs)['rmse_m_per_s'] == pytest.approx(0.4)
+
+
+def test_precision_recall_curve_over_the_moving_threshold():
+    truth = scan(0.0, [1, 2], [[1.0, 0.0], [3.0, 0.0]], [True, False])
+    detected = scan(0.0, [1, 2], [[1.0, 0.0], [3.0, 0.0]], [True, False], score=[0.5, 0.15])
+    curve = precision_recall_curve([(detected, truth)], [0.1, 0.2, 0.6])
+    assert [(point['precision'], point['recall']) for point in curve] == [(0.5, 1.0), (1.0, 1.0), (None, 0.0)]
+    everything = evaluate_detection([(detected, truth)], thresholds=[0.1, 0.2])
+    assert everything['precision_recall'][0]['precision'] == 1.0
+    assert len(everything['precision_recall_curve']) == 2
+
+
+def test_scans_are_paired_by_stamp_within_tolerance():
+    detections = [scan(t, [], [], []) for t in (0.0, 0.1, 0.5)]
+    truth = [scan(t, [], [], []) for t in (0.001, 0.1005)]
+    pairs = pair_scans(detections, truth, 0.005)
+    assert [(a.stamp, b.stamp) for a, b in pairs] == [(0.0, 0.001), (0.1, 0.1005)]

@@ -1,0 +1,49 @@
+"""Eqs. 17-18 on outlines with known distances, including vertical lines, and Table 2 columns."""
+import numpy as np
+import pytest
+
+from laser_moving_obstacles.evaluation.simplification import (
+    SimplificationTable, distance_to_line, object_squared_errors)
+
+ANGLE_MIN, INCREMENT, BEAMS = -np.pi / 2, np.pi / 180, 181
+
+
+def wall_ranges(distance):
+    """Ideal ranges of a wall x = distance (a vertical line in the sensor frame)."""
+    angles = ANGLE_MIN + INCREMENT * np.arange(BEAMS)
+    return np.where(np.abs(angles) < np.radians(60), distance / np.cos(angles), np.inf)
+
+
+def test_distance_to_vertical_and_horizontal_lines():
+    points = np.array([[2.5, 7.0], [1.0, -3.0]])
+    np.testing.assert_allclose(distance_to_line(points, [2.0, 0.0], [2.0, 1.0]), [0.5, 1.0])
+    np.testing.assert_allclose(distance_to_line(points, [0.0, 1.0], [5.0, 1.0]), [6.0, 4.0])
+
+
+def test_an_outline_on_the_wall_has_zero_error_and_a_shifted_one_its_offset():
+    ideal = wall_ranges(2.0)
+    on_wall = np.array([[2.0, 2.0 * np.tan(np.radians(-50))], [2.0, 2.0 * np.tan(np.radians(50))]])
+    squared = object_squared_errors(on_wall, ideal, ANGLE_MIN, INCREMENT)
+    assert len(squared) == 101
+    assert np.sqrt(squared.mean()) == pytest.approx(0.0, abs=1e-12)
+    shifted = on_wall + [0.03, 0.0]
+    assert np.sqrt(object_squared_errors(shifted, ideal, ANGLE_MIN, INCREMENT).mean()) == pytest.approx(0.03, abs=1e-9)
+
+
+def test_table_columns_for_known_noise_and_compression():
+    ideal = wall_ranges(2.0)
+    measured = ideal.copy()
+    spikes = np.arange(BEAMS) % 5 == 0                      # isolated 5 cm spikes on every 5th beam
+    measured[spikes] += 0.05
+    object_spikes = spikes[40:141].sum()                    # beams -50 .. 50 deg
+    outline = np.array([[2.0, 2.0 * np.tan(np.radians(-50))], [2.0, 0.0],
+                        [2.0, 2.0 * np.tan(np.radians(50))]])
+    table = SimplificationTable(median_window=3)
+    table.add_scan([(7, outline)], measured, ideal, ANGLE_MIN, INCREMENT)
+    row, = table.rows()
+    assert row['id'] == 7
+    assert row['rmse_noise_mm'] == pytest.approx(50.0 * np.sqrt(object_spikes / 101), abs=1e-6)
+    assert row['rmse_filtered_mm'] < 0.5, 'a 3-beam median removes isolated spikes'
+    assert row['rmse_simplified_mm'] == pytest.approx(0.0, abs=1e-9)
+    assert (row['beams'], row['vertices']) == (101, 3)
+    assert row['compression'] == pytest.approx(101 / 3)
