@@ -31,19 +31,24 @@ def test_an_outline_on_the_wall_has_zero_error_and_a_shifted_one_its_offset():
 
 
 def test_table_columns_for_known_noise_and_compression():
-    ideal = wall_ranges(2.0)
+    angles = ANGLE_MIN + INCREMENT * np.arange(BEAMS)
+    ideal = np.where(np.abs(angles) < np.radians(60), 2.0, np.inf)   # an arc of radius 2 m
     measured = ideal.copy()
     spikes = np.arange(BEAMS) % 5 == 0                      # isolated 5 cm spikes on every 5th beam
     measured[spikes] += 0.05
     object_spikes = spikes[40:141].sum()                    # beams -50 .. 50 deg
-    outline = np.array([[2.0, 2.0 * np.tan(np.radians(-50))], [2.0, 0.0],
-                        [2.0, 2.0 * np.tan(np.radians(50))]])
+    vertex_angles = np.radians([-50.0, 0.0, 50.0])
+    outline = 2.0 * np.column_stack([np.cos(vertex_angles), np.sin(vertex_angles)])
     table = SimplificationTable(median_window=3)
     table.add_scan([(7, outline)], measured, ideal, ANGLE_MIN, INCREMENT)
     row, = table.rows()
     assert row['id'] == 7
     assert row['rmse_noise_mm'] == pytest.approx(50.0 * np.sqrt(object_spikes / 101), abs=1e-6)
-    assert row['rmse_filtered_mm'] < 0.5, 'a 3-beam median removes isolated spikes'
-    assert row['rmse_simplified_mm'] == pytest.approx(0.0, abs=1e-9)
+    assert row['rmse_filtered_mm'] == pytest.approx(0.0, abs=1e-9), 'a 3-beam median removes isolated spikes'
+    # Arc points at angle phi lie 2 cos(phi - 25 deg) - 2 cos(25 deg) from the chord 0 .. 50 deg.
+    phi = np.radians(np.arange(0, 51))
+    chord_distances = 2.0 * np.cos(phi - np.radians(25.0)) - 2.0 * np.cos(np.radians(25.0))
+    expected = np.sqrt((2.0 * np.sum(chord_distances ** 2) - chord_distances[0] ** 2) / 101)
+    assert row['rmse_simplified_mm'] == pytest.approx(1000.0 * expected, rel=1e-9)
     assert (row['beams'], row['vertices']) == (101, 3)
     assert row['compression'] == pytest.approx(101 / 3)
