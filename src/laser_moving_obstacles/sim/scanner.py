@@ -1,7 +1,5 @@
 """Parameters of a planar laser scanner and the beam geometry they imply."""
 from dataclasses import dataclass, fields, replace
-import math
-
 import numpy as np
 
 
@@ -50,11 +48,6 @@ class ScannerModel:
             if key not in known:
                 raise KeyError(key)
         return replace(self, **overrides)
-
-
-def degrees(value):
-    """rad from degrees."""
-    return math.radians(value)
 
 
 SCANNER_FIELDS = tuple(f.name for f in fields(ScannerModel))

@@ -1,0 +1,73 @@
+"""Moving obstacles: rigid circles and boxes that follow a WaypointPath, and walking people whose
+two legs swing while they walk. Each exposes its rigid bodies' poses over time for ray casting."""
+import math
+
+import numpy as np
+
+
+class RigidObstacle:
+    """A circle or box moving along a path; a box turns to face its direction of travel."""
+
+    def __init__(self, path, segments, circles, turns_with_heading):
+        self.path = path
+        self.segments = np.asarray(segments, dtype=float).reshape(-1, 4)
+        self.circles = np.asarray(circles, dtype=float).reshape(-1, 3)
+        self.turns_with_heading = turns_with_heading
+        self.body_count = 1
+
+    def body_primitives(self):
+        """[(segments, circles)] per body, in the body frame."""
+        return [(self.segments, self.circles)]
+
+    def body_poses(self, times):
+        """(1, N, 3) pose of the body at times."""
+        xy = self.path.positions(times)
+        yaw = self.path.headings(times) if self.turns_with_heading else np.zeros(len(xy))
+        return np.concatenate([xy, yaw[:, None]], axis=1)[None]
+
+    def outline(self, times):
+        """(K, 2) outline points in the world at one time (a one-element times array)."""
+        pose = self.body_poses(times)[0, 0]
+        c, s = math.cos(pose[2]), math.sin(pose[2])
+        local = self.segments[:, :2] if len(self.segments) else np.zeros((0, 2))
+        return local @ np.array([[c, s], [-s, c]]) + pose[:2]
+
+
+class WalkingPerson:
+    """Two legs (circles) either side of the walking direction, swinging in antiphase.
+
+    Leg k's offset from the path point, along the heading, is
+    (-1)^k * swing_amplitude * sin(2 pi d / stride_length), d the distance walked, and across it
+    +-leg_separation / 2: one gait cycle (two steps) per stride_length metres; standing still
+    freezes the legs where they are.
+    """
+
+    def __init__(self, path, leg_radius, leg_separation, stride_length, swing_amplitude):
+        self.path = path
+        self.leg_radius = leg_radius
+        self.leg_separation = leg_separation
+        self.stride_length = stride_length
+        self.swing_amplitude = swing_amplitude
+        self.body_count = 2
+
+    def body_primitives(self):
+        circle = np.array([[0.0, 0.0, self.leg_radius]])
+        return [(np.zeros((0, 4)), circle), (np.zeros((0, 4)), circle)]
+
+    def leg_positions(self, times):
+        """(2, N, 2) m, centres of the two legs."""
+        xy = self.path.positions(times)
+        heading = self.path.headings(times)
+        swing = self.swing_amplitude * np.sin(2.0 * np.pi * self.path.distances(times) / self.stride_length)
+        forward = np.stack([np.cos(heading), np.sin(heading)], axis=-1)
+        left = np.stack([-forward[:, 1], forward[:, 0]], axis=-1)
+        half = 0.5 * self.leg_separation
+        return np.stack([xy + swing[:, None] * forward + half * left,
+                         xy - swing[:, None] * forward - half * left])
+
+    def body_poses(self, times):
+        legs = self.leg_positions(times)
+        return np.concatenate([legs, np.zeros(legs.shape[:2] + (1,))], axis=2)
+
+    def outline(self, times):
+        return self.leg_positions(times)[:, 0, :]

@@ -1,0 +1,347 @@
+"""Loading and validating world files (YAML, format in docs/simulator.md). Every error names the
+file, the line and the key of the bad value."""
+import math
+import os
+
+import numpy as np
+import yaml
+
+from .located_yaml import LocatedDict, LocatedList, load_located_yaml
+from .materials import MATERIAL_NAMES
+from .moving_obstacles import RigidObstacle, WalkingPerson
+from .robot_trajectory import ProfilePiece, RobotTrajectory, pieces_from_waypoints
+from .scanner import SCANNER_FIELDS
+from .scanner_presets import DEFAULT_PRESET, PRESET_NAMES, PRESETS
+from .shapes import box_corners, box_segments, leg_circles, polyline_segments
+from .waypoint_path import WaypointPath
+from .world import MovingObject, OdometryErrors, SensorMount, StaticObject, World
+
+WORLDS_DIRECTORY = os.path.normpath(os.path.join(os.path.dirname(__file__), '..', '..', '..',
+                                                 'config', 'worlds'))
+
+
+class WorldFileError(ValueError):
+    """A world file that cannot be used; the message names file, line and key."""
+
+
+class _Node:
+    """A mapping of the world file, read with checks; `where` is its key path, like static[2]."""
+
+    def __init__(self, source, mapping, where, allowed):
+        self.source = source
+        self.where = where
+        if not isinstance(mapping, dict):
+            self._fail_at(getattr(mapping, 'line', 0), where, 'must be a mapping (key: value)')
+        self.mapping = mapping
+        for key in mapping:
+            if key not in allowed:
+                self.fail(key, 'unknown key (expected one of: %s)' % ', '.join(sorted(allowed)))
+
+    def _fail_at(self, line, where, message):
+        raise WorldFileError('%s:%d: %s: %s' % (self.source, line, where, message))
+
+    def line(self, key=None):
+        if key is not None and isinstance(self.mapping, LocatedDict) and key in self.mapping.key_lines:
+            return self.mapping.key_lines[key]
+        return getattr(self.mapping, 'line', 0)
+
+    def path(self, key):
+        return '%s.%s' % (self.where, key) if self.where else str(key)
+
+    def fail(self, key, message):
+        self._fail_at(self.line(key), self.path(key), message)
+
+    def has(self, key):
+        return key in self.mapping
+
+    def number(self, key, default=None, minimum=None, positive=False, unit=''):
+        if key not in self.mapping:
+            if default is None:
+                self.fail(key, 'missing (a number%s)' % (', ' + unit if unit else ''))
+            return default
+        value = self.mapping[key]
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+            if value == math.inf and minimum is not None:
+                return math.inf
+            self.fail(key, 'must be a number%s, got %r' % (' (' + unit + ')' if unit else '', value))
+        if positive and value <= 0:
+            self.fail(key, 'must be positive, got %r' % value)
+        if minimum is not None and value < minimum:
+            self.fail(key, 'must be at least %g, got %r' % (minimum, value))
+        return float(value)
+
+    def boolean(self, key, default):
+        value = self.mapping.get(key, default)
+        if not isinstance(value, bool):
+            self.fail(key, 'must be true or false, got %r' % (value,))
+        return value
+
+    def text(self, key, default=None, choices=None):
+        if key not in self.mapping:
+            if default is None:
+                self.fail(key, 'missing')
+            return default
+        value = self.mapping[key]
+        if not isinstance(value, str):
+            self.fail(key, 'must be a string, got %r' % (value,))
+        if choices is not None and value not in choices:
+            self.fail(key, '%r is not one of: %s' % (value, ', '.join(choices)))
+        return value
+
+    def point(self, key, default=None):
+        if key not in self.mapping and default is not None:
+            return np.array(default, dtype=float)
+        value = self.mapping.get(key)
+        if not _is_point(value):
+            self.fail(key, 'must be a point [x, y] in m, got %r' % (value,))
+        return np.array(value, dtype=float)
+
+    def size(self, key, default=None):
+        value = self.point(key, default)
+        if np.any(value <= 0):
+            self.fail(key, 'both sizes must be positive, got %r' % (list(value),))
+        return value
+
+    def points(self, key, minimum):
+        value = self.mapping.get(key)
+        if not isinstance(value, list) or len(value) < minimum or not all(_is_point(p) for p in value):
+            self.fail(key, 'must be a list of at least %d points [x, y] (m)' % minimum)
+        return np.array(value, dtype=float)
+
+    def child(self, key, allowed, required=False):
+        if key not in self.mapping:
+            if required:
+                self.fail(key, 'missing')
+            return _Node(self.source, LocatedDict(), self.path(key), allowed)
+        return _Node(self.source, self.mapping[key], self.path(key), allowed)
+
+    def items(self, key, allowed, required=False, minimum=0):
+        """The mappings of a list under key."""
+        if key not in self.mapping:
+            if required:
+                self.fail(key, 'missing')
+            return []
+        value = self.mapping[key]
+        if not isinstance(value, list):
+            self.fail(key, 'must be a list')
+        if len(value) < minimum:
+            self.fail(key, 'needs at least %d entries' % minimum)
+        lines = getattr(value, 'item_lines', [])
+        nodes = []
+        for i, item in enumerate(value):
+            where = '%s[%d]' % (self.path(key), i)
+            if not isinstance(item, dict):
+                self._fail_at(lines[i] if i < len(lines) else self.line(key), where, 'must be a mapping')
+            nodes.append(_Node(self.source, item, where, allowed))
+        return nodes
+
+
+def _is_point(value):
+    return (isinstance(value, list) and len(value) == 2
+            and all(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+                    for v in value))
+
+
+_TOP_KEYS = {'name', 'description', 'duration', 'scanner', 'robot', 'odometry', 'static', 'moving'}
+_SCANNER_KEYS = {'preset', 'parameters', 'mount', 'loose_mount', 'motion_during_sweep'}
+_STATIC_KEYS = {
+    'wall': {'type', 'id', 'material', 'points', 'closed'},
+    'box': {'type', 'id', 'material', 'center', 'size', 'yaw'},
+    'circle': {'type', 'id', 'material', 'center', 'radius'},
+    'cylinder': {'type', 'id', 'material', 'center', 'radius'},
+    'table': {'type', 'id', 'material', 'center', 'size', 'yaw', 'leg_radius', 'leg_inset'},
+    'chair': {'type', 'id', 'material', 'center', 'size', 'yaw', 'leg_radius', 'leg_inset'},
+}
+_MOVING_COMMON = {'type', 'id', 'material', 'waypoints', 'start', 'appear', 'leave', 'loop'}
+_MOVING_KEYS = {
+    'circle': _MOVING_COMMON | {'radius'},
+    'box': _MOVING_COMMON | {'size'},
+    'person': _MOVING_COMMON | {'leg_radius', 'leg_separation', 'stride_length', 'swing_amplitude'},
+}
+_FURNITURE_DEFAULTS = {'table': ((1.2, 0.8), 0.025, 0.05), 'chair': ((0.45, 0.45), 0.015, 0.02)}
+
+
+def _static_object(node, object_id):
+    kind = node.text('type', choices=tuple(_STATIC_KEYS))
+    node = _Node(node.source, node.mapping, node.where, _STATIC_KEYS[kind])
+    material = node.text('material', 'normal', MATERIAL_NAMES)
+    no_segments, no_circles = np.zeros((0, 4)), np.zeros((0, 3))
+    if kind == 'wall':
+        points = node.points('points', 2)
+        closed = node.boolean('closed', False)
+        return StaticObject(object_id, kind, material, points.mean(axis=0), points,
+                            polyline_segments(points, closed), no_circles)
+    if kind == 'box':
+        center, size, yaw = node.point('center'), node.size('size'), node.number('yaw', 0.0, unit='rad')
+        return StaticObject(object_id, kind, material, center, box_corners(center, size, yaw),
+                            box_segments(center, size, yaw), no_circles)
+    if kind in ('circle', 'cylinder'):
+        center = node.point('center')
+        radius = node.number('radius', positive=True, unit='m')
+        return StaticObject(object_id, kind, material, center, np.zeros((0, 2)), no_segments,
+                            np.array([[center[0], center[1], radius]]))
+    default_size, default_leg, default_inset = _FURNITURE_DEFAULTS[kind]
+    center, size = node.point('center'), node.size('size', default_size)
+    yaw = node.number('yaw', 0.0, unit='rad')
+    leg_radius = node.number('leg_radius', default_leg, positive=True, unit='m')
+    inset = node.number('leg_inset', default_inset, minimum=0.0, unit='m')
+    legs = leg_circles(center, size, yaw, leg_radius, inset)
+    return StaticObject(object_id, kind, material, center, legs[:, :2], no_segments, legs)
+
+
+def _path(node):
+    waypoints = []
+    for i, point in enumerate(node.items('waypoints', {'x', 'y', 'speed', 'wait'}, required=True, minimum=1)):
+        waypoints.append({
+            'x': point.number('x', unit='m'), 'y': point.number('y', unit='m'),
+            'speed': point.number('speed', positive=True, unit='m/s') if i > 0 else point.number('speed', 1.0, positive=True),
+            'wait': point.number('wait', 0.0, minimum=0.0, unit='s')})
+    appear = node.number('appear', 0.0, minimum=0.0, unit='s')
+    leave = node.number('leave', math.inf, minimum=0.0, unit='s')
+    if leave <= appear:
+        node.fail('leave', 'must be later than appear (%g s)' % appear)
+    loop = node.boolean('loop', False)
+    if loop and len(waypoints) < 2:
+        node.fail('loop', 'needs at least two waypoints')
+    return WaypointPath(waypoints, start=node.number('start', 0.0, minimum=0.0, unit='s'),
+                        appear=appear, leave=leave, loop=loop)
+
+
+def _moving_object(node, object_id):
+    kind = node.text('type', choices=tuple(_MOVING_KEYS))
+    node = _Node(node.source, node.mapping, node.where, _MOVING_KEYS[kind])
+    material = node.text('material', 'dark' if kind == 'person' else 'normal', MATERIAL_NAMES)
+    path = _path(node)
+    if kind == 'circle':
+        radius = node.number('radius', positive=True, unit='m')
+        obstacle = RigidObstacle(path, np.zeros((0, 4)), [[0.0, 0.0, radius]], turns_with_heading=False)
+    elif kind == 'box':
+        obstacle = RigidObstacle(path, box_segments((0.0, 0.0), node.size('size'), 0.0), np.zeros((0, 3)),
+                                 turns_with_heading=True)
+    else:
+        obstacle = WalkingPerson(
+            path, leg_radius=node.number('leg_radius', 0.06, positive=True, unit='m'),
+            leg_separation=node.number('leg_separation', 0.2, minimum=0.0, unit='m'),
+            stride_length=node.number('stride_length', 1.2, positive=True, unit='m'),
+            swing_amplitude=node.number('swing_amplitude', 0.2, minimum=0.0, unit='m'))
+    return MovingObject(object_id, kind, material, obstacle)
+
+
+def _scanner(root, preset_override, parameter_overrides):
+    node = root.child('scanner', _SCANNER_KEYS)
+    preset = preset_override or node.text('preset', DEFAULT_PRESET, PRESET_NAMES)
+    if preset not in PRESETS:
+        raise WorldFileError('unknown scanner preset %r (one of: %s)' % (preset, ', '.join(PRESET_NAMES)))
+    parameters = node.child('parameters', set(SCANNER_FIELDS) - {'name'})
+    overrides = {}
+    for key in parameters.mapping:
+        overrides[key] = int(parameters.number(key, positive=True)) if key == 'beams' else parameters.number(key)
+    overrides.update(parameter_overrides or {})
+    scanner = PRESETS[preset].with_overrides(overrides)
+    mount_node = node.child('mount', {'x', 'y', 'yaw'})
+    loose = node.child('loose_mount', {'sigma_xy', 'sigma_yaw'})
+    mount = SensorMount(mount_node.number('x', 0.0, unit='m'), mount_node.number('y', 0.0, unit='m'),
+                        mount_node.number('yaw', 0.0, unit='rad'),
+                        loose.number('sigma_xy', 0.0, minimum=0.0, unit='m'),
+                        loose.number('sigma_yaw', 0.0, minimum=0.0, unit='rad'))
+    return scanner, mount, node.boolean('motion_during_sweep', True)
+
+
+def _robot(root):
+    node = root.child('robot', {'start', 'turn_rate', 'waypoints', 'profile'})
+    start = node.child('start', {'x', 'y', 'yaw'})
+    start_pose = (start.number('x', 0.0, unit='m'), start.number('y', 0.0, unit='m'),
+                  start.number('yaw', 0.0, unit='rad'))
+    if node.has('waypoints') and node.has('profile'):
+        node.fail('profile', 'give either waypoints or profile, not both')
+    if node.has('profile'):
+        pieces = [ProfilePiece(p.number('duration', positive=True, unit='s'), p.number('v', 0.0, unit='m/s'),
+                               p.number('omega', 0.0, unit='rad/s'))
+                  for p in node.items('profile', {'duration', 'v', 'omega'}, minimum=1)]
+    else:
+        turn_rate = node.number('turn_rate', 0.5, positive=True, unit='rad/s')
+        waypoints = [{'x': p.number('x', unit='m'), 'y': p.number('y', unit='m'),
+                      'speed': p.number('speed', positive=True, unit='m/s'),
+                      'yaw': p.number('yaw', unit='rad') if p.has('yaw') else None,
+                      'wait': p.number('wait', 0.0, minimum=0.0, unit='s')}
+                     for p in node.items('waypoints', {'x', 'y', 'speed', 'yaw', 'wait'})]
+        pieces = pieces_from_waypoints(start_pose, waypoints, turn_rate)
+    return RobotTrajectory(start_pose, pieces)
+
+
+def _odometry(root):
+    node = root.child('odometry', {'track', 'wheel_radius_error_left', 'wheel_radius_error_right',
+                                   'track_error', 'wheel_noise'})
+    return OdometryErrors(track=node.number('track', 0.4, positive=True, unit='m'),
+                          wheel_radius_error_left=node.number('wheel_radius_error_left', 0.0),
+                          wheel_radius_error_right=node.number('wheel_radius_error_right', 0.0),
+                          track_error=node.number('track_error', 0.0),
+                          wheel_noise=node.number('wheel_noise', 0.0, minimum=0.0, unit='m/sqrt(m)'))
+
+
+def parse_world(text, source='<world>', preset=None, scanner_parameters=None):
+    """A World from world-file text. preset and scanner_parameters override the file's scanner."""
+    try:
+        data = load_located_yaml(text)
+    except yaml.YAMLError as error:
+        mark = getattr(error, 'problem_mark', None)
+        line = mark.line + 1 if mark is not None else 0
+        raise WorldFileError('%s:%d: not valid YAML: %s' % (source, line, getattr(error, 'problem', error)))
+    if data is None:
+        raise WorldFileError('%s:1: the file is empty' % source)
+    root = _Node(source, data, '', _TOP_KEYS)
+    scanner, mount, motion_during_sweep = _scanner(root, preset, scanner_parameters)
+    ids_seen = {}
+    static_nodes = root.items('static', set().union(*_STATIC_KEYS.values()))
+    moving_nodes = root.items('moving', set().union(*_MOVING_KEYS.values()))
+    explicit = {int(n.number('id')) for n in static_nodes + moving_nodes if n.has('id')}
+    next_id = [1]
+
+    def object_id(node):
+        if node.has('id'):
+            value = node.number('id', minimum=0)
+            if value != int(value):
+                node.fail('id', 'must be a whole number')
+            value = int(value)
+        else:
+            while next_id[0] in explicit or next_id[0] in ids_seen:
+                next_id[0] += 1
+            value = next_id[0]
+        if value in ids_seen:
+            node.fail('id', 'id %d is already used by %s' % (value, ids_seen[value]))
+        ids_seen[value] = node.where
+        return value
+
+    static_objects = [_static_object(n, object_id(n)) for n in static_nodes]
+    moving_objects = [_moving_object(n, object_id(n)) for n in moving_nodes]
+    name = root.text('name', os.path.splitext(os.path.basename(source))[0])
+    return World(name=name, description=root.text('description', ''),
+                 duration=root.number('duration', 30.0, positive=True, unit='s'),
+                 scanner=scanner, mount=mount, motion_during_sweep=motion_during_sweep,
+                 robot=_robot(root), odometry=_odometry(root), static_objects=static_objects,
+                 moving_objects=moving_objects, source=source)
+
+
+def shipped_worlds():
+    """Names of the worlds in config/worlds."""
+    if not os.path.isdir(WORLDS_DIRECTORY):
+        return []
+    return sorted(os.path.splitext(f)[0] for f in os.listdir(WORLDS_DIRECTORY) if f.endswith('.yaml'))
+
+
+def resolve_world_path(world):
+    """Path of a world given as a file path or as the name of a shipped world."""
+    if os.path.isfile(world):
+        return world
+    candidate = os.path.join(WORLDS_DIRECTORY, world if world.endswith('.yaml') else world + '.yaml')
+    if os.path.isfile(candidate):
+        return candidate
+    raise WorldFileError('%s: no such world file, and not a shipped world (shipped: %s)'
+                         % (world, ', '.join(shipped_worlds()) or 'none'))
+
+
+def load_world(world, preset=None, scanner_parameters=None):
+    """A World from a file path or a shipped world's name."""
+    path = resolve_world_path(world)
+    with open(path) as handle:
+        return parse_world(handle.read(), path, preset, scanner_parameters)
