@@ -1,0 +1,66 @@
+"""Command line of ``evaluate``."""
+import argparse
+import os
+import sys
+
+from .evaluate_run import EvaluationOptions, evaluate
+
+
+def build_parser():
+    parser = argparse.ArgumentParser(
+        prog='evaluate',
+        description='Evaluates a run (bag with moving_obstacles and laser_odom) against ground truth '
+                    '(simulator bag, TUM trajectory or CSV stamp,id,x,y[,moving,beams]). Writes '
+                    'DIR/metrics.json, DIR/report.md and PNG plots.')
+    parser.add_argument('--run', required=True, help='bag of the run')
+    parser.add_argument('--ground-truth', required=True, help='bag, TUM file (.txt/.tum) or CSV')
+    parser.add_argument('--out', required=True, help='output folder')
+    parser.add_argument('--obstacles-topic', default='/moving_obstacles')
+    parser.add_argument('--odometry-topics', nargs='+', default=['/laser_odom', '/odom'],
+                        help='nav_msgs/Odometry topics of the run to evaluate (those present)')
+    parser.add_argument('--gates', nargs='+', type=float, default=[0.5, 0.3],
+                        help='m, detection matching gates (the first one also for latency and velocity)')
+    parser.add_argument('--mot-gate', type=float, default=0.75, help='m, CLEAR-MOT gate')
+    parser.add_argument('--max-time-difference', type=float, default=0.02,
+                        help='s, stamps closer than this are the same scan')
+    parser.add_argument('--segment-length', type=float, default=1.0,
+                        help='m travelled per relative-error segment')
+    parser.add_argument('--median-window', type=int, default=3, help='beams, "filtered" column')
+    parser.add_argument('--no-plots', action='store_true')
+    return parser
+
+
+def summary_lines(metrics):
+    """A few lines for the terminal."""
+    lines = []
+    for label, result in (metrics.get('odometry') or {}).items():
+        relative = result['relative'] or {}
+        lines.append('%s: ATE %.3f m over %d poses, drift %s %% / %s deg/m' % (
+            label, result['absolute']['rmse_m'], result['absolute']['poses'],
+            '%.2f' % relative['translation_percent'] if relative else 'n/a',
+            '%.2f' % relative['rotation_deg_per_m'] if relative else 'n/a'))
+    detection = metrics.get('detection')
+    if detection:
+        first = detection['precision_recall'][0]
+        lines.append('moving objects (gate %.2f m): precision %s, recall %s, F1 %s; MOTA %s' % (
+            first['gate_m'], first['precision'], first['recall'], first['f1'], detection['clear_mot']['mota']))
+    return lines
+
+
+def main(argv=None):
+    arguments = build_parser().parse_args(sys.argv[1:] if argv is None else argv[1:])
+    options = EvaluationOptions(
+        obstacles_topic=arguments.obstacles_topic, odometry_topics=tuple(arguments.odometry_topics),
+        gates=tuple(arguments.gates), mot_gate=arguments.mot_gate,
+        max_time_difference=arguments.max_time_difference, segment_length=arguments.segment_length,
+        median_window=arguments.median_window, plots=not arguments.no_plots)
+    command = 'evaluate ' + ' '.join((sys.argv if argv is None else argv)[1:])
+    try:
+        metrics = evaluate(arguments.run, arguments.ground_truth, arguments.out, options, command)
+    except (OSError, ValueError) as error:
+        sys.stderr.write('evaluate: error: %s\n' % error)
+        return 2
+    for line in summary_lines(metrics):
+        print(line)
+    print('report: %s' % os.path.join(arguments.out, 'report.md'))
+    return 0

@@ -1,0 +1,123 @@
+"""Loaders of runs and ground truth: bags (MovingObstacleArray, Odometry, PoseStamped, LaserScan),
+TUM trajectory files and CSV object annotations."""
+import csv
+import math
+
+import numpy as np
+
+from .objects import ScanObjects
+from .trajectory import Trajectory
+
+MOVING_STATE = 2
+UNKNOWN_STATE = 0
+
+
+def yaw_of(orientation):
+    """Yaw of a quaternion (planar rotation assumed)."""
+    return math.atan2(2.0 * (orientation.w * orientation.z + orientation.x * orientation.y),
+                      1.0 - 2.0 * (orientation.y ** 2 + orientation.z ** 2))
+
+
+def read_tum(path):
+    """TUM trajectory ``t x y z qx qy qz qw`` (comments with #) as a planar Trajectory."""
+    rows = []
+    with open(str(path)) as stream:
+        for number, line in enumerate(stream, start=1):
+            fields = line.split('#', 1)[0].split()
+            if not fields:
+                continue
+            if len(fields) != 8:
+                raise ValueError('%s: line %d: expected 8 fields (t x y z qx qy qz qw), found %d'
+                                 % (path, number, len(fields)))
+            t, x, y, _, qx, qy, qz, qw = (float(value) for value in fields)
+            rows.append((t, x, y, math.atan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz))))
+    if not rows:
+        raise ValueError('%s: no pose' % path)
+    data = np.array(rows)
+    return Trajectory(data[:, 0], data[:, 1:3], data[:, 3])
+
+
+def read_object_csv(path):
+    """CSV with header ``stamp,id,x,y`` and optional ``moving`` (0/1), ``beams`` (0 = hidden),
+    ``vx,vy`` (m/s, sensor axes): one ScanObjects per stamp, sensor frame. Without ``moving`` every
+    object counts as moving."""
+    by_stamp = {}
+    with open(str(path), newline='') as stream:
+        reader = csv.DictReader(stream)
+        missing = {'stamp', 'id', 'x', 'y'} - set(reader.fieldnames or [])
+        if missing:
+            raise ValueError('%s: header lacks %s' % (path, ', '.join(sorted(missing))))
+        has_velocity = {'vx', 'vy'} <= set(reader.fieldnames)
+        for number, row in enumerate(reader, start=2):
+            try:
+                entry = (int(row['id']), float(row['x']), float(row['y']),
+                         bool(int(row.get('moving') or 1)), int(row.get('beams') or 1) > 0,
+                         float(row['vx']) if has_velocity else 0.0, float(row['vy']) if has_velocity else 0.0)
+                by_stamp.setdefault(float(row['stamp']), []).append(entry)
+            except (TypeError, ValueError) as error:
+                raise ValueError('%s: line %d: %s' % (path, number, error))
+    scans = []
+    for stamp in sorted(by_stamp):
+        rows = by_stamp[stamp]
+        scans.append(ScanObjects(
+            stamp, [r[0] for r in rows], [(r[1], r[2]) for r in rows], [r[3] for r in rows],
+            velocities=[(r[5], r[6]) for r in rows] if has_velocity else None,
+            visible=[r[4] for r in rows]))
+    return scans
+
+
+def sensor_frame_objects(array_message, truth=False):
+    """A MovingObstacleArray as ScanObjects in the sensor frame (its ``sensor_pose``). For ground
+    truth, ``observations`` is the number of beams hitting the object (0 = hidden)."""
+    pose = array_message.sensor_pose
+    yaw = yaw_of(pose.orientation)
+    cos_yaw, sin_yaw = math.cos(yaw), math.sin(yaw)
+    origin = np.array([pose.position.x, pose.position.y])
+    rotation_transposed = np.array([[cos_yaw, sin_yaw], [-sin_yaw, cos_yaw]])
+    obstacles = array_message.obstacles
+    positions = np.array([[o.position.x, o.position.y] for o in obstacles]).reshape(-1, 2)
+    velocities = np.array([[o.velocity.x, o.velocity.y] for o in obstacles]).reshape(-1, 2)
+    return ScanObjects(
+        array_message.header.stamp.to_sec(), [o.id for o in obstacles],
+        (positions - origin) @ rotation_transposed.T, [o.state == MOVING_STATE for o in obstacles],
+        velocities=velocities @ rotation_transposed.T,
+        visible=[o.observations > 0 for o in obstacles] if truth else None,
+        score=[o.displacement for o in obstacles],
+        decided=[o.state != UNKNOWN_STATE for o in obstacles])
+
+
+def outlines_in_sensor_frame(array_message):
+    """(id, outline N x 2) of every obstacle in the sensor frame."""
+    pose = array_message.sensor_pose
+    yaw = yaw_of(pose.orientation)
+    rotation_transposed = np.array([[math.cos(yaw), math.sin(yaw)], [-math.sin(yaw), math.cos(yaw)]])
+    origin = np.array([pose.position.x, pose.position.y])
+    return [(o.id, (np.array([[p.x, p.y] for p in o.outline]).reshape(-1, 2) - origin) @ rotation_transposed.T)
+            for o in array_message.obstacles]
+
+
+def trajectory_from_messages(messages):
+    """Trajectory of nav_msgs/Odometry or geometry_msgs/PoseStamped messages."""
+    stamps, xy, yaw = [], [], []
+    for message in messages:
+        pose = message.pose.pose if hasattr(message.pose, 'pose') else message.pose
+        stamps.append(message.header.stamp.to_sec())
+        xy.append((pose.position.x, pose.position.y))
+        yaw.append(yaw_of(pose.orientation))
+    return Trajectory(np.array(stamps), np.array(xy).reshape(-1, 2), np.unwrap(np.array(yaw)) if yaw else np.zeros(0))
+
+
+def read_bag_topics(path, topics):
+    """{topic: [messages]} of the given topics (absolute names), in bag order."""
+    import rosbag
+    found = {topic: [] for topic in topics}
+    with rosbag.Bag(str(path)) as bag:
+        for topic, message, _ in bag.read_messages(topics=list(topics)):
+            found[topic].append(message)
+    return found
+
+
+def bag_topics(path):
+    import rosbag
+    with rosbag.Bag(str(path)) as bag:
+        return set(bag.get_type_and_topic_info().topics)

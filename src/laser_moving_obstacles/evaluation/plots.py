@@ -1,0 +1,77 @@
+"""Headless PNG plots of an evaluation (matplotlib, Agg backend)."""
+import matplotlib
+
+matplotlib.use('Agg')
+import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
+import numpy as np  # noqa: E402
+
+
+def _save(figure, path):
+    figure.tight_layout()
+    figure.savefig(str(path), dpi=110)
+    plt.close(figure)
+    return str(path)
+
+
+def plot_trajectories(path, reference, estimates):
+    """Reference and aligned estimates ({label: Trajectory}) in the plane."""
+    figure, axes = plt.subplots(figsize=(6.5, 6))
+    axes.plot(reference.xy[:, 0], reference.xy[:, 1], 'k-', linewidth=2, label='ground truth')
+    for label, trajectory in estimates.items():
+        axes.plot(trajectory.xy[:, 0], trajectory.xy[:, 1], '-', linewidth=1.2, label=label + ' (aligned)')
+    axes.set_xlabel('x (m)')
+    axes.set_ylabel('y (m)')
+    axes.set_aspect('equal', adjustable='datalim')
+    axes.grid(True, alpha=0.3)
+    axes.legend()
+    return _save(figure, path)
+
+
+def plot_object_counts(path, detections):
+    """Number of objects and of MOVING objects per scan (the paper's Figs. 25-27 and 32-33)."""
+    start = detections[0].stamp if detections else 0.0
+    times = [objects.stamp - start for objects in detections]
+    figure, (top, bottom) = plt.subplots(2, 1, figsize=(8, 5), sharex=True)
+    top.plot(times, [len(objects) for objects in detections], 'b-')
+    top.set_ylabel('objects')
+    bottom.plot(times, [int(objects.moving.sum()) for objects in detections], 'r-')
+    bottom.set_ylabel('moving objects')
+    bottom.set_xlabel('time (s)')
+    for axes in (top, bottom):
+        axes.grid(True, alpha=0.3)
+    return _save(figure, path)
+
+
+def plot_displacements(path, tracks, max_objects=40):
+    """Displacement of each tracked object from where it was first seen, in x and y of the fixed
+    frame, over time (the paper's Figs. 30-31). ``tracks``: {id: (times, positions N x 2)}."""
+    figure, (x_axes, y_axes) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    longest = sorted(tracks.items(), key=lambda item: -len(item[1][0]))[:max_objects]
+    for object_id, (times, positions) in longest:
+        offsets = positions - positions[0]
+        x_axes.plot(times, offsets[:, 0], linewidth=0.9)
+        y_axes.plot(times, offsets[:, 1], linewidth=0.9)
+    x_axes.set_ylabel('displacement x (m)')
+    y_axes.set_ylabel('displacement y (m)')
+    y_axes.set_xlabel('time (s)')
+    for axes in (x_axes, y_axes):
+        axes.grid(True, alpha=0.3)
+    return _save(figure, path)
+
+
+def plot_precision_recall(path, curve):
+    """Precision against recall as the moving threshold varies."""
+    points = [(p['recall'], p['precision'], p['threshold_m']) for p in curve
+              if p['recall'] is not None and p['precision'] is not None]
+    figure, axes = plt.subplots(figsize=(5.5, 5))
+    if points:
+        recall, precision, thresholds = np.array(points).T
+        axes.plot(recall, precision, 'o-')
+        for r, p, t in points[::max(1, len(points) // 8)]:
+            axes.annotate('%.2f m' % t, (r, p), fontsize=7)
+    axes.set_xlabel('recall')
+    axes.set_ylabel('precision')
+    axes.set_xlim(0.0, 1.02)
+    axes.set_ylim(0.0, 1.02)
+    axes.grid(True, alpha=0.3)
+    return _save(figure, path)
