@@ -5,16 +5,15 @@
 
 namespace laser_moving_obstacles {
 
-double breakpointThreshold(double range, double angle_between, const SegmentationParams& params,
-                           const RangeNoiseModel& noise) {
+BreakpointThreshold::BreakpointThreshold(double angle_between, const SegmentationParams& params,
+                                         const RangeNoiseModel& noise)
+    : noise_sigmas_(params.break_noise_sigmas * std::sqrt(2.0)), noise_(noise) {
   // Adaptive breakpoint: a surface seen at the grazing angle lambda spaces the points of two beams
   // angle_between apart by r sin(dphi) / sin(lambda - dphi). Wide angles (coarse scanners, long
   // gaps) would make the denominator vanish, so it is held at sin(lambda / 2) at least. The noise
   // allowance is for the difference of two noisy ranges: sqrt(2) sigma.
   const double lambda = params.break_grazing_angle;
-  const double denominator = std::sin(std::max(lambda - angle_between, 0.5 * lambda));
-  return range * std::sin(angle_between) / denominator +
-         params.break_noise_sigmas * std::sqrt(2.0) * noise.sigma(range);
+  spacing_per_metre_ = std::sin(angle_between) / std::sin(std::max(lambda - angle_between, 0.5 * lambda));
 }
 
 namespace {
@@ -46,7 +45,7 @@ bool canBridgeGap(const ScanView& scan, const ScanFeatures& features, std::uint3
   const double angle = (start_beam - end_beam) * static_cast<double>(scan.geometry().angle_increment);
   const float r_end = scan.range(end_beam);
   const float r_start = scan.range(start_beam);
-  if (std::fabs(r_end - r_start) >= breakpointThreshold(std::min(r_end, r_start), angle, params, noise)) {
+  if (std::fabs(r_end - r_start) >= BreakpointThreshold(angle, params, noise)(std::min(r_end, r_start))) {
     return false;
   }
   const Point2& p_end = features.point(end_beam);
@@ -68,7 +67,7 @@ void ScanSegmenter::segment(const ScanView& scan, const SegmentationParams& para
   std::vector<BeamRun>& runs = runs_;
   std::vector<std::uint8_t>& run_used = run_used_;
   runs.clear();
-  const double increment = scan.geometry().angle_increment;
+  const BreakpointThreshold neighbour_threshold(scan.geometry().angle_increment, params, noise);
   bool open = false;
   for (std::uint32_t beam = 0; beam < scan.size(); ++beam) {
     if (!scan.isValid(beam)) {
@@ -79,7 +78,7 @@ void ScanSegmenter::segment(const ScanView& scan, const SegmentationParams& para
       const std::uint32_t previous = beam - 1;
       const double range = std::min(scan.range(previous), scan.range(beam));
       const double distance = (features.point(beam) - features.point(previous)).norm();
-      if (distance <= breakpointThreshold(range, increment, params, noise)) {
+      if (distance <= neighbour_threshold(range)) {
         runs.back().last = beam;
         continue;
       }

@@ -48,8 +48,12 @@ FittedLine fitLine(const std::vector<Eigen::Matrix<double, 5, 1>>& sums, std::si
   const double n = static_cast<double>(last + 1 - first);
   const double mx = s[0] / n, my = s[1] / n;
   const double cxx = s[2] / n - mx * mx, cxy = s[3] / n - mx * my, cyy = s[4] / n - my * my;
-  const double angle = 0.5 * std::atan2(2.0 * cxy, cxx - cyy);
-  Eigen::Vector2d direction(std::cos(angle), std::sin(angle));
+  // Principal axis of the 2x2 covariance, in closed form.
+  const double half_difference = 0.5 * (cxx - cyy);
+  const double largest = 0.5 * (cxx + cyy) + std::sqrt(half_difference * half_difference + cxy * cxy);
+  Eigen::Vector2d direction = (cxx >= cyy) ? Eigen::Vector2d(largest - cyy, cxy) : Eigen::Vector2d(cxy, largest - cxx);
+  const double norm = direction.norm();
+  direction = norm > 0.0 ? Eigen::Vector2d(direction / norm) : Eigen::Vector2d((towards - from).cast<double>().normalized());
   if (direction.dot((towards - from).cast<double>()) < 0.0) direction = -direction;
   return {Eigen::Vector2d(mx, my), direction};
 }

@@ -7,30 +7,44 @@ namespace laser_moving_obstacles {
 
 namespace {
 
-/// Index (into the object's beams) of the end of the leg that leaves `from` forwards: at least
-/// `beams` beams on, and farther until the leg is at least `min_length` long or the object ends.
-std::size_t forwardLegEnd(const std::uint32_t* beams, std::size_t count, std::size_t from,
-                          int min_beams, double min_length_squared, const ScanFeatures& features) {
-  const Point2& origin = features.point(beams[from]);
-  std::size_t end = std::min(count - 1, from + static_cast<std::size_t>(std::max(min_beams, 1)));
-  while (end + 1 < count && (features.point(beams[end]) - origin).squaredNorm() < min_length_squared) {
-    ++end;
-  }
-  return end;
-}
+/// The two legs around a candidate point, as indices into an object's beams. Both ends only move
+/// forwards as the candidate does, so walking an object costs O(beams).
+class LegTracker {
+ public:
+  LegTracker(const std::uint32_t* beams, std::size_t count, int min_beams, double min_length,
+             const ScanFeatures& features)
+      : beams_(beams), count_(count), span_(static_cast<std::size_t>(std::max(min_beams, 1))),
+        min_length_squared_(min_length * min_length), features_(features) {}
 
-/// Index of the start of the leg that arrives at `to`: the last kept point `anchor`, or an earlier
-/// beam while the leg is shorter than `min_length`.
-std::size_t backwardLegStart(const std::uint32_t* beams, std::size_t to, std::size_t anchor,
-                             int min_beams, double min_length_squared, const ScanFeatures& features) {
-  const Point2& target = features.point(beams[to]);
-  const std::size_t span = static_cast<std::size_t>(std::max(min_beams, 1));
-  std::size_t start = std::min(anchor, to >= span ? to - span : 0);
-  while (start > 0 && (target - features.point(beams[start])).squaredNorm() < min_length_squared) {
-    --start;
+  /// Start of the leg that arrives at `to`: the last kept point `anchor` (or `to - span` if
+  /// nearer), or the nearest earlier beam from which the leg is at least min_length long.
+  std::size_t backwardStart(std::size_t to, std::size_t anchor) {
+    const std::size_t limit = std::min(anchor, to >= span_ ? to - span_ : 0);
+    back_ = std::min(back_, limit);
+    while (back_ < limit && longEnough(back_ + 1, to)) ++back_;
+    while (back_ > 0 && !longEnough(back_, to)) --back_;
+    return back_;
   }
-  return start;
-}
+
+  /// End of the leg that leaves `from`: at least span beams on, and farther until the leg is at
+  /// least min_length long or the object ends.
+  std::size_t forwardEnd(std::size_t from) {
+    ahead_ = std::max(ahead_, std::min(count_ - 1, from + span_));
+    while (ahead_ + 1 < count_ && !longEnough(from, ahead_)) ++ahead_;
+    return ahead_;
+  }
+
+ private:
+  bool longEnough(std::size_t a, std::size_t b) const {
+    return (features_.point(beams_[b]) - features_.point(beams_[a])).squaredNorm() >= min_length_squared_;
+  }
+
+  const std::uint32_t* beams_;
+  std::size_t count_, span_;
+  double min_length_squared_;
+  const ScanFeatures& features_;
+  std::size_t back_ = 0, ahead_ = 0;
+};
 
 }  // namespace
 
@@ -46,7 +60,6 @@ std::size_t backwardLegStart(const std::uint32_t* beams, std::size_t to, std::si
 void simplifyObjects(const SimplificationParams& params, ScanFeatures& features) {
   features.polyline_beams.clear();
   const double cos_threshold = std::cos(params.angle_threshold);
-  const double min_length_squared = params.min_leg_length * params.min_leg_length;
   for (ScanObject& object : features.objects) {
     object.polyline.begin = static_cast<std::uint32_t>(features.polyline_beams.size());
     const std::uint32_t* beams = features.segment_beams.data() + object.beams.begin;
@@ -54,13 +67,12 @@ void simplifyObjects(const SimplificationParams& params, ScanFeatures& features)
     features.polyline_beams.push_back(beams[0]);
     std::size_t anchor = 0;  // last kept point
     int skipped = 0;
+    LegTracker legs(beams, count, params.angle_beams, params.min_leg_length, features);
     for (std::size_t i = 1; i + 1 < count; ++i) {
       bool keep = skipped >= params.max_skipped;
       if (!keep) {
-        const std::size_t start =
-            backwardLegStart(beams, i, anchor, params.angle_beams, min_length_squared, features);
-        const std::size_t end = forwardLegEnd(beams, count, i, params.angle_beams,
-                                              min_length_squared, features);
+        const std::size_t start = legs.backwardStart(i, anchor);
+        const std::size_t end = legs.forwardEnd(i);
         const Point2& here = features.point(beams[i]);
         const Eigen::Vector2d arriving = (here - features.point(beams[start])).cast<double>();
         const Eigen::Vector2d leaving = (features.point(beams[end]) - here).cast<double>();

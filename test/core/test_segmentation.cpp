@@ -121,11 +121,13 @@ TEST(Segmentation, BreakpointThresholdGrowsWithRangeAndAngle) {
   SegmentationParams params;
   RangeNoiseModel noise;
   const double increment = degrees(0.25);
-  EXPECT_GT(breakpointThreshold(10.0, increment, params, noise), breakpointThreshold(2.0, increment, params, noise));
-  EXPECT_GT(breakpointThreshold(2.0, 4 * increment, params, noise), breakpointThreshold(2.0, increment, params, noise));
-  // At least the noise allowance, and at 2 m well below 0.2 m.
-  EXPECT_GE(breakpointThreshold(0.5, increment, params, noise), 3 * noise.sigma(0.5));
-  EXPECT_LT(breakpointThreshold(2.0, increment, params, noise), 0.2);
+  const BreakpointThreshold one_beam(increment, params, noise), four_beams(4 * increment, params, noise);
+  EXPECT_GT(one_beam(10.0), one_beam(2.0));
+  EXPECT_GT(four_beams(2.0), one_beam(2.0));
+  // At least the noise allowance for two ranges, and at 2 m well below 0.2 m.
+  EXPECT_NEAR(one_beam(0.0), 3 * std::sqrt(2.0) * noise.sigma(0.0), 1e-12);
+  EXPECT_NEAR(one_beam(2.0) - one_beam(0.0), 2.0 * std::sin(increment) / std::sin(params.break_grazing_angle - increment), 1e-12);
+  EXPECT_LT(one_beam(2.0), 0.2);
   // Sigma follows the datasheet: 10 mm to 10 m, 30 mm at 30 m.
   EXPECT_DOUBLE_EQ(noise.sigma(5.0), 0.010);
   EXPECT_DOUBLE_EQ(noise.sigma(20.0), 0.020);

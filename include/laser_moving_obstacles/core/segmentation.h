@@ -24,11 +24,21 @@ struct SegmentationParams {
   int min_object_beams = 2;
 };
 
-/// m, largest distance between the points of two beams `beam_separation` beams apart (angle
-/// `angle_between` rad) on one surface at range `range`: the surface may be seen as obliquely as
-/// the grazing angle, and each range carries the sensor's noise.
-double breakpointThreshold(double range, double angle_between, const SegmentationParams& params,
-                           const RangeNoiseModel& noise);
+/// m, largest distance between the points of two beams `angle_between` rad apart on one surface
+/// at range r: the surface may be seen as obliquely as the grazing angle, and each range carries
+/// the sensor's noise. The trigonometry is done once per beam separation.
+class BreakpointThreshold {
+ public:
+  BreakpointThreshold(double angle_between, const SegmentationParams& params, const RangeNoiseModel& noise);
+  double operator()(double range) const {
+    return range * spacing_per_metre_ + noise_sigmas_ * noise_.sigma(range);
+  }
+
+ private:
+  double spacing_per_metre_;
+  double noise_sigmas_;
+  const RangeNoiseModel& noise_;
+};
 
 /// Splits the valid beams of a scan into objects. Keeps its working buffers between scans.
 class ScanSegmenter {
