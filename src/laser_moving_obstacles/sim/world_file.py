@@ -142,7 +142,7 @@ def _is_point(value):
                     for v in value))
 
 
-_TOP_KEYS = {'name', 'description', 'duration', 'scanner', 'robot', 'odometry', 'static', 'moving'}
+_TOP_KEYS = {'extends', 'name', 'description', 'duration', 'scanner', 'robot', 'odometry', 'static', 'moving'}
 _SCANNER_KEYS = {'preset', 'parameters', 'mount', 'loose_mount', 'motion_during_sweep'}
 _STATIC_KEYS = {
     'wall': {'type', 'id', 'material', 'points', 'closed'},
@@ -279,6 +279,41 @@ def _odometry(root):
                           wheel_noise=node.number('wheel_noise', 0.0, minimum=0.0, unit='m/sqrt(m)'))
 
 
+def _extended(root, source):
+    """The mapping of a world that extends another: the base world's keys, replaced by this
+    file's, with the static and moving lists of both (base first). The base must be valid alone."""
+    base_name = root.text('extends')
+    file_name = base_name if base_name.endswith('.yaml') else base_name + '.yaml'
+    sibling = os.path.join(os.path.dirname(source), file_name)
+    try:
+        base_path = sibling if os.path.isfile(sibling) else resolve_world_path(base_name)
+    except WorldFileError as error:
+        root.fail('extends', str(error))
+    if os.path.abspath(base_path) == os.path.abspath(source):
+        root.fail('extends', 'a world cannot extend itself')
+    with open(base_path) as handle:
+        base_text = handle.read()
+    parse_world(base_text, base_path)
+    base = load_located_yaml(base_text)
+    if 'extends' in base:
+        root.fail('extends', '%s extends another world itself; only one level is supported' % base_path)
+    merged = LocatedDict(base)
+    merged.key_lines = {}
+    merged.line = root.mapping.line
+    for key, value in root.mapping.items():
+        if key == 'extends':
+            continue
+        if key in ('static', 'moving') and key in base and isinstance(value, LocatedList):
+            combined = LocatedList(list(base[key]) + list(value))
+            combined.line = value.line
+            combined.item_lines = list(base[key].item_lines) + list(value.item_lines)
+            merged[key] = combined
+        else:
+            merged[key] = value
+        merged.key_lines[key] = root.mapping.key_lines.get(key, 0)
+    return merged
+
+
 def parse_world(text, source='<world>', preset=None, scanner_parameters=None):
     """A World from world-file text. preset and scanner_parameters override the file's scanner."""
     try:
@@ -290,6 +325,8 @@ def parse_world(text, source='<world>', preset=None, scanner_parameters=None):
     if data is None:
         raise WorldFileError('%s:1: the file is empty' % source)
     root = _Node(source, data, '', _TOP_KEYS)
+    if root.has('extends'):
+        root = _Node(source, _extended(root, source), '', _TOP_KEYS)
     scanner, mount, motion_during_sweep = _scanner(root, preset, scanner_parameters)
     ids_seen = {}
     static_nodes = root.items('static', set().union(*_STATIC_KEYS.values()))

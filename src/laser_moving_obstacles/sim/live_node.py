@@ -1,0 +1,57 @@
+"""Live mode: publishes the simulation on ROS topics with /clock, paced to a multiple of real time."""
+import time
+
+import numpy as np
+import rospy
+from rosgraph_msgs.msg import Clock
+from tf2_msgs.msg import TFMessage
+
+from .ros_messages import MessageFactory, NumpyLaserScan
+from .simulation import Simulator
+
+
+class LiveSimulator:
+    """Publishes /clock every clock_step seconds of simulated time and each scan once simulated
+    time has passed its sweep, at rate times real time."""
+
+    def __init__(self, world, seed=0, rate=1.0, frames=None, time_origin=1.0, clock_step=0.005,
+                 duration=None):
+        self.world = world
+        self.rate = rate
+        self.clock_step = clock_step
+        self.duration = duration
+        self.simulator = Simulator(world, seed)
+        self.factory = MessageFactory(world.scanner, frames, time_origin)
+        self.clock_publisher = rospy.Publisher('/clock', Clock, queue_size=10)
+        self.static_publisher = rospy.Publisher('/tf_static', TFMessage, queue_size=1, latch=True)
+        self.publishers = {}
+
+    def _publisher(self, topic, message):
+        if topic not in self.publishers:
+            data_class = NumpyLaserScan if isinstance(message, NumpyLaserScan) else type(message)
+            self.publishers[topic] = rospy.Publisher(topic, data_class, queue_size=10)
+        return self.publishers[topic]
+
+    def run(self):
+        """Runs until shutdown (or duration seconds of simulated time)."""
+        scan_time = self.world.scanner.scan_time
+        next_scan = 0
+        sim_time = 0.0
+        wall_start = time.monotonic()
+        mount = np.array([self.world.mount.x, self.world.mount.y, self.world.mount.yaw])
+        while not rospy.is_shutdown():
+            if self.duration is not None and sim_time > self.duration:
+                break
+            delay = wall_start + sim_time / self.rate - time.monotonic()
+            if delay > 0:
+                time.sleep(delay)
+            clock = Clock(rospy.Time.from_sec(self.factory.time_origin + sim_time))
+            self.clock_publisher.publish(clock)
+            while (next_scan + 1) * scan_time <= sim_time + 1e-9:
+                frame = self.simulator.step(next_scan * scan_time)
+                if next_scan == 0:
+                    self.static_publisher.publish(self.factory.static_transforms(frame, mount))
+                for topic, message in self.factory.messages(frame):
+                    self._publisher(topic, message).publish(message)
+                next_scan += 1
+            sim_time += self.clock_step
