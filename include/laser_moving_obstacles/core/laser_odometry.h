@@ -1,0 +1,134 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "laser_moving_obstacles/core/pose2.h"
+#include "laser_moving_obstacles/core/scan_features.h"
+
+namespace laser_moving_obstacles {
+
+/// How the last pose was obtained.
+enum class OdometryStatus : std::uint8_t {
+  First,              ///< first scan since construction or reset: the pose is the origin
+  Ok,                 ///< ICP accepted
+  Degenerate,         ///< ICP accepted across the scene, the prior taken along a featureless direction
+  TooFewPoints,       ///< fell back to the prior: not enough points in the scan or the key scan
+  LowGoodness,        ///< fell back: too few of the scan's points found a correspondence
+  NoResult,           ///< fell back: ICP returned no Gaussian estimate
+  PriorDisagreement,  ///< fell back: ICP differs from the wheel odometry more than allowed
+  TooFast,            ///< fell back: ICP implies a speed the robot cannot have
+};
+
+/// A short English description of a status, for diagnostics.
+const char* describe(OdometryStatus status);
+
+/// Whether the pose came from the prior instead of ICP.
+inline bool isFallback(OdometryStatus status) {
+  return status != OdometryStatus::First && status != OdometryStatus::Ok &&
+         status != OdometryStatus::Degenerate;
+}
+
+struct LaserOdometryParams {
+  // MRPT CICP (classic point-to-point). Defaults tuned on the real figure-eight recording
+  // (design.md): wide capture, fine final threshold, no decimation.
+  unsigned max_iterations = 100;             ///< CICP maxIterations (not a hard cap in MRPT)
+  double initial_match_distance = 0.75;      ///< m, CICP thresholdDist
+  double initial_match_angle = 0.15 * M_PI / 180.0;  ///< rad, CICP thresholdAng
+  double threshold_decay = 0.5;              ///< CICP ALFA
+  double final_match_distance = 0.03;        ///< m, CICP smallestThresholdDist
+  unsigned decimation = 1;                   ///< CICP corresponding_points_decimation
+  double min_range = 0.0;  ///< m, points nearer to the sensor are ignored (the robot itself)
+
+  // Key scan: matching against one reference scan until the sensor has moved this far removes
+  // the scan-to-scan bias of point-to-point ICP at high scan rates.
+  bool use_key_scan = true;
+  double key_scan_distance = 0.1;             ///< m
+  double key_scan_angle = 10.0 * M_PI / 180.0;  ///< rad
+
+  // Checks; a failed check falls back to the prior motion.
+  std::size_t min_points = 20;
+  double min_goodness = 0.3;                  ///< fraction of points with a correspondence
+  double max_prior_difference_distance = 0.2;  ///< m, from wheel odometry, per scan
+  double max_prior_difference_angle = 0.1;     ///< rad, from wheel odometry, per scan
+  double max_speed = 3.0;                     ///< m/s
+  double max_yaw_rate = 3.0;                  ///< rad/s
+  /// Smallest eigenvalue over the largest of the key scan's normal-direction matrix below which
+  /// the scene constrains one direction too weakly (a corridor): the prior is used along it.
+  double min_constraint_ratio = 0.03;
+  double normal_span = 0.1;                   ///< m, a normal is taken over points this far apart
+  double normal_neighbour_distance = 0.2;     ///< m, across a wider gap between beams, no normal
+
+  // Covariance of the prior motion, per scan: sigma = base + per unit of motion.
+  double prior_sigma_xy = 0.01;               ///< m
+  double prior_sigma_xy_per_metre = 0.1;
+  double prior_sigma_yaw = 0.005;             ///< rad
+  double prior_sigma_yaw_per_radian = 0.1;
+  /// The constant-velocity guess is this many times less certain than wheel odometry.
+  double constant_velocity_inflation = 5.0;
+  double min_icp_sigma_xy = 0.002;            ///< m, floor of ICP's per-scan covariance
+  double min_icp_sigma_yaw = 0.001;           ///< rad
+};
+
+/// The odometry of one scan.
+struct OdometryEstimate {
+  Pose2 pose;                 ///< sensor in the odometry frame
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  ///< of pose (x, y, yaw), grows with travel
+  Pose2 motion;               ///< since the previous scan, in the previous sensor frame
+  Eigen::Matrix3d motion_covariance = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< m/s, m/s, rad/s in the sensor frame
+  OdometryStatus status = OdometryStatus::First;
+  double goodness = 0.0;      ///< ICP fraction of matched points, 0..1
+  unsigned iterations = 0;    ///< ICP iterations
+  /// False when ICP stopped at max_iterations: its result is still checked and may be used.
+  bool converged = true;
+  double constraint_ratio = 0.0;  ///< of the key scan, see min_constraint_ratio
+  bool key_scan_renewed = false;
+  std::size_t points = 0;     ///< points of the scan used
+};
+
+/// Laser odometry with MRPT's CICP, against a key scan or the previous scan, with a prior from
+/// wheel odometry or a constant-velocity guess. A failed match never makes the pose jump: it
+/// falls back to the prior, inflates the covariance and says why (OdometryEstimate::status).
+class LaserOdometry {
+ public:
+  explicit LaserOdometry(const LaserOdometryParams& params = LaserOdometryParams());
+  ~LaserOdometry();
+  LaserOdometry(const LaserOdometry&) = delete;
+  LaserOdometry& operator=(const LaserOdometry&) = delete;
+
+  const LaserOdometryParams& params() const { return params_; }
+  void setParams(const LaserOdometryParams& params);
+
+  /// One scan: `points` in the sensor frame (non-finite entries are skipped), `stamp` in s.
+  /// `prior_motion`: the sensor's motion since the previous scan (in the previous sensor frame)
+  /// from wheel odometry, when known. Stamps must increase; call reset() otherwise.
+  const OdometryEstimate& update(const Point2* points, std::size_t count, double stamp,
+                                 const std::optional<Pose2>& prior_motion = std::nullopt);
+  template <class Container>
+  const OdometryEstimate& update(const Container& points, double stamp,
+                                 const std::optional<Pose2>& prior_motion = std::nullopt) {
+    return update(points.data(), points.size(), stamp, prior_motion);
+  }
+
+  const OdometryEstimate& estimate() const { return estimate_; }
+  /// Forgets the key scan and the velocity; the next scan starts again at the origin.
+  void reset();
+
+ private:
+  struct Matcher;
+
+  Eigen::Matrix3d priorCovariance(const Pose2& motion, bool from_wheels) const;
+
+  LaserOdometryParams params_;
+  std::unique_ptr<Matcher> matcher_;
+  OdometryEstimate estimate_;
+  bool initialized_ = false;
+  double last_stamp_ = 0.0;
+  Pose2 key_pose_;  ///< pose of the key scan in the odometry frame
+};
+
+}  // namespace laser_moving_obstacles

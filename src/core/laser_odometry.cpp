@@ -1,0 +1,303 @@
+#include "laser_moving_obstacles/core/laser_odometry.h"
+
+#include <mrpt/maps/CSimplePointsMap.h>
+#include <mrpt/poses/CPose2D.h>
+#include <mrpt/poses/CPosePDFGaussian.h>
+#include <mrpt/slam/CICP.h>
+#include <mrpt/version.h>
+
+#include <algorithm>
+#include <cmath>
+
+// The CICP, CSimplePointsMap and CPosePDFGaussian calls used here are the same from MRPT 2.0
+// (Debian 12 has 2.5, Debian 13 2.14); MRPT 1.x passed the alignment result by pointer.
+#if MRPT_VERSION < 0x200
+#error "laser_moving_obstacles needs MRPT 2.0 or newer"
+#endif
+
+namespace laser_moving_obstacles {
+
+namespace {
+
+/// How strongly a scan's surfaces constrain each direction of translation: the sum of n n^T over
+/// the normals n of its points (point-to-line ICP's translational information matrix).
+struct TranslationConstraint {
+  double ratio = 0.0;                                    ///< smallest / largest eigenvalue
+  Eigen::Vector2d weak_direction = Eigen::Vector2d::UnitX();  ///< unit, eigenvector of the smallest
+};
+
+/// Index of the first point from `start` in direction `step` at least `span` from it, walking over
+/// valid points no farther than `gap` apart and at most `max_beams` beams; -1 when none.
+long pointAtSpan(const Point2* points, std::size_t count, const std::vector<std::uint8_t>& used,
+                 std::size_t start, int step, float span_squared, float gap_squared, int max_beams) {
+  long previous = static_cast<long>(start);
+  for (int k = 1; k <= max_beams; ++k) {
+    const long index = static_cast<long>(start) + step * k;
+    if (index < 0 || index >= static_cast<long>(count) || !used[static_cast<std::size_t>(index)]) return -1;
+    if ((points[index] - points[previous]).squaredNorm() > gap_squared) return -1;
+    if ((points[index] - points[start]).squaredNorm() >= span_squared) return index;
+    previous = index;
+  }
+  return -1;
+}
+
+TranslationConstraint translationConstraint(const Point2* points, std::size_t count,
+                                            const std::vector<std::uint8_t>& used,
+                                            double normal_span, double neighbour_distance) {
+  // Normals from neighbours at least normal_span apart, so that range noise does not turn them.
+  constexpr int kMaxBeams = 20;
+  Eigen::Matrix2d information = Eigen::Matrix2d::Zero();
+  const float span_squared = static_cast<float>(normal_span * normal_span);
+  const float gap_squared = static_cast<float>(neighbour_distance * neighbour_distance);
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!used[i]) continue;
+    const long before = pointAtSpan(points, count, used, i, -1, span_squared, gap_squared, kMaxBeams);
+    const long after = pointAtSpan(points, count, used, i, +1, span_squared, gap_squared, kMaxBeams);
+    if (before < 0 || after < 0) continue;
+    const Eigen::Vector2d tangent = (points[after] - points[before]).cast<double>();
+    const double length = tangent.norm();
+    if (length <= 0.0) continue;
+    const Eigen::Vector2d normal(-tangent.y() / length, tangent.x() / length);
+    information += normal * normal.transpose();
+  }
+  // Eigen decomposition of the symmetric 2x2 matrix [[a, b], [b, c]] in closed form.
+  const double a = information(0, 0), b = information(0, 1), c = information(1, 1);
+  const double mean = 0.5 * (a + c);
+  const double radius = std::hypot(0.5 * (a - c), b);
+  const double smallest = mean - radius, largest = mean + radius;
+  TranslationConstraint constraint;
+  if (largest > 0.0) constraint.ratio = std::max(0.0, smallest) / largest;
+  Eigen::Vector2d weak = std::fabs(b) > 1e-12 * largest
+                             ? Eigen::Vector2d(smallest - c, b)
+                             : (a <= c ? Eigen::Vector2d::UnitX() : Eigen::Vector2d::UnitY());
+  constraint.weak_direction = weak.normalized();
+  return constraint;
+}
+
+/// Jacobians of pose = a * b with respect to a and to b.
+void compositionJacobians(const Pose2& a, const Pose2& b, Eigen::Matrix3d& wrt_a,
+                          Eigen::Matrix3d& wrt_b) {
+  const double c = std::cos(a.yaw), s = std::sin(a.yaw);
+  wrt_a << 1.0, 0.0, -s * b.x - c * b.y, 0.0, 1.0, c * b.x - s * b.y, 0.0, 0.0, 1.0;
+  wrt_b << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
+}
+
+/// The covariance of a motion expressed in a frame rotated by `yaw` relative to where it was given.
+Eigen::Matrix3d rotateCovariance(const Eigen::Matrix3d& covariance, double yaw) {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  rotation.topLeftCorner<2, 2>() << std::cos(yaw), -std::sin(yaw), std::sin(yaw), std::cos(yaw);
+  return rotation * covariance * rotation.transpose();
+}
+
+}  // namespace
+
+const char* describe(OdometryStatus status) {
+  switch (status) {
+    case OdometryStatus::First: return "first scan";
+    case OdometryStatus::Ok: return "ok";
+    case OdometryStatus::Degenerate: return "degenerate scene, prior used along its free direction";
+    case OdometryStatus::TooFewPoints: return "too few points, prior used";
+    case OdometryStatus::LowGoodness: return "low ICP goodness, prior used";
+    case OdometryStatus::NoResult: return "ICP gave no Gaussian result, prior used";
+    case OdometryStatus::PriorDisagreement: return "ICP disagrees with wheel odometry, prior used";
+    case OdometryStatus::TooFast: return "ICP motion implausibly fast, prior used";
+  }
+  return "unknown";
+}
+
+struct LaserOdometry::Matcher {
+  mrpt::slam::CICP icp;
+  mrpt::maps::CSimplePointsMap maps[2];
+  int key = 0;  ///< index of the key scan's map; the other holds the current scan
+  TranslationConstraint key_constraint;
+  std::vector<std::uint8_t> used;  ///< per input point: finite and beyond min_range
+
+  mrpt::maps::CSimplePointsMap& keyMap() { return maps[key]; }
+  mrpt::maps::CSimplePointsMap& currentMap() { return maps[1 - key]; }
+
+  void configure(const LaserOdometryParams& params) {
+    icp.setMinLoggingLevel(mrpt::system::LVL_ERROR);
+    auto& options = icp.options;
+    options.ICP_algorithm = mrpt::slam::icpClassic;
+    options.ICP_covariance_method = mrpt::slam::icpCovLinealMSE;
+    options.maxIterations = params.max_iterations;
+    options.thresholdDist = params.initial_match_distance;
+    options.thresholdAng = params.initial_match_angle;
+    options.ALFA = params.threshold_decay;
+    options.smallestThresholdDist = params.final_match_distance;
+    options.corresponding_points_decimation = std::max(1u, params.decimation);
+    options.skip_quality_calculation = true;
+    options.onlyUniqueRobust = false;
+    options.doRANSAC = false;
+  }
+
+  /// Loads the usable points into the current map without freeing its memory.
+  std::size_t load(const Point2* points, std::size_t count, double min_range) {
+    used.assign(count, 0);
+    std::size_t usable = 0;
+    const float min_squared = static_cast<float>(min_range * min_range);
+    for (std::size_t i = 0; i < count; ++i) {
+      used[i] = points[i].allFinite() && points[i].squaredNorm() >= min_squared;
+      usable += used[i];
+    }
+    mrpt::maps::CSimplePointsMap& map = currentMap();
+    map.resize(usable);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < count; ++i)
+      if (used[i]) map.setPointFast(k++, points[i].x(), points[i].y(), 0.f);
+    map.mark_as_modified();
+    return usable;
+  }
+
+  void makeCurrentTheKey(const Point2* points, std::size_t count, const LaserOdometryParams& params) {
+    key_constraint = translationConstraint(points, count, used, params.normal_span,
+                                           params.normal_neighbour_distance);
+    key = 1 - key;
+  }
+};
+
+LaserOdometry::LaserOdometry(const LaserOdometryParams& params)
+    : params_(params), matcher_(new Matcher) {
+  matcher_->configure(params_);
+}
+
+LaserOdometry::~LaserOdometry() = default;
+
+void LaserOdometry::setParams(const LaserOdometryParams& params) {
+  params_ = params;
+  matcher_->configure(params_);
+}
+
+void LaserOdometry::reset() {
+  initialized_ = false;
+  estimate_ = OdometryEstimate();
+  key_pose_ = Pose2();
+}
+
+Eigen::Matrix3d LaserOdometry::priorCovariance(const Pose2& motion, bool from_wheels) const {
+  const double inflation = from_wheels ? 1.0 : params_.constant_velocity_inflation;
+  const double sigma_xy =
+      inflation * (params_.prior_sigma_xy + params_.prior_sigma_xy_per_metre * motion.distance());
+  const double sigma_yaw =
+      inflation * (params_.prior_sigma_yaw + params_.prior_sigma_yaw_per_radian * std::fabs(motion.yaw));
+  return Eigen::Vector3d(sigma_xy * sigma_xy, sigma_xy * sigma_xy, sigma_yaw * sigma_yaw).asDiagonal();
+}
+
+const OdometryEstimate& LaserOdometry::update(const Point2* points, std::size_t count, double stamp,
+                                              const std::optional<Pose2>& prior_motion) {
+  Matcher& matcher = *matcher_;
+  const std::size_t usable = matcher.load(points, count, params_.min_range);
+  const std::size_t key_points = matcher.keyMap().size();
+
+  if (!initialized_) {
+    estimate_ = OdometryEstimate();
+    estimate_.points = usable;
+    estimate_.key_scan_renewed = true;
+    matcher.makeCurrentTheKey(points, count, params_);
+    estimate_.constraint_ratio = matcher.key_constraint.ratio;
+    key_pose_ = Pose2();
+    initialized_ = true;
+    last_stamp_ = stamp;
+    return estimate_;
+  }
+
+  const double dt = std::max(stamp - last_stamp_, 1e-6);
+  last_stamp_ = stamp;
+  const bool from_wheels = prior_motion.has_value();
+  const Eigen::Vector3d& velocity = estimate_.velocity;
+  const Pose2 prior = from_wheels ? *prior_motion
+                                  : Pose2(velocity.x() * dt, velocity.y() * dt, velocity.z() * dt);
+  const Eigen::Matrix3d prior_covariance = priorCovariance(prior, from_wheels);
+  const Pose2 previous_pose = estimate_.pose;
+  const Eigen::Matrix3d previous_covariance = estimate_.covariance;
+  const Pose2 guess = previous_pose * prior;
+
+  OdometryStatus status = OdometryStatus::Ok;
+  estimate_.converged = true;
+  Pose2 motion = prior;
+  Eigen::Matrix3d motion_covariance = prior_covariance;
+  double goodness = 0.0;
+  unsigned iterations = 0;
+  if (usable < params_.min_points || key_points < params_.min_points) {
+    status = OdometryStatus::TooFewPoints;
+  } else {
+    const Pose2 relative_guess = key_pose_.inverse() * guess;
+    mrpt::slam::CICP::TReturnInfo info;
+    const mrpt::poses::CPosePDF::Ptr result = matcher.icp.Align(
+        &matcher.keyMap(), &matcher.currentMap(),
+        mrpt::poses::CPose2D(relative_guess.x, relative_guess.y, relative_guess.yaw), info);
+    goodness = info.goodness;
+    iterations = info.nIterations;
+    const auto* gaussian = dynamic_cast<const mrpt::poses::CPosePDFGaussian*>(result.get());
+    estimate_.converged = iterations < params_.max_iterations;
+    if (!gaussian) {
+      status = OdometryStatus::NoResult;
+    } else if (goodness < params_.min_goodness) {
+      status = OdometryStatus::LowGoodness;
+    } else {
+      Pose2 icp_pose = key_pose_ * Pose2(gaussian->mean.x(), gaussian->mean.y(), gaussian->mean.phi());
+      Eigen::Matrix3d icp_covariance;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) icp_covariance(r, c) = gaussian->cov(r, c);
+      icp_covariance = rotateCovariance(icp_covariance, key_pose_.yaw);  // key frame -> odom axes
+      const double floor_xy = params_.min_icp_sigma_xy * params_.min_icp_sigma_xy;
+      const double floor_yaw = params_.min_icp_sigma_yaw * params_.min_icp_sigma_yaw;
+      icp_covariance += Eigen::Vector3d(floor_xy, floor_xy, floor_yaw).asDiagonal();
+      if (matcher.key_constraint.ratio < params_.min_constraint_ratio) {
+        // Along the free direction (in odom axes) ICP only follows its initial guess: use the prior.
+        const Eigen::Vector2d weak = key_pose_.rotate(matcher.key_constraint.weak_direction);
+        const Eigen::Vector2d icp_xy(icp_pose.x, icp_pose.y), guess_xy(guess.x, guess.y);
+        const Eigen::Vector2d corrected = icp_xy + weak * weak.dot(guess_xy - icp_xy);
+        icp_pose.x = corrected.x();
+        icp_pose.y = corrected.y();
+        const Eigen::Matrix3d prior_in_odom = rotateCovariance(prior_covariance, previous_pose.yaw);
+        const double along = weak.dot(prior_in_odom.topLeftCorner<2, 2>() * weak);
+        icp_covariance.topLeftCorner<2, 2>() += along * weak * weak.transpose();
+        status = OdometryStatus::Degenerate;
+      }
+      const Pose2 icp_motion = previous_pose.inverse() * icp_pose;
+      const Pose2 difference = prior.inverse() * icp_motion;
+      if (from_wheels && (difference.distance() > params_.max_prior_difference_distance ||
+                          std::fabs(difference.yaw) > params_.max_prior_difference_angle)) {
+        status = OdometryStatus::PriorDisagreement;
+      } else if (icp_motion.distance() / dt > params_.max_speed ||
+                 std::fabs(icp_motion.yaw) / dt > params_.max_yaw_rate) {
+        status = OdometryStatus::TooFast;
+      } else {
+        motion = icp_motion;
+        motion_covariance = rotateCovariance(icp_covariance, -previous_pose.yaw);  // previous frame
+      }
+    }
+  }
+
+  const bool fallback = isFallback(status);
+  Eigen::Matrix3d wrt_previous, wrt_motion;
+  compositionJacobians(previous_pose, motion, wrt_previous, wrt_motion);
+  estimate_.pose = previous_pose * motion;
+  estimate_.covariance = wrt_previous * previous_covariance * wrt_previous.transpose() +
+                         wrt_motion * motion_covariance * wrt_motion.transpose();
+  estimate_.motion = motion;
+  estimate_.motion_covariance = motion_covariance;
+  if (!fallback || from_wheels) estimate_.velocity = Eigen::Vector3d(motion.x, motion.y, motion.yaw) / dt;
+  estimate_.status = status;
+  estimate_.goodness = goodness;
+  estimate_.iterations = iterations;
+  estimate_.points = usable;
+
+  // A new key scan after enough motion, after a fallback (the old key may not overlap), or every
+  // scan in scan-to-scan mode.
+  const Pose2 from_key = key_pose_.inverse() * estimate_.pose;
+  estimate_.key_scan_renewed = !params_.use_key_scan || fallback ||
+                               from_key.distance() > params_.key_scan_distance ||
+                               std::fabs(from_key.yaw) > params_.key_scan_angle;
+  if (estimate_.key_scan_renewed && usable >= params_.min_points) {
+    matcher.makeCurrentTheKey(points, count, params_);
+    key_pose_ = estimate_.pose;
+  } else {
+    estimate_.key_scan_renewed = false;
+  }
+  estimate_.constraint_ratio = matcher.key_constraint.ratio;
+  return estimate_;
+}
+
+}  // namespace laser_moving_obstacles
