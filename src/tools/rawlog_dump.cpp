@@ -21,7 +21,7 @@
 #include <mrpt/obs/CObservation2DRangeScan.h>
 #include <mrpt/obs/CSensoryFrame.h>
 #include <mrpt/serialization/CArchive.h>
-#include <mrpt/version.h>
+#include <mrpt/core/Clock.h>
 
 #include <cmath>
 #include <cstdio>
@@ -38,7 +38,7 @@ std::string withoutSpaces(std::string text) {
 }
 
 void printStamp(mrpt::Clock::time_point stamp) {
-  if (stamp == INVALID_TIMESTAMP) {
+  if (stamp == mrpt::Clock::time_point()) {  // INVALID_TIMESTAMP, spelled the same in 2.5 and 2.14
     std::printf(" nan");
   } else {
     std::printf(" %.9f", mrpt::Clock::toDouble(stamp));
