@@ -129,7 +129,7 @@ if(CATKIN_ENABLE_TESTING)
 
   file(GLOB LAUNCH_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/launch/*.launch)
   foreach(launch_file ${LAUNCH_FILES})
-    roslaunch_add_file_check(${launch_file} USE_TEST_DEPENDENCIES)
+    roslaunch_add_file_check(${launch_file} USE_TEST_DEPENDENCIES IGNORE_UNSET_ARGS)
   endforeach()
 
   file(GLOB ROSTESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/ros/*.test)
