@@ -6,7 +6,7 @@ import rospy
 from rosgraph_msgs.msg import Clock
 from tf2_msgs.msg import TFMessage
 
-from .ros_messages import MessageFactory, NumpyLaserScan
+from .ros_messages import MessageFactory, NumpyLaserScan, ros_time
 from .simulation import Simulator
 
 
@@ -45,7 +45,7 @@ class LiveSimulator:
             delay = wall_start + sim_time / self.rate - time.monotonic()
             if delay > 0:
                 time.sleep(delay)
-            clock = Clock(rospy.Time.from_sec(self.factory.time_origin + sim_time))
+            clock = Clock(ros_time(self.factory.time_origin + sim_time))
             self.clock_publisher.publish(clock)
             while (next_scan + 1) * scan_time <= sim_time + 1e-9:
                 frame = self.simulator.step(next_scan * scan_time)

@@ -19,18 +19,16 @@ class RigidObstacle:
         """[(segments, circles)] per body, in the body frame."""
         return [(self.segments, self.circles)]
 
-    def body_poses(self, times):
-        """(1, N, 3) pose of the body at times."""
-        xy = self.path.positions(times)
-        yaw = self.path.headings(times) if self.turns_with_heading else np.zeros(len(xy))
-        return np.concatenate([xy, yaw[:, None]], axis=1)[None]
+    def body_poses(self, state):
+        """(1, N, 3) pose of the body in a PathState of its path."""
+        yaw = state.headings if self.turns_with_heading else np.zeros(len(state.headings))
+        return np.concatenate([state.positions, yaw[:, None]], axis=1)[None]
 
-    def outline(self, times):
-        """(K, 2) outline points in the world at one time (a one-element times array)."""
-        pose = self.body_poses(times)[0, 0]
-        c, s = math.cos(pose[2]), math.sin(pose[2])
-        local = self.segments[:, :2] if len(self.segments) else np.zeros((0, 2))
-        return local @ np.array([[c, s], [-s, c]]) + pose[:2]
+    def outline(self, state):
+        """(K, 2) outline points in the world at the first time of a PathState."""
+        yaw = state.headings[0] if self.turns_with_heading else 0.0
+        c, s = math.cos(yaw), math.sin(yaw)
+        return self.segments[:, :2] @ np.array([[c, s], [-s, c]]) + state.positions[0]
 
 
 class WalkingPerson:
@@ -54,20 +52,22 @@ class WalkingPerson:
         circle = np.array([[0.0, 0.0, self.leg_radius]])
         return [(np.zeros((0, 4)), circle), (np.zeros((0, 4)), circle)]
 
-    def leg_positions(self, times):
-        """(2, N, 2) m, centres of the two legs."""
-        xy = self.path.positions(times)
-        heading = self.path.headings(times)
-        swing = self.swing_amplitude * np.sin(2.0 * np.pi * self.path.distances(times) / self.stride_length)
+    def leg_positions(self, state):
+        """(2, N, 2) m, centres of the two legs in a PathState of the person's path."""
+        xy = state.positions
+        heading = state.headings
+        swing = self.swing_amplitude * np.sin(2.0 * np.pi * state.distances / self.stride_length)
         forward = np.stack([np.cos(heading), np.sin(heading)], axis=-1)
         left = np.stack([-forward[:, 1], forward[:, 0]], axis=-1)
         half = 0.5 * self.leg_separation
         return np.stack([xy + swing[:, None] * forward + half * left,
                          xy - swing[:, None] * forward - half * left])
 
-    def body_poses(self, times):
-        legs = self.leg_positions(times)
+    def body_poses(self, state):
+        """(2, N, 3) poses of the legs."""
+        legs = self.leg_positions(state)
         return np.concatenate([legs, np.zeros(legs.shape[:2] + (1,))], axis=2)
 
-    def outline(self, times):
-        return self.leg_positions(times)[:, 0, :]
+    def outline(self, state):
+        """(2, 2) leg centres at the first time of a PathState."""
+        return self.leg_positions(state)[:, 0, :]

@@ -80,14 +80,20 @@ class _Hits:
         if self.parts:
             beams, distances, hit_objects, hit_materials, hit_cos = (
                 np.concatenate(column) for column in zip(*self.parts))
-            # one sort on beam-major keys: ranges are far below _KEY_STRIDE
-            order = np.argsort(beams * _KEY_STRIDE + np.minimum(distances, _KEY_STRIDE / 2))
-            sorted_beams = beams[order]
-            first = np.empty(len(order), dtype=bool)
-            first[0] = True
-            np.not_equal(sorted_beams[1:], sorted_beams[:-1], out=first[1:])
-            chosen = order[first]
-            nearest_beam = sorted_beams[first]
+            # beams hit once take their hit; the others, sorted by beam then range, their nearest
+            shared = np.bincount(beams, minlength=beam_count)[beams] > 1
+            single = np.flatnonzero(~shared)
+            several = np.flatnonzero(shared)
+            chosen = single
+            if len(several):
+                keys = beams[several] * _KEY_STRIDE + np.minimum(distances[several], _KEY_STRIDE / 2)
+                order = several[np.argsort(keys)]
+                sorted_beams = beams[order]
+                first = np.empty(len(order), dtype=bool)
+                first[0] = True
+                np.not_equal(sorted_beams[1:], sorted_beams[:-1], out=first[1:])
+                chosen = np.concatenate((single, order[first]))
+            nearest_beam = beams[chosen]
             ranges[nearest_beam] = distances[chosen]
             objects[nearest_beam] = hit_objects[chosen]
             materials[nearest_beam] = hit_materials[chosen]
@@ -127,7 +133,7 @@ def _segment_intervals(start, end, shift, margin):
     sweep = np.angle(np.exp(1j * (np.arctan2(end[:, 1], end[:, 0]) - start_angle)))
     edge = end - start
     length_sq = np.maximum(np.einsum('ij,ij->i', edge, edge), _EPS)
-    along = np.clip(-np.einsum('ij,ij->i', start, edge) / length_sq, 0.0, 1.0)
+    along = np.minimum(np.maximum(-np.einsum('ij,ij->i', start, edge) / length_sq, 0.0), 1.0)
     closest = np.hypot(start[:, 0] + along * edge[:, 0], start[:, 1] + along * edge[:, 1])
     pad = shift / np.maximum(closest, _EPS) + margin
     half_width = np.where(closest > shift, 0.5 * np.abs(sweep) + pad, np.pi)
@@ -139,7 +145,7 @@ def _circle_intervals(center, radius, shift, margin):
     distance = np.hypot(center[:, 0], center[:, 1])
     gap = distance - radius
     outside = gap > shift
-    half = np.arcsin(np.clip(radius / np.maximum(distance, _EPS), 0.0, 1.0))
+    half = np.arcsin(np.minimum(radius / np.maximum(distance, _EPS), 1.0))
     pad = shift / np.maximum(gap, _EPS) + margin
     return np.arctan2(center[:, 1], center[:, 0]), np.where(outside, half + pad, np.pi)
 
@@ -179,8 +185,9 @@ def cast_rays(origins, directions, static_primitives, moving_primitives=None, bo
     directions: (B,) rad, world direction of each beam, increasing with the beam index and
         spanning less than 2 pi plus the sensor's rotation during the sweep.
     static_primitives: Primitives in the world frame (their body indices are ignored).
-    moving_primitives: Primitives in their bodies' frames; body_poses: (N, B, 3), the pose
-        (x, y, yaw) of each body at each beam's time.
+    moving_primitives: Primitives in their bodies' frames; body_poses: (N, 2, 3), the pose
+        (x, y, yaw) of each body at the first and at the last beam's time, interpolated
+        linearly in between (exact for obstacles moving steadily during the sweep).
     """
     beam_count = len(directions)
     middle = beam_count // 2
@@ -216,10 +223,11 @@ def cast_rays(origins, directions, static_primitives, moving_primitives=None, bo
 
     p = moving_primitives
     if p is not None and (len(p.segment_start) or len(p.circle_center)):
-        middle_pose = body_poses[:, middle, :]
-        body_shift = np.max(np.hypot(body_poses[:, :, 0] - middle_pose[:, None, 0],
-                                     body_poses[:, :, 1] - middle_pose[:, None, 1]), axis=1)
-        body_turn = np.max(np.abs(body_poses[:, :, 2] - middle_pose[:, None, 2]), axis=1)
+        fraction = np.arange(beam_count) / max(beam_count - 1, 1)
+        first_pose, pose_change = body_poses[:, 0, :], body_poses[:, 1, :] - body_poses[:, 0, :]
+        middle_pose = first_pose + fraction[middle] * pose_change
+        body_shift = np.hypot(pose_change[:, 0], pose_change[:, 1])
+        body_turn = np.abs(pose_change[:, 2])
         body_cos, body_sin = np.cos(middle_pose[:, 2]), np.sin(middle_pose[:, 2])
 
         def to_relative(points, body):
@@ -229,11 +237,11 @@ def cast_rays(origins, directions, static_primitives, moving_primitives=None, bo
                              s * x + c * y + middle_pose[body, 1] - middle_origin[1]], axis=1)
 
         def rays_in_body_frame(body, beam):
-            pose = body_poses[body, beam]
+            pose = first_pose[body] + fraction[beam, None] * pose_change[body]
             c, s = np.cos(pose[:, 2]), np.sin(pose[:, 2])
-            rx = origins[beam, 0] - pose[:, 0]
-            ry = origins[beam, 1] - pose[:, 1]
-            local = directions[beam] - pose[:, 2]
+            rx = origin_x.take(beam) - pose[:, 0]
+            ry = origin_y.take(beam) - pose[:, 1]
+            local = directions.take(beam) - pose[:, 2]
             return c * rx + s * ry, c * ry - s * rx, np.cos(local), np.sin(local)
 
         if len(p.segment_start):

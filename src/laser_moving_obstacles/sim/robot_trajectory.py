@@ -47,8 +47,8 @@ class RobotTrajectory:
 
     def _piece(self, times):
         times = np.asarray(times, dtype=float)
-        index = np.clip(np.searchsorted(self.piece_start, times, side='right') - 1,
-                        0, len(self.v) - 1)
+        index = np.minimum(np.maximum(np.searchsorted(self.piece_start, times, side='right') - 1, 0),
+                           len(self.v) - 1)
         return index, np.maximum(times - self.piece_start[index], 0.0)
 
     def poses(self, times):

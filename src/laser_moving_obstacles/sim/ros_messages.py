@@ -12,6 +12,8 @@ from rospy.numpy_msg import numpy_msg
 from sensor_msgs.msg import LaserScan
 from tf2_msgs.msg import TFMessage
 
+from .stamps import split_time
+
 NumpyLaserScan = numpy_msg(LaserScan)
 
 # topic names (relative, remappable)
@@ -29,6 +31,11 @@ class FrameNames:
     odom: str = 'odom'
     base: str = 'base_link'
     laser: str = 'laser'
+
+
+def ros_time(seconds):
+    """rospy.Time of seconds, rounded to the nanosecond."""
+    return rospy.Time(*split_time(seconds))
 
 
 def quaternion(yaw):
@@ -73,7 +80,7 @@ class MessageFactory:
         self.time_origin = time_origin
 
     def stamp(self, frame):
-        return rospy.Time.from_sec(self.time_origin + frame.stamp)
+        return ros_time(self.time_origin + frame.stamp)
 
     def laser_scan(self, stamp, ranges):
         s = self.scanner
@@ -113,21 +120,23 @@ class MessageFactory:
             obstacle.outline = [Point(float(x), float(y), 0.0) for x, y in truth.outlines[k]]
             obstacle.observations = int(truth.beams[k])
             obstacle.displacement = float(truth.displacements[k])
-            obstacle.first_seen = rospy.Time.from_sec(self.time_origin + float(truth.first_seen[k]))
+            obstacle.first_seen = ros_time(self.time_origin + float(truth.first_seen[k]))
             obstacles.append(obstacle)
         message.obstacles = obstacles
         return message
 
-    def messages(self, frame):
-        """[(topic, message)] of one frame, in publishing order."""
+    def messages(self, frame, with_ground_truth_obstacles=True):
+        """[(topic, message)] of one frame, in publishing order (ground_truth/obstacles left out
+        if not with_ground_truth_obstacles)."""
         stamp = self.stamp(frame)
         f = self.frames
-        return [
+        messages = [
             ('/tf', TFMessage([transform(stamp, f.odom, f.base, frame.odom_pose)])),
             (ODOM_TOPIC, odometry_message(stamp, f.odom, f.base, frame.odom_pose, frame.odom_velocity)),
             (GROUND_TRUTH_POSE_TOPIC, odometry_message(stamp, f.world, f.base, frame.robot_pose,
-                                                       frame.robot_velocity)),
-            (GROUND_TRUTH_OBSTACLES_TOPIC, self.ground_truth_obstacles(stamp, frame)),
-            (SCAN_TOPIC, self.laser_scan(stamp, frame.ranges)),
-            (IDEAL_SCAN_TOPIC, self.laser_scan(stamp, frame.ideal_ranges)),
-        ]
+                                                       frame.robot_velocity))]
+        if with_ground_truth_obstacles:
+            messages.append((GROUND_TRUTH_OBSTACLES_TOPIC, self.ground_truth_obstacles(stamp, frame)))
+        messages.append((SCAN_TOPIC, self.laser_scan(stamp, frame.ranges)))
+        messages.append((IDEAL_SCAN_TOPIC, self.laser_scan(stamp, frame.ideal_ranges)))
+        return messages

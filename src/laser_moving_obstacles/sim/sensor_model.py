@@ -33,7 +33,7 @@ def detection_range(scanner, materials, incidence_cos):
     specular = incidence_cos >= _SPECULAR_COS[materials]
     reflectivity = np.where(specular, _SPECULAR_REFLECTIVITY[materials], reflectivity)
     power = reflectivity * incidence_cos / scanner.reference_reflectivity
-    detect = scanner.range_max * np.sqrt(np.clip(power, 0.0, 1.0))
+    detect = scanner.range_max * np.sqrt(np.minimum(np.maximum(power, 0.0), 1.0))
     return np.where(incidence_cos >= scanner.incidence_cos_min, detect, 0.0)
 
 
@@ -55,11 +55,9 @@ def measured_ranges(scanner, hits, rng):
     """Noisy ranges of one scan. Draws a fixed number of random values per beam, so one seed
     gives the same stream whatever the scene."""
     count = len(hits.ranges)
-    uniform_drop = rng.random(count)
+    uniform_drop, uniform_mix, weight_mix, uniform_side = rng.random((4, count))
+    side_mix = uniform_side < 0.5
     gaussian = rng.standard_normal(count)
-    uniform_mix = rng.random(count)
-    weight_mix = rng.random(count)
-    side_mix = rng.random(count) < 0.5
 
     exact = hits.ranges
     materials = np.where(hits.materials >= 0, hits.materials, len(MATERIAL_NAMES))

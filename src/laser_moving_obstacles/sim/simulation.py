@@ -1,6 +1,7 @@
 """One simulation run: for each scan, the sensor's pose at every beam, ray casting, the sensor
 model, wheel odometry and the ground truth. ROS-free; ros_messages.py turns frames into messages."""
 from dataclasses import dataclass
+import math
 
 import numpy as np
 
@@ -65,7 +66,7 @@ class Simulator:
         self._present_cache = {}
         self.beam_offsets = np.arange(self.scanner.beams) * self.scanner.time_increment
         self.beam_angles = self.scanner.beam_angles()
-        self._last_time = None
+        self._last = None  # (stamp, odometer, heading) of the previous scan
         static = world.static_objects
         self._static_ids = np.array([o.id for o in static], dtype=int)
         self._static_positions = np.array([o.position for o in static]).reshape(-1, 2)
@@ -108,42 +109,44 @@ class Simulator:
         directions = sensor_poses[:, 2] + self.beam_angles
 
         moving = world.moving_objects
-        present = np.array([o.obstacle.path.exists(np.array([stamp]))[0] for o in moving], dtype=bool)
+        present = np.array([o.obstacle.path.appear <= stamp < o.obstacle.path.leave for o in moving],
+                           dtype=bool)
         subset, bodies = self._moving_subset(present)
-        body_poses = np.zeros((0, scanner.beams, 3))
+        # obstacle states at the sweep's first and last beam, and a displacement window earlier
+        state_times = np.array([times[0], times[-1], stamp - self.displacement_window])
+        states = {i: moving[i].obstacle.path.state(state_times) for i in np.flatnonzero(present)}
+        body_poses = np.zeros((0, 2, 3))
         if len(bodies):
-            all_poses = []
-            for index in np.flatnonzero(present):
-                all_poses.append(moving[index].obstacle.body_poses(times))
-            body_poses = np.concatenate(all_poses, axis=0)
+            body_poses = np.concatenate([moving[i].obstacle.body_poses(state)[:, :2]
+                                         for i, state in states.items()], axis=0)
         hits = cast_rays(sensor_poses[:, :2], directions, self.static_primitives, subset, body_poses)
         ranges = measured_ranges(scanner, hits, self.noise_rng)
         ideal = ideal_ranges(scanner, hits)
 
         # wheel odometry from the true motion since the previous scan
-        if self._last_time is None:
+        travelled = float(world.robot.distance(times[:1])[0])
+        heading = float(robot_poses[0, 2])
+        if self._last is None:
             distance_step = heading_step = dt = 0.0
         else:
-            before_after = world.robot.poses(np.array([self._last_time, stamp]))
-            travelled = world.robot.distance(np.array([self._last_time, stamp]))
-            distance_step = travelled[1] - travelled[0]
-            heading_step = before_after[1, 2] - before_after[0, 2]
-            dt = stamp - self._last_time
-        self._last_time = stamp
+            distance_step = travelled - self._last[1]
+            heading_step = heading - self._last[2]
+            dt = stamp - self._last[0]
+        self._last = (stamp, travelled, heading)
         odom_pose = self.odometry.update(distance_step, heading_step, dt)
 
         return SimFrame(
             stamp=stamp, ranges=ranges, ideal_ranges=ideal, robot_pose=robot_poses[0],
             robot_velocity=world.robot.velocities(np.array([stamp]))[0], sensor_pose=sensor_poses[0],
             mount_pose=mount, odom_pose=odom_pose, odom_velocity=self.odometry.velocity.copy(),
-            objects=self._truth(stamp, present, hits.objects))
+            objects=self._truth(states, hits.objects))
 
-    def _truth(self, stamp, present, hit_objects):
+    def _truth(self, states, hit_objects):
+        """ObjectTruth from the PathStates (at the stamp, the sweep's end, and displacement_window
+        before the stamp) of the moving obstacles present, by index."""
         moving = self.world.moving_objects
         object_count = len(self._static_ids) + len(moving)
         beams = np.bincount(hit_objects[hit_objects >= 0], minlength=object_count)
-        now = np.array([stamp])
-        before = np.array([stamp - self.displacement_window])
         ids = [self._static_ids]
         positions = [self._static_positions]
         velocities = [np.zeros((len(self._static_ids), 2))]
@@ -152,16 +155,16 @@ class Simulator:
         outlines = list(self._static_outlines)
         first_seen = [np.zeros(len(self._static_ids))]
         beam_counts = [beams[:len(self._static_ids)]]
-        for index in np.flatnonzero(present):
+        for index, state in states.items():
             obj = moving[index]
             path = obj.obstacle.path
-            position = path.positions(now)
             ids.append(np.array([obj.id]))
-            positions.append(position)
-            velocities.append(path.velocities(now))
-            displacements.append(np.hypot(*(position - path.positions(before))[0])[None])
+            positions.append(state.positions[:1])
+            velocities.append(state.velocities[:1])
+            step = state.positions[0] - state.positions[2]
+            displacements.append(np.array([math.hypot(step[0], step[1])]))
             kinds.append(obj.kind)
-            outlines.append(obj.obstacle.outline(now))
+            outlines.append(obj.obstacle.outline(state))
             first_seen.append(np.array([path.appear]))
             beam_counts.append(beams[len(self._static_ids) + index:len(self._static_ids) + index + 1])
         velocity = np.concatenate(velocities)

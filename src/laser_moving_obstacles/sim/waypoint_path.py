@@ -1,8 +1,18 @@
 """Piecewise-linear motion of an obstacle through waypoints, with a start time, waits, an
 optional loop, and the interval in which the obstacle exists (appears and leaves)."""
+from dataclasses import dataclass
 import math
 
 import numpy as np
+
+
+@dataclass
+class PathState:
+    """Where an obstacle is and how it moves at some times (see WaypointPath.state)."""
+    positions: np.ndarray
+    headings: np.ndarray
+    velocities: np.ndarray
+    distances: np.ndarray
 
 
 class WaypointPath:
@@ -52,50 +62,30 @@ class WaypointPath:
         self.initial_heading = heading[0] if len(heading) else 0.0
         self.period = self.knot_time[-1] - self.knot_time[0] if loop else 0.0
 
-    def _local_time(self, times):
-        times = np.asarray(times, dtype=float)
-        if self.loop and self.period > 0.0:
-            start = self.knot_time[0]
-            times = np.where(times > start, start + np.mod(times - start, self.period), times)
-        return times
-
-    def _interval(self, local):
-        return np.searchsorted(self.knot_time, local, side='right') - 1
-
     def exists(self, times):
         """True where the obstacle is in the world (appear <= t < leave)."""
         times = np.asarray(times, dtype=float)
         return (times >= self.appear) & (times < self.leave)
 
-    def positions(self, times):
-        """(N, 2) m."""
-        local = self._local_time(times)
-        return np.stack([np.interp(local, self.knot_time, self.knot_xy[:, 0]),
-                         np.interp(local, self.knot_time, self.knot_xy[:, 1])], axis=-1)
-
-    def velocities(self, times):
-        """(N, 2) m/s, zero before the start, while waiting and after the end."""
-        interval = self._interval(self._local_time(times))
-        inside = (interval >= 0) & (interval < len(self.interval_velocity))
-        index = np.clip(interval, 0, max(len(self.interval_velocity) - 1, 0))
-        if not len(self.interval_velocity):
-            return np.zeros((len(np.atleast_1d(times)), 2))
-        return np.where(inside[:, None], self.interval_velocity[index], 0.0)
-
-    def headings(self, times):
-        """rad, direction of travel (the last one while standing)."""
-        interval = self._interval(self._local_time(times))
-        if not len(self.interval_heading):
-            return np.zeros(len(np.atleast_1d(times)))
-        index = np.clip(interval, 0, len(self.interval_heading) - 1)
-        return self.interval_heading[index]
-
-    def distances(self, times):
-        """m walked since the start (over all loops)."""
+    def state(self, times):
+        """PathState at times (s): positions (N, 2) m, headings (N,) rad (direction of travel,
+        the last one while standing), velocities (N, 2) m/s (zero before the start, while
+        waiting and after the end) and distances (N,) m walked since the start."""
         times = np.asarray(times, dtype=float)
-        local = self._local_time(times)
-        walked = np.interp(local, self.knot_time, self.knot_distance)
+        local = times
+        laps = 0.0
         if self.loop and self.period > 0.0:
-            laps = np.floor(np.maximum(times - self.knot_time[0], 0.0) / self.period)
-            walked = walked + laps * self.knot_distance[-1]
-        return walked
+            since = np.maximum(times - self.knot_time[0], 0.0)
+            laps = np.floor(since / self.period)
+            local = np.where(times > self.knot_time[0], self.knot_time[0] + since - laps * self.period, times)
+        positions = np.stack([np.interp(local, self.knot_time, self.knot_xy[:, 0]),
+                              np.interp(local, self.knot_time, self.knot_xy[:, 1])], axis=-1)
+        distances = np.interp(local, self.knot_time, self.knot_distance) + laps * self.knot_distance[-1]
+        intervals = len(self.interval_heading)
+        if intervals == 0:
+            return PathState(positions, np.zeros(len(times)), np.zeros((len(times), 2)), distances)
+        interval = np.searchsorted(self.knot_time, local, side='right') - 1
+        index = np.minimum(np.maximum(interval, 0), intervals - 1)
+        inside = (interval >= 0) & (interval < intervals)
+        velocities = self.interval_velocity[index] * inside[:, None]
+        return PathState(positions, self.interval_heading[index], velocities, distances)
