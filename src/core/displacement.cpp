@@ -1,5 +1,7 @@
 #include "laser_moving_obstacles/core/displacement.h"
 
+#include <algorithm>
+
 namespace laser_moving_obstacles {
 
 namespace {
@@ -63,6 +65,7 @@ const std::vector<ObjectDisplacement>& DisplacementEstimator::estimate(
     const std::vector<SignificantPoint>& previous_points, const std::vector<Point2>& moved_previous,
     const ScanFeatures& current, const std::vector<SignificantPointPair>& pairs) {
   displacements_.assign(current.objects.size(), ObjectDisplacement());
+  samples_.clear();
   const std::vector<SignificantPoint>& current_points = current.significant_points;
   for (const SignificantPointPair& pair : pairs) {
     const SignificantPoint& previous_point = previous_points[pair.previous];
@@ -86,6 +89,7 @@ const std::vector<ObjectDisplacement>& DisplacementEstimator::estimate(
     ObjectDisplacement& object = displacements_[current_point.object];
     object.mean += *displacement;
     ++object.pairs;
+    samples_.push_back(PairSample{current_point.object, !v1.apparent && !v2.apparent, *displacement});
     if (!v1.apparent && !v2.apparent) {
       object.real_mean += *displacement;
       ++object.real_pairs;
@@ -94,6 +98,26 @@ const std::vector<ObjectDisplacement>& DisplacementEstimator::estimate(
   for (ObjectDisplacement& object : displacements_) {  // eq. 15
     if (object.pairs > 0) object.mean /= static_cast<double>(object.pairs);
     if (object.real_pairs > 0) object.real_mean /= static_cast<double>(object.real_pairs);
+  }
+  // Medians: the samples grouped by object, real ones first.
+  std::sort(samples_.begin(), samples_.end(), [](const PairSample& a, const PairSample& b) {
+    return a.object != b.object ? a.object < b.object : a.real > b.real;
+  });
+  for (std::size_t first = 0; first < samples_.size();) {
+    std::size_t last = first;
+    while (last < samples_.size() && samples_[last].object == samples_[first].object) ++last;
+    std::size_t end = first;
+    while (end < last && samples_[end].real) ++end;
+    if (end == first) end = last;  // no real pair: all of them
+    for (int axis = 0; axis < 2; ++axis) {
+      component_.clear();
+      for (std::size_t k = first; k < end; ++k) component_.push_back(samples_[k].displacement[axis]);
+      std::sort(component_.begin(), component_.end());
+      const std::size_t n = component_.size();
+      displacements_[samples_[first].object].robust[axis] =
+          n % 2 ? component_[n / 2] : 0.5 * (component_[n / 2 - 1] + component_[n / 2]);
+    }
+    first = last;
   }
   return displacements_;
 }

@@ -129,9 +129,10 @@ const std::vector<TrackedObject>& ObjectTracker::update(
     const bool has_history = track.object.observations > 0;
     if (has_history && object < displacements.size() && displacements[object].pairs > 0) {
       const ObjectDisplacement& displacement = displacements[object];
-      const bool use_real = params_.mode == ClassificationMode::RateIndependent &&
-                            displacement.real_pairs > 0;
-      const Eigen::Vector2d in_sensor_frame = use_real ? displacement.real_mean : displacement.mean;
+      // The paper averages every pair (eq. 15); the default takes the robust median of the real
+      // pairs, so that apparent points and points wandering along curved outlines do not count.
+      const Eigen::Vector2d in_sensor_frame =
+          params_.mode == ClassificationMode::PaperFaithful ? displacement.mean : displacement.robust;
       addSample(track, stamp, sensor_pose.rotate(in_sensor_frame), displacement.real_pairs > 0);
     }
     track.last_stamp = stamp;
@@ -189,19 +190,29 @@ void ObjectTracker::classify(Track& track, double stamp) const {
     return;
   }
 
-  // Velocity over the window; its covariance from the scatter of the displacements about it.
-  // Displacements are differences of positions, so position noise cancels in their sum but for
-  // the window's two ends: Cov(sum) = scatter + 2 sigma^2 (eq. 15's per-scan means are the samples).
+  // Velocity over the window. The covariance of the summed displacement follows from the
+  // residuals e_i of the samples about it, with their lag-1 autocovariance: when the same points
+  // are matched scan after scan the displacements are differences of positions and their noise
+  // cancels in the sum (C1 = -C0 / 2 gives Cov = C0), when the matched points change it does not
+  // (C1 = 0 gives n C0). Never below the noise of the window's two end positions, 2 sigma^2.
   const Eigen::Vector2d velocity = sum / duration;
-  Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
-  for (const DisplacementSample& sample : track.samples) {
+  Eigen::Matrix2d lag0 = Eigen::Matrix2d::Zero(), lag1 = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d previous_residual = Eigen::Vector2d::Zero();
+  for (std::size_t i = 0; i < count; ++i) {
+    const DisplacementSample& sample = track.samples[i];
     const Eigen::Vector2d residual = sample.displacement - velocity * sample.duration;
-    scatter += residual * residual.transpose();
+    lag0 += residual * residual.transpose();
+    if (i > 0) lag1 += 0.5 * (residual * previous_residual.transpose() + previous_residual * residual.transpose());
+    previous_residual = residual;
   }
-  if (count > 1) scatter /= static_cast<double>(count - 1);
   const double position_variance = params_.position_sigma * params_.position_sigma;
-  const Eigen::Matrix2d sum_covariance =
-      scatter + 2.0 * position_variance * Eigen::Matrix2d::Identity();
+  const Eigen::Matrix2d floor = 2.0 * position_variance * Eigen::Matrix2d::Identity();
+  Eigen::Matrix2d sum_covariance = lag0 + 2.0 * lag1;
+  // Keep it positive: no less than the floor along either principal direction.
+  const double a = sum_covariance(0, 0), b = sum_covariance(0, 1), c = sum_covariance(1, 1);
+  const double smallest = 0.5 * (a + c) - std::hypot(0.5 * (a - c), b);
+  if (smallest < 0.0) sum_covariance -= smallest * Eigen::Matrix2d::Identity();
+  sum_covariance += floor;
   object.velocity = velocity;
   object.velocity_covariance = sum_covariance / (duration * duration);
 

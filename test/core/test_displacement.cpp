@@ -119,8 +119,25 @@ TEST(ObjectDisplacementTest, MovedAndUnmovedObjectsWhileTheRobotMoves) {  // eq.
   EXPECT_EQ(displacements[0].real_pairs, 3u);
   EXPECT_NEAR(displacements[0].mean.x(), expected.x(), kTolerance);
   EXPECT_NEAR(displacements[0].mean.y(), expected.y(), kTolerance);
+  EXPECT_NEAR(displacements[0].robust.x(), expected.x(), kTolerance);
+  EXPECT_NEAR(displacements[0].robust.y(), expected.y(), kTolerance);
   EXPECT_EQ(displacements[1].pairs, 2u);
   EXPECT_NEAR(displacements[1].mean.norm(), 0.0, kTolerance);
+}
+
+TEST(ObjectDisplacementTest, RobustDisplacementIgnoresAPointWanderingAlongTheOutline) {
+  // A round pillar: its two outline points stay, the point between them slides 8 cm along the arc.
+  const WorldObject before = realObject({{2.0, 0.0}, {1.9, 0.2}, {2.0, 0.4}});
+  const WorldObject after = realObject({{2.0, 0.0}, {1.93, 0.28}, {2.0, 0.4}});
+  Scene scene;
+  scene.previous = makeFeatures({before});
+  scene.current = makeFeatures({after});
+  SignificantPointMatcher matcher;
+  DisplacementEstimator estimator;
+  const auto& d = estimate(scene, matcher, estimator);
+  EXPECT_NEAR(d[0].mean.x(), 0.03 / 3.0, kTolerance);  // eq. 15 feels it
+  EXPECT_NEAR(d[0].mean.y(), 0.08 / 3.0, kTolerance);
+  EXPECT_NEAR(d[0].robust.norm(), 0.0, kTolerance);   // the median does not
 }
 
 TEST(ObjectDisplacementTest, OcclusionShadowOnAWallIsNotADisplacement) {
@@ -163,6 +180,8 @@ TEST(ObjectDisplacementTest, RealPointsOfAMovingObjectKeepTheirFullDisplacement)
   EXPECT_NEAR(d[0].real_mean.y(), 0.1, kTolerance);
   EXPECT_NEAR(d[0].mean.x(), (0.1 + 0.1 + 0.0) / 3.0, kTolerance);  // apparent pair: (0, 0.1)
   EXPECT_NEAR(d[0].mean.y(), (0.1 + 0.1 + 0.1) / 3.0, kTolerance);
+  EXPECT_NEAR(d[0].robust.x(), 0.1, kTolerance);  // the median of the real pairs
+  EXPECT_NEAR(d[0].robust.y(), 0.1, kTolerance);
 }
 
 }  // namespace

@@ -203,6 +203,7 @@ TEST(ObjectTracker, DisplacementSeenOnlyThroughApparentPointsIsNotMovingByDefaul
     for (std::uint32_t k = 0; k < features.significant_points.size(); ++k) pairs.push_back({k, k, 0.f});
     ObjectDisplacement displacement;
     displacement.mean = Eigen::Vector2d(0.1, 0.0);
+    displacement.robust = displacement.mean;
     displacement.pairs = static_cast<std::uint32_t>(pairs.size());
     displacement.real_pairs = 0;
     ObstacleState state = ObstacleState::Unknown;

@@ -40,6 +40,9 @@ std::optional<Eigen::Vector2d> pairDisplacement(const PairEnd& v1, const PairEnd
 struct ObjectDisplacement {
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();       ///< m, eq. 15 over all its pairs
   Eigen::Vector2d real_mean = Eigen::Vector2d::Zero();  ///< m, eq. 15 over its real-real pairs
+  /// m, component-wise median over the real-real pairs (over all pairs when none is real): a
+  /// robust eq. 15 that one significant point wandering along a curved outline cannot move.
+  Eigen::Vector2d robust = Eigen::Vector2d::Zero();
   std::uint32_t pairs = 0;       ///< pairs with a displacement
   std::uint32_t real_pairs = 0;  ///< of which both points are real
 };
@@ -58,7 +61,14 @@ class DisplacementEstimator {
   const std::vector<ObjectDisplacement>& displacements() const { return displacements_; }
 
  private:
+  struct PairSample {
+    std::uint32_t object;
+    bool real;
+    Eigen::Vector2d displacement;
+  };
   std::vector<ObjectDisplacement> displacements_;
+  std::vector<PairSample> samples_;
+  std::vector<double> component_;
 };
 
 }  // namespace laser_moving_obstacles

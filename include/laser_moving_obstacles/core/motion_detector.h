@@ -1,0 +1,91 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "laser_moving_obstacles/core/correspondence.h"
+#include "laser_moving_obstacles/core/displacement.h"
+#include "laser_moving_obstacles/core/laser_odometry.h"
+#include "laser_moving_obstacles/core/object_tracker.h"
+#include "laser_moving_obstacles/core/pose2.h"
+#include "laser_moving_obstacles/core/scan_features.h"
+
+namespace laser_moving_obstacles {
+
+struct MotionDetectorParams {
+  LaserOdometryParams odometry;
+  ObjectTrackerParams tracker;
+  /// m, significant points farther apart than this (plus the motion allowed below) are not paired.
+  double match_distance = 0.15;
+  /// m/s, fastest object to follow: the pairing gate grows by this speed times the scan interval.
+  double max_object_speed = 2.5;
+  /// m, the gate never exceeds this, however long the interval.
+  double max_match_distance = 1.0;
+  /// s, a longer gap between scans restarts tracking (the odometry goes on).
+  double max_scan_interval = 5.0;
+};
+
+/// Why the pipeline restarted on a scan.
+enum class DetectorReset : std::uint8_t {
+  None,
+  FirstScan,
+  TimeWentBackwards,  ///< a bag looping, or a clock reset: odometry and tracks restart
+  LongGap,            ///< more than max_scan_interval since the previous scan: tracks restart
+};
+
+/// s, wall-clock time spent in each stage of one scan.
+struct StageTimings {
+  double odometry = 0.0;
+  double correspondence = 0.0;
+  double displacement = 0.0;
+  double tracking = 0.0;
+  double total() const { return odometry + correspondence + displacement + tracking; }
+};
+
+struct DetectionResult {
+  double stamp = 0.0;                     ///< s, of the scan
+  OdometryEstimate odometry;              ///< pose of the scan's frame in the odometry frame
+  std::vector<TrackedObject> objects;     ///< one per object of the scan, in object order
+  std::vector<std::uint32_t> moving_beams;  ///< beams on MOVING objects, ascending
+  StageTimings timings;
+  DetectorReset reset = DetectorReset::None;
+  /// True when the scan had the previous scan's stamp: it was ignored, the rest is unchanged.
+  bool skipped = false;
+};
+
+/// The second half of the paper for one scan: laser odometry, correspondence of significant
+/// points (Fig. 21), displacements (eqs. 11-15) and tracking with classification (eq. 16).
+/// Takes the perception's ScanFeatures of a scan (its points feed the odometry) and returns
+/// everything the outputs need. ROS-free; the nodelet only converts messages.
+class MotionDetector {
+ public:
+  explicit MotionDetector(const MotionDetectorParams& params = MotionDetectorParams());
+
+  const MotionDetectorParams& params() const { return params_; }
+  void setParams(const MotionDetectorParams& params);
+
+  /// One scan. `stamp` in s; `prior_motion`: the sensor's motion since the previous scan (in the
+  /// previous sensor frame) from wheel odometry, when known. Valid until the next call.
+  const DetectionResult& process(const ScanFeatures& features, double stamp,
+                                 const std::optional<Pose2>& prior_motion = std::nullopt);
+
+  const DetectionResult& result() const { return result_; }
+  const std::vector<SignificantPointPair>& pairs() const { return matcher_.pairs(); }
+  /// Forgets odometry and tracks; the next scan starts at the origin.
+  void reset();
+
+ private:
+  MotionDetectorParams params_;
+  LaserOdometry odometry_;
+  SignificantPointMatcher matcher_;
+  DisplacementEstimator displacement_;
+  ObjectTracker tracker_;
+  DetectionResult result_;
+  std::vector<SignificantPoint> previous_points_;
+  Pose2 previous_pose_;
+  double previous_stamp_ = 0.0;
+  bool has_previous_ = false;
+};
+
+}  // namespace laser_moving_obstacles

@@ -1,0 +1,175 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "laser_moving_obstacles/core/motion_detector.h"
+#include "laser_moving_obstacles/core/scan_perception.h"
+#include "synthetic_room.h"
+
+namespace laser_moving_obstacles {
+namespace {
+
+using testing_support::furnishedRoom;
+using testing_support::seenFrom;
+using testing_support::Shape;
+using testing_support::SyntheticScanner;
+
+/// One of the paper's four test scenarios in the furnished room, 40 Hz UTM-30LX with 1 cm noise.
+struct Scenario {
+  bool robot_moves = false;
+  bool obstacle_moves = false;
+};
+
+struct ScenarioResult {
+  int scans = 0;
+  double latency = std::numeric_limits<double>::infinity();  ///< s from motion onset to MOVING
+  int moving_scans_missed = 0;     ///< scans after the first MOVING, while moving, not MOVING
+  int false_moving_objects = 0;    ///< MOVING objects away from the obstacle, summed over scans
+  int fallbacks = 0;
+  Pose2 odometry_error;
+};
+
+constexpr double kRate = 40.0;           // Hz
+constexpr double kDuration = 4.0;        // s
+constexpr double kOnset = 1.5;           // s, when the obstacle starts to move
+constexpr double kObstacleSpeed = 1.0;   // m/s
+constexpr double kObstacleRadius = 0.15; // m, a person's torso or a pair of legs
+
+Eigen::Vector2d obstacleAt(const Scenario& scenario, double t) {
+  const double travelled = scenario.obstacle_moves && t > kOnset ? kObstacleSpeed * (t - kOnset) : 0.0;
+  return Eigen::Vector2d(0.5, -1.8 + travelled);
+}
+
+Pose2 robotAt(const Scenario& scenario, double t) {
+  const Pose2 start(-2.5, 0.3, 0.0);
+  return scenario.robot_moves ? start * Pose2(0.5 * t, 0.0, 0.1 * t) : start;
+}
+
+ScenarioResult run(const Scenario& scenario) {
+  SyntheticScanner scanner;
+  scanner.noise_sigma = 0.01;
+  ScanPerception perception;
+  MotionDetector detector;
+  ScenarioResult result;
+  const Pose2 odom_origin = robotAt(scenario, 0.0);
+  for (int scan = 0; scan <= static_cast<int>(kDuration * kRate); ++scan) {
+    const double t = scan / kRate;
+    std::vector<Shape> world = furnishedRoom();
+    const Eigen::Vector2d obstacle = obstacleAt(scenario, t);
+    world.push_back(Shape::circle(obstacle, kObstacleRadius));
+    scanner.seed = static_cast<unsigned>(scan + 1);
+    const Pose2 sensor = robotAt(scenario, t);
+    const std::vector<float> ranges = scanner.scan(seenFrom(world, sensor));
+    const ScanFeatures& features = perception.process(ScanView(ranges, scanner.geometry));
+    const DetectionResult& detection = detector.process(features, t);
+    ++result.scans;
+    result.fallbacks += isFallback(detection.odometry.status);
+
+    const Eigen::Vector2d obstacle_in_odom = odom_origin.inverse().transform(obstacle);
+    bool obstacle_moving = false, obstacle_seen = false;
+    for (const TrackedObject& object : detection.objects) {
+      const double distance = (object.position - obstacle_in_odom).norm();
+      if (distance < 2.0 * kObstacleRadius) {
+        obstacle_seen = true;
+        obstacle_moving |= object.state == ObstacleState::Moving;
+      } else if (distance > 4.0 * kObstacleRadius && object.state == ObstacleState::Moving) {
+        ++result.false_moving_objects;
+      }
+    }
+    const bool obstacle_is_moving = scenario.obstacle_moves && t > kOnset;
+    if (obstacle_moving && std::isinf(result.latency)) result.latency = t - kOnset;
+    if (obstacle_is_moving && obstacle_seen && !obstacle_moving && std::isfinite(result.latency))
+      ++result.moving_scans_missed;
+    if (!obstacle_is_moving && obstacle_moving) ++result.false_moving_objects;
+    result.odometry_error = (odom_origin.inverse() * sensor).inverse() * detection.odometry.pose;
+  }
+  return result;
+}
+
+void expectScenario(const Scenario& scenario) {
+  const ScenarioResult result = run(scenario);
+  EXPECT_EQ(result.false_moving_objects, 0);
+  EXPECT_EQ(result.fallbacks, 0);
+  EXPECT_LT(result.odometry_error.distance(), 0.03);
+  EXPECT_LT(std::fabs(result.odometry_error.yaw), 0.01);
+  if (scenario.obstacle_moves) {
+    EXPECT_GE(result.latency, 0.0);
+    EXPECT_LE(result.latency, 0.5);
+    EXPECT_EQ(result.moving_scans_missed, 0);
+  } else {
+    EXPECT_TRUE(std::isinf(result.latency));
+  }
+}
+
+TEST(MotionDetectorScenario, StaticRobotStaticScene) { expectScenario({false, false}); }
+TEST(MotionDetectorScenario, MovingRobotStaticScene) { expectScenario({true, false}); }
+TEST(MotionDetectorScenario, StaticRobotMovingObstacle) { expectScenario({false, true}); }
+TEST(MotionDetectorScenario, MovingRobotMovingObstacle) { expectScenario({true, true}); }
+
+ScanFeatures roomFeatures(ScanPerception& perception, const SyntheticScanner& scanner, const Pose2& pose) {
+  const std::vector<float> ranges = scanner.scan(seenFrom(furnishedRoom(), pose));
+  return perception.process(ScanView(ranges, scanner.geometry));
+}
+
+TEST(MotionDetector, TimeGoingBackwardsResetsAndADuplicateStampIsSkipped) {
+  SyntheticScanner scanner;
+  ScanPerception perception;
+  MotionDetector detector;
+  EXPECT_EQ(detector.process(roomFeatures(perception, scanner, Pose2()), 10.0).reset, DetectorReset::FirstScan);
+  const auto& moved = detector.process(roomFeatures(perception, scanner, Pose2(0.05, 0.0, 0.0)), 10.1);
+  EXPECT_EQ(moved.reset, DetectorReset::None);
+  EXPECT_NEAR(moved.odometry.pose.x, 0.05, 0.01);
+  const std::uint32_t id = moved.objects.at(0).id;
+  EXPECT_TRUE(detector.process(roomFeatures(perception, scanner, Pose2(0.05, 0.0, 0.0)), 10.1).skipped);
+  const auto& looped = detector.process(roomFeatures(perception, scanner, Pose2(0.05, 0.0, 0.0)), 2.0);
+  EXPECT_EQ(looped.reset, DetectorReset::TimeWentBackwards);
+  EXPECT_EQ(looped.odometry.status, OdometryStatus::First);
+  EXPECT_EQ(looped.odometry.pose.distance(), 0.0);
+  for (const TrackedObject& object : looped.objects) EXPECT_NE(object.id, id);
+  const auto& gap = detector.process(roomFeatures(perception, scanner, Pose2(0.05, 0.0, 0.0)), 60.0);
+  EXPECT_EQ(gap.reset, DetectorReset::LongGap);
+  for (const TrackedObject& object : gap.objects) EXPECT_EQ(object.observations, 1u);
+}
+
+TEST(MotionDetector, EmptyAndResizedScansKeepItRunning) {
+  SyntheticScanner scanner;
+  ScanPerception perception;
+  MotionDetector detector;
+  detector.process(roomFeatures(perception, scanner, Pose2()), 0.0);
+  const auto& empty = detector.process(ScanFeatures(), 0.025);
+  EXPECT_TRUE(empty.objects.empty());
+  EXPECT_TRUE(empty.moving_beams.empty());
+  EXPECT_EQ(empty.odometry.status, OdometryStatus::TooFewPoints);
+  SyntheticScanner coarse;  // the same scanner at half the resolution
+  coarse.beams = 541;
+  coarse.geometry.angle_increment *= 2.0f;
+  const auto& resized = detector.process(roomFeatures(perception, coarse, Pose2()), 0.05);
+  EXPECT_FALSE(resized.objects.empty());
+  EXPECT_NEAR(resized.odometry.pose.distance(), 0.0, 0.01);
+}
+
+TEST(MotionDetector, BeamsOfMovingObjectsAreListed) {
+  SyntheticScanner scanner;
+  ScanPerception perception;
+  MotionDetector detector;
+  const DetectionResult* last = nullptr;
+  for (int scan = 0; scan <= 40; ++scan) {
+    const double t = scan / kRate;
+    std::vector<Shape> world = furnishedRoom();
+    world.push_back(Shape::circle(Eigen::Vector2d(0.5, -1.8 + 1.0 * t), kObstacleRadius));
+    const std::vector<float> ranges = scanner.scan(world);
+    last = &detector.process(perception.process(ScanView(ranges, scanner.geometry)), t);
+  }
+  ASSERT_FALSE(last->moving_beams.empty());
+  const Eigen::Vector2d centre(0.5, -0.8);
+  for (std::uint32_t beam : last->moving_beams) {
+    const double angle = scanner.angle(beam);
+    const std::vector<float> ranges = scanner.scan({Shape::circle(centre, kObstacleRadius)});
+    EXPECT_TRUE(std::isfinite(ranges[beam])) << "beam " << beam << " at " << angle << " rad is not on the obstacle";
+  }
+  EXPECT_GT(last->timings.total(), 0.0);
+}
+
+}  // namespace
+}  // namespace laser_moving_obstacles
