@@ -222,6 +222,10 @@ const OdometryEstimate& LaserOdometry::update(const Point2* points, std::size_t 
     status = OdometryStatus::TooFewPoints;
   } else {
     const Pose2 relative_guess = key_pose_.inverse() * guess;
+    std::size_t decimation = std::max<std::size_t>(1, params_.decimation);
+    if (params_.max_icp_points > 0)
+      decimation = std::max(decimation, (usable + params_.max_icp_points - 1) / params_.max_icp_points);
+    matcher.icp.options.corresponding_points_decimation = static_cast<std::uint32_t>(decimation);
     mrpt::slam::CICP::TReturnInfo info;
     const mrpt::poses::CPosePDF::Ptr result = matcher.icp.Align(
         &matcher.keyMap(), &matcher.currentMap(),

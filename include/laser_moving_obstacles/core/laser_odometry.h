@@ -40,7 +40,10 @@ struct LaserOdometryParams {
   double initial_match_angle = 0.15 * M_PI / 180.0;  ///< rad, CICP thresholdAng
   double threshold_decay = 0.5;              ///< CICP ALFA
   double final_match_distance = 0.03;        ///< m, CICP smallestThresholdDist
-  unsigned decimation = 1;                   ///< CICP corresponding_points_decimation
+  unsigned decimation = 1;                   ///< CICP corresponding_points_decimation, at least
+  /// The decimation grows so that at most this many points of a scan look for a correspondence:
+  /// all of a 361-beam SICK, every third of a 1081-beam UTM-30LX (0 disables).
+  std::size_t max_icp_points = 400;
   double min_range = 0.0;  ///< m, points nearer to the sensor are ignored (the robot itself)
 
   // Key scan: matching against one reference scan until the sensor has moved this far removes
