@@ -93,9 +93,10 @@ if(benchmark_FOUND)
     get_filename_component(benchmark_name ${benchmark_source} NAME_WE)
     add_executable(${benchmark_name} ${benchmark_source})
     target_link_libraries(${benchmark_name} laser_moving_obstacles_core benchmark::benchmark)
+    target_compile_options(${benchmark_name} PRIVATE -Wall -Wextra)
   endforeach()
 else()
-  message(STATUS "Google Benchmark not found: benchmark_perception is not built (apt-get install libbenchmark-dev)")
+  message(STATUS "Google Benchmark not found: the benchmarks are not built (apt-get install libbenchmark-dev)")
 endif()
 
 # ---------------------------------------------------------------------------
