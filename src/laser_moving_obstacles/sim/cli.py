@@ -21,17 +21,40 @@ def parse_scanner_parameter(text):
     return name, int(number) if name == 'beams' else number
 
 
+def preset_name(text):
+    """A scanner preset name, or None for an empty string (launch files pass empty args)."""
+    if not text:
+        return None
+    if text not in PRESET_NAMES:
+        raise argparse.ArgumentTypeError('%r is not one of: %s' % (text, ', '.join(PRESET_NAMES)))
+    return text
+
+
+def optional_seconds(text):
+    """A positive duration in seconds, or None for an empty string."""
+    if not text:
+        return None
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError('%r is not a number of seconds' % text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError('must be positive')
+    return value
+
+
 def argument_parser():
     parser = argparse.ArgumentParser(
         prog='hokuyo_sim', description='Simulates a planar laser scanner (default Hokuyo UTM-30LX) in a '
         'world file, live on ROS topics with /clock, or into a bag with --output.')
     parser.add_argument('--world', help='world YAML file or the name of a shipped world')
-    parser.add_argument('--preset', choices=PRESET_NAMES, help="scanner preset (default: the world's)")
+    parser.add_argument('--preset', type=preset_name,
+                        help="scanner preset, one of %s (default or empty: the world's)" % ', '.join(PRESET_NAMES))
     parser.add_argument('--seed', type=int, default=0, help='random seed (default 0)')
     parser.add_argument('--scanner-param', action='append', default=[], type=parse_scanner_parameter,
                         metavar='NAME=VALUE', help='override a scanner parameter (SI units), repeatable')
     parser.add_argument('--output', help='write a bag here instead of publishing live')
-    parser.add_argument('--duration', type=float,
+    parser.add_argument('--duration', type=optional_seconds,
                         help="seconds to simulate (offline default: the world's duration; live: forever)")
     parser.add_argument('--rate', type=float, default=1.0, help='live speed, multiple of real time (default 1)')
     parser.add_argument('--time-origin', type=float, default=1.0,

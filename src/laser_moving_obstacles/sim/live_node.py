@@ -6,7 +6,7 @@ import rospy
 from rosgraph_msgs.msg import Clock
 from tf2_msgs.msg import TFMessage
 
-from .ros_messages import MessageFactory, NumpyLaserScan, ros_time
+from .ros_messages import MessageFactory, ros_time
 from .simulation import Simulator
 
 
@@ -28,8 +28,7 @@ class LiveSimulator:
 
     def _publisher(self, topic, message):
         if topic not in self.publishers:
-            data_class = NumpyLaserScan if isinstance(message, NumpyLaserScan) else type(message)
-            self.publishers[topic] = rospy.Publisher(topic, data_class, queue_size=10)
+            self.publishers[topic] = rospy.Publisher(topic, type(message), queue_size=10)
         return self.publishers[topic]
 
     def run(self):

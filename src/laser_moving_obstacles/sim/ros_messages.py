@@ -3,18 +3,14 @@ nav_msgs/Odometry), ground-truth pose and ground-truth obstacles."""
 from dataclasses import dataclass
 import math
 
-import numpy as np
 import rospy
 from geometry_msgs.msg import Point, Pose, Quaternion, TransformStamped, Vector3
 from laser_moving_obstacles.msg import MovingObstacle, MovingObstacleArray
 from nav_msgs.msg import Odometry
-from rospy.numpy_msg import numpy_msg
 from sensor_msgs.msg import LaserScan
 from tf2_msgs.msg import TFMessage
 
 from .stamps import split_time
-
-NumpyLaserScan = numpy_msg(LaserScan)
 
 # topic names (relative, remappable)
 SCAN_TOPIC = 'scan'
@@ -84,7 +80,7 @@ class MessageFactory:
 
     def laser_scan(self, stamp, ranges):
         s = self.scanner
-        message = NumpyLaserScan()
+        message = LaserScan()
         message.header.stamp = stamp
         message.header.frame_id = self.frames.laser
         message.angle_min = s.angle_min
@@ -94,8 +90,7 @@ class MessageFactory:
         message.scan_time = s.scan_time
         message.range_min = s.range_min
         message.range_max = s.range_max
-        message.ranges = ranges.astype(np.float32)
-        message.intensities = np.zeros(0, dtype=np.float32)
+        message.ranges = ranges.tolist()
         return message
 
     def static_transforms(self, frame, mount):
