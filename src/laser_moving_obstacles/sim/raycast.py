@@ -103,26 +103,25 @@ class _Hits:
 
 def _candidate_pairs(center_angle, half_width, beam_phi, reference_angle):
     """(primitive index, beam index) of every beam whose angle relative to the first beam lies in
-    [center - half_width, center + half_width] (mod 2 pi); half_width >= pi means every beam."""
+    [center - half_width, center + half_width] (mod 2 pi); half_width >= pi means every beam.
+    Pairs come ordered by primitive."""
     n = len(center_angle)
     lo = np.mod(center_angle - reference_angle, TWO_PI) - half_width
     hi = lo + 2.0 * half_width
     # the interval and its copies shifted by -2 pi and +2 pi never share a beam
-    lo_all = np.concatenate((lo - TWO_PI, lo, lo + TWO_PI))
-    hi_all = np.concatenate((hi - TWO_PI, hi, hi + TWO_PI))
-    full = np.concatenate((half_width >= np.pi,) * 3)
-    everything = np.zeros(3 * n, dtype=bool)
-    everything[n:2 * n] = full[:n]
+    shifts = np.array([-TWO_PI, 0.0, TWO_PI])
+    lo_all = lo[:, None] + shifts
+    hi_all = hi[:, None] + shifts
+    full = half_width >= np.pi
     lo_all[full] = np.inf
-    lo_all[everything] = -np.inf
-    hi_all[everything] = np.inf
-    starts = np.searchsorted(beam_phi, lo_all, side='left')
-    counts = np.maximum(np.searchsorted(beam_phi, hi_all, side='right') - starts, 0)
+    lo_all[full, 1] = -np.inf
+    hi_all[full, 1] = np.inf
+    starts = np.searchsorted(beam_phi, lo_all.ravel(), side='left')
+    counts = np.maximum(np.searchsorted(beam_phi, hi_all.ravel(), side='right') - starts, 0)
     total = int(counts.sum())
     if total == 0:
         return np.zeros(0, dtype=int), np.zeros(0, dtype=int)
-    primitive = np.concatenate((np.arange(n),) * 3)
-    pair_primitive = np.repeat(primitive, counts)
+    pair_primitive = np.repeat(np.arange(3 * n) // 3, counts)
     pair_beam = np.arange(total) + np.repeat(starts - (np.cumsum(counts) - counts), counts)
     return pair_primitive, pair_beam
 
@@ -178,7 +177,18 @@ def _intersect_circles(ox, oy, dx, dy, center, radius):
     return t, incidence_cos, valid
 
 
-def cast_rays(origins, directions, static_primitives, moving_primitives=None, body_poses=None):
+class StaticHitCache:
+    """Remembers the static primitives' hits of the last scan, reused while the sensor's beams
+    are exactly the same (a standing robot on a rigid mount)."""
+
+    def __init__(self):
+        self.origins = None
+        self.directions = None
+        self.parts = None
+
+
+def cast_rays(origins, directions, static_primitives, moving_primitives=None, body_poses=None,
+              static_cache=None):
     """Nearest hit of each beam.
 
     origins: (B, 2) m, world position of the sensor at each beam's time.
@@ -188,6 +198,7 @@ def cast_rays(origins, directions, static_primitives, moving_primitives=None, bo
     moving_primitives: Primitives in their bodies' frames; body_poses: (N, 2, 3), the pose
         (x, y, yaw) of each body at the first and at the last beam's time, interpolated
         linearly in between (exact for obstacles moving steadily during the sweep).
+    static_cache: optional StaticHitCache.
     """
     beam_count = len(directions)
     middle = beam_count // 2
@@ -197,29 +208,38 @@ def cast_rays(origins, directions, static_primitives, moving_primitives=None, bo
     sensor_shift = float(np.max(np.hypot(origins[:, 0] - middle_origin[0],
                                          origins[:, 1] - middle_origin[1])))
     margin = 2.0 * (beam_phi[-1] - beam_phi[0]) / max(beam_count - 1, 1)
-    ray_x, ray_y = np.cos(directions), np.sin(directions)
     origin_x, origin_y = origins[:, 0].copy(), origins[:, 1].copy()
     hits = _Hits()
 
+    reuse = (static_cache is not None and static_cache.parts is not None
+             and np.array_equal(static_cache.origins, origins)
+             and np.array_equal(static_cache.directions, directions))
+    # groups of primitives: (primitives, is_segment, ray function) with their angular intervals
+    groups = []
+    centers = []
+    halves = []
     p = static_primitives
-    if len(p.segment_start):
-        center, half = _segment_intervals(p.segment_start - middle_origin,
-                                          p.segment_end - middle_origin, sensor_shift, margin)
-        index, beam = _candidate_pairs(center, half, beam_phi, reference_angle)
-        t, cos, valid = _intersect_segments(origin_x.take(beam), origin_y.take(beam),
-                                            ray_x.take(beam), ray_y.take(beam),
-                                            p.segment_start[index], p.segment_end[index])
-        index = index[valid]
-        hits.add(beam[valid], t[valid], p.segment_object[index], p.segment_material[index], cos[valid])
-    if len(p.circle_center):
-        center, half = _circle_intervals(p.circle_center - middle_origin, p.circle_radius,
-                                         sensor_shift, margin)
-        index, beam = _candidate_pairs(center, half, beam_phi, reference_angle)
-        t, cos, valid = _intersect_circles(origin_x.take(beam), origin_y.take(beam),
-                                           ray_x.take(beam), ray_y.take(beam),
-                                           p.circle_center[index], p.circle_radius.take(index))
-        index = index[valid]
-        hits.add(beam[valid], t[valid], p.circle_object[index], p.circle_material[index], cos[valid])
+    if reuse:
+        hits.parts = list(static_cache.parts)
+    else:
+        ray_x, ray_y = np.cos(directions), np.sin(directions)
+
+        def world_rays(index, beam):
+            return origin_x.take(beam), origin_y.take(beam), ray_x.take(beam), ray_y.take(beam)
+
+        if len(p.segment_start):
+            center, half = _segment_intervals(p.segment_start - middle_origin,
+                                              p.segment_end - middle_origin, sensor_shift, margin)
+            groups.append((p, True, world_rays))
+            centers.append(center)
+            halves.append(half)
+        if len(p.circle_center):
+            center, half = _circle_intervals(p.circle_center - middle_origin, p.circle_radius,
+                                             sensor_shift, margin)
+            groups.append((p, False, world_rays))
+            centers.append(center)
+            halves.append(half)
+    static_groups = len(groups)
 
     p = moving_primitives
     if p is not None and (len(p.segment_start) or len(p.circle_center)):
@@ -236,13 +256,16 @@ def cast_rays(origins, directions, static_primitives, moving_primitives=None, bo
             return np.stack([c * x - s * y + middle_pose[body, 0] - middle_origin[0],
                              s * x + c * y + middle_pose[body, 1] - middle_origin[1]], axis=1)
 
-        def rays_in_body_frame(body, beam):
-            pose = first_pose[body] + fraction[beam, None] * pose_change[body]
-            c, s = np.cos(pose[:, 2]), np.sin(pose[:, 2])
-            rx = origin_x.take(beam) - pose[:, 0]
-            ry = origin_y.take(beam) - pose[:, 1]
-            local = directions.take(beam) - pose[:, 2]
-            return c * rx + s * ry, c * ry - s * rx, np.cos(local), np.sin(local)
+        def body_rays(body):
+            def rays(index, beam):
+                pair_body = body[index]
+                pose = first_pose[pair_body] + fraction[beam, None] * pose_change[pair_body]
+                c, s = np.cos(pose[:, 2]), np.sin(pose[:, 2])
+                rx = origin_x.take(beam) - pose[:, 0]
+                ry = origin_y.take(beam) - pose[:, 1]
+                local = directions.take(beam) - pose[:, 2]
+                return c * rx + s * ry, c * ry - s * rx, np.cos(local), np.sin(local)
+            return rays
 
         if len(p.segment_start):
             body = p.segment_body
@@ -250,22 +273,46 @@ def cast_rays(origins, directions, static_primitives, moving_primitives=None, bo
             shift = sensor_shift + body_shift[body] + body_turn[body] * lever
             center, half = _segment_intervals(to_relative(p.segment_start, body),
                                               to_relative(p.segment_end, body), shift, margin)
-            index, beam = _candidate_pairs(center, half, beam_phi, reference_angle)
-            t, cos, valid = _intersect_segments(*rays_in_body_frame(body[index], beam),
-                                                p.segment_start[index], p.segment_end[index])
-            index = index[valid]
-            hits.add(beam[valid], t[valid], p.segment_object[index], p.segment_material[index],
-                     cos[valid])
+            groups.append((p, True, body_rays(body)))
+            centers.append(center)
+            halves.append(half)
         if len(p.circle_center):
             body = p.circle_body
             shift = sensor_shift + body_shift[body] + body_turn[body] * np.hypot(*p.circle_center.T)
             center, half = _circle_intervals(to_relative(p.circle_center, body), p.circle_radius,
                                              shift, margin)
-            index, beam = _candidate_pairs(center, half, beam_phi, reference_angle)
-            t, cos, valid = _intersect_circles(*rays_in_body_frame(body[index], beam),
-                                               p.circle_center[index], p.circle_radius[index])
-            index = index[valid]
-            hits.add(beam[valid], t[valid], p.circle_object[index], p.circle_material[index],
-                     cos[valid])
+            groups.append((p, False, body_rays(body)))
+            centers.append(center)
+            halves.append(half)
 
+    if groups:
+        # one candidate search for all groups; pairs come ordered by primitive, so each group's
+        # pairs are one slice
+        sizes = np.array([len(c) for c in centers])
+        offsets = np.concatenate(([0], np.cumsum(sizes)))
+        index, beam = _candidate_pairs(np.concatenate(centers), np.concatenate(halves),
+                                       beam_phi, reference_angle)
+        bounds = np.searchsorted(index, offsets)
+        for g, (q, is_segment, rays) in enumerate(groups):
+            if g == static_groups and static_cache is not None and not reuse:
+                static_cache.origins, static_cache.directions = origins.copy(), directions.copy()
+                static_cache.parts = list(hits.parts)
+            group_index = index[bounds[g]:bounds[g + 1]] - offsets[g]
+            group_beam = beam[bounds[g]:bounds[g + 1]]
+            if not len(group_beam):
+                continue
+            ox, oy, dx, dy = rays(group_index, group_beam)
+            if is_segment:
+                t, cos, valid = _intersect_segments(ox, oy, dx, dy, q.segment_start[group_index],
+                                                    q.segment_end[group_index])
+                objects, materials = q.segment_object, q.segment_material
+            else:
+                t, cos, valid = _intersect_circles(ox, oy, dx, dy, q.circle_center[group_index],
+                                                   q.circle_radius.take(group_index))
+                objects, materials = q.circle_object, q.circle_material
+            kept = group_index[valid]
+            hits.add(group_beam[valid], t[valid], objects.take(kept), materials.take(kept), cos[valid])
+        if static_groups == len(groups) and static_cache is not None and not reuse:
+            static_cache.origins, static_cache.directions = origins.copy(), directions.copy()
+            static_cache.parts = list(hits.parts)
     return hits.nearest(beam_count)

@@ -52,11 +52,26 @@ class RobotTrajectory:
         return index, np.maximum(times - self.piece_start[index], 0.0)
 
     def poses(self, times):
-        """(N, 3) poses at times (s); yaw is continuous (not wrapped)."""
-        index, dt = self._piece(times)
+        """(N, 3) poses at times (s, increasing); yaw is continuous (not wrapped)."""
+        times = np.asarray(times, dtype=float)
+        first, last = self._piece(times[[0, -1]])[0]
+        if first == last:
+            # all times in one piece: its constants as scalars
+            index = first
+            dt = np.maximum(times - self.piece_start[index], 0.0)
+        else:
+            index, dt = self._piece(times)
         x0, y0, yaw0 = self.piece_pose[index].T
         v, omega = self.v[index], self.omega[index]
         yaw = yaw0 + omega * dt
+        if np.ndim(index) == 0:
+            if abs(omega) > _EPS:
+                x = x0 + v / omega * (np.sin(yaw) - math.sin(yaw0))
+                y = y0 - v / omega * (np.cos(yaw) - math.cos(yaw0))
+            else:
+                x = x0 + v * math.cos(yaw0) * dt
+                y = y0 + v * math.sin(yaw0) * dt
+            return np.stack([x, y, yaw], axis=-1)
         turning = np.abs(omega) > _EPS
         safe = np.where(turning, omega, 1.0)
         x = np.where(turning, x0 + v / safe * (np.sin(yaw) - np.sin(yaw0)), x0 + v * dt * np.cos(yaw0))

@@ -55,33 +55,51 @@ def transform(stamp, parent, child, pose):
     return message
 
 
-def odometry_message(stamp, parent, child, pose, velocity):
-    """nav_msgs/Odometry; velocity (forward m/s, turn rad/s) in the child frame."""
+def _set_pose(pose_field, pose):
+    pose_field.position.x = float(pose[0])
+    pose_field.position.y = float(pose[1])
+    pose_field.orientation.z = math.sin(0.5 * float(pose[2]))
+    pose_field.orientation.w = math.cos(0.5 * float(pose[2]))
+
+
+def _odometry(parent, child):
     message = Odometry()
-    message.header.stamp = stamp
     message.header.frame_id = parent
     message.child_frame_id = child
-    message.pose.pose = pose_message(pose)
+    return message
+
+
+def _update_odometry(message, stamp, pose, velocity):
+    """Sets stamp, planar pose and velocity (forward m/s, turn rad/s in the child frame)."""
+    message.header.stamp = stamp
+    _set_pose(message.pose.pose, pose)
     message.twist.twist.linear.x = float(velocity[0])
     message.twist.twist.angular.z = float(velocity[1])
     return message
 
 
 class MessageFactory:
-    """Builds the messages of each SimFrame; stamps are time_origin + scenario time."""
+    """Builds the messages of each SimFrame; stamps are time_origin + scenario time. The scan,
+    odometry and TF messages are reused from call to call: publish or serialise them before
+    asking for the next frame's."""
 
     def __init__(self, scanner, frames=None, time_origin=1.0):
         self.scanner = scanner
         self.frames = frames or FrameNames()
         self.time_origin = time_origin
+        f = self.frames
+        self._scan = self._empty_scan()
+        self._ideal_scan = self._empty_scan()
+        self._odom = _odometry(f.odom, f.base)
+        self._true_pose = _odometry(f.world, f.base)
+        self._tf = TFMessage([transform(rospy.Time(), f.odom, f.base, (0.0, 0.0, 0.0))])
 
     def stamp(self, frame):
         return ros_time(self.time_origin + frame.stamp)
 
-    def laser_scan(self, stamp, ranges):
+    def _empty_scan(self):
         s = self.scanner
         message = LaserScan()
-        message.header.stamp = stamp
         message.header.frame_id = self.frames.laser
         message.angle_min = s.angle_min
         message.angle_max = s.angle_max
@@ -90,7 +108,6 @@ class MessageFactory:
         message.scan_time = s.scan_time
         message.range_min = s.range_min
         message.range_max = s.range_max
-        message.ranges = ranges.tolist()
         return message
 
     def static_transforms(self, frame, mount):
@@ -124,14 +141,21 @@ class MessageFactory:
         """[(topic, message)] of one frame, in publishing order (ground_truth/obstacles left out
         if not with_ground_truth_obstacles)."""
         stamp = self.stamp(frame)
-        f = self.frames
+        odom_to_base = self._tf.transforms[0]
+        odom_to_base.header.stamp = stamp
+        odom_to_base.transform.translation.x = float(frame.odom_pose[0])
+        odom_to_base.transform.translation.y = float(frame.odom_pose[1])
+        odom_to_base.transform.rotation = quaternion(float(frame.odom_pose[2]))
         messages = [
-            ('/tf', TFMessage([transform(stamp, f.odom, f.base, frame.odom_pose)])),
-            (ODOM_TOPIC, odometry_message(stamp, f.odom, f.base, frame.odom_pose, frame.odom_velocity)),
-            (GROUND_TRUTH_POSE_TOPIC, odometry_message(stamp, f.world, f.base, frame.robot_pose,
+            ('/tf', self._tf),
+            (ODOM_TOPIC, _update_odometry(self._odom, stamp, frame.odom_pose, frame.odom_velocity)),
+            (GROUND_TRUTH_POSE_TOPIC, _update_odometry(self._true_pose, stamp, frame.robot_pose,
                                                        frame.robot_velocity))]
         if with_ground_truth_obstacles:
             messages.append((GROUND_TRUTH_OBSTACLES_TOPIC, self.ground_truth_obstacles(stamp, frame)))
-        messages.append((SCAN_TOPIC, self.laser_scan(stamp, frame.ranges)))
-        messages.append((IDEAL_SCAN_TOPIC, self.laser_scan(stamp, frame.ideal_ranges)))
+        for topic, message, ranges in ((SCAN_TOPIC, self._scan, frame.ranges),
+                                       (IDEAL_SCAN_TOPIC, self._ideal_scan, frame.ideal_ranges)):
+            message.header.stamp = stamp
+            message.ranges = ranges.tolist()
+            messages.append((topic, message))
         return messages

@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 
-from .raycast import cast_rays
+from .raycast import StaticHitCache, cast_rays
 from .sensor_model import ideal_ranges, measured_ranges
 from .wheel_odometry import WheelOdometry
 
@@ -64,6 +64,7 @@ class Simulator:
         self.static_primitives = world.static_primitives()
         self.moving_primitives, self.body_owner = world.moving_primitives()
         self._present_cache = {}
+        self._static_hits = StaticHitCache()
         self.beam_offsets = np.arange(self.scanner.beams) * self.scanner.time_increment
         self.beam_angles = self.scanner.beam_angles()
         self._last = None  # (stamp, odometer, heading) of the previous scan
@@ -119,7 +120,8 @@ class Simulator:
         if len(bodies):
             body_poses = np.concatenate([moving[i].obstacle.body_poses(state)[:, :2]
                                          for i, state in states.items()], axis=0)
-        hits = cast_rays(sensor_poses[:, :2], directions, self.static_primitives, subset, body_poses)
+        hits = cast_rays(sensor_poses[:, :2], directions, self.static_primitives, subset, body_poses,
+                         self._static_hits)
         ranges = measured_ranges(scanner, hits, self.noise_rng)
         ideal = ideal_ranges(scanner, hits)
 
