@@ -1,7 +1,5 @@
 """Moving obstacles: rigid circles and boxes that follow a WaypointPath, and walking people whose
 two legs swing while they walk. Each exposes its rigid bodies' poses over time for ray casting."""
-import math
-
 import numpy as np
 
 
@@ -24,11 +22,13 @@ class RigidObstacle:
         yaw = state.headings if self.turns_with_heading else np.zeros(len(state.headings))
         return np.concatenate([state.positions, yaw[:, None]], axis=1)[None]
 
-    def outline(self, state):
-        """(K, 2) outline points in the world at the first time of a PathState."""
-        yaw = state.headings[0] if self.turns_with_heading else 0.0
-        c, s = math.cos(yaw), math.sin(yaw)
-        return self.segments[:, :2] @ np.array([[c, s], [-s, c]]) + state.positions[0]
+    def outlines(self, state):
+        """(N, K, 2) outline points (corners; none for a circle) in the world at the N times of a
+        PathState."""
+        yaw = state.headings if self.turns_with_heading else np.zeros(len(state.headings))
+        c, s = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
+        x, y = self.segments[:, 0], self.segments[:, 1]
+        return np.stack([c * x - s * y, s * x + c * y], axis=-1) + state.positions[:, None, :]
 
 
 class WalkingPerson:
@@ -68,6 +68,6 @@ class WalkingPerson:
         legs = self.leg_positions(state)
         return np.concatenate([legs, np.zeros(legs.shape[:2] + (1,))], axis=2)
 
-    def outline(self, state):
-        """(2, 2) leg centres at the first time of a PathState."""
-        return self.leg_positions(state)[:, 0, :]
+    def outlines(self, state):
+        """(N, 2, 2) leg centres at the N times of a PathState."""
+        return self.leg_positions(state).transpose(1, 0, 2)

@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 
-from .raycast import StaticHitCache, cast_rays
+from .raycast import RayHits, cast_rays
 from .sensor_model import ideal_ranges, measured_ranges
 from .wheel_odometry import WheelOdometry
 
@@ -63,8 +63,6 @@ class Simulator:
         self.odometry = WheelOdometry(world.odometry, np.random.default_rng(odometry_seed))
         self.static_primitives = world.static_primitives()
         self.moving_primitives, self.body_owner = world.moving_primitives()
-        self._present_cache = {}
-        self._static_hits = StaticHitCache()
         self.beam_offsets = np.arange(self.scanner.beams) * self.scanner.time_increment
         self.beam_angles = self.scanner.beam_angles()
         self._last = None  # (stamp, odometer, heading) of the previous scan
@@ -79,55 +77,58 @@ class Simulator:
         count = int(np.floor(duration / self.scanner.scan_time + 1e-9))
         return self.scanner.scan_time * np.arange(count)
 
-    def _moving_subset(self, present):
-        """Primitives and body poses of the obstacles present (cached per presence pattern)."""
-        key = present.tobytes()
-        if key not in self._present_cache:
-            p = self.moving_primitives
-            keep_body = present[self.body_owner] if len(self.body_owner) else np.zeros(0, bool)
-            bodies = np.flatnonzero(keep_body)
-            renumber = np.full(len(self.body_owner), -1)
-            renumber[bodies] = np.arange(len(bodies))
-            seg = keep_body[p.segment_body] if len(p.segment_body) else np.zeros(0, bool)
-            circ = keep_body[p.circle_body] if len(p.circle_body) else np.zeros(0, bool)
-            subset = type(p)(p.segment_start[seg], p.segment_end[seg], renumber[p.segment_body[seg]],
-                             p.segment_object[seg], p.segment_material[seg], p.circle_center[circ],
-                             p.circle_radius[circ], renumber[p.circle_body[circ]], p.circle_object[circ],
-                             p.circle_material[circ])
-            self._present_cache[key] = (subset, bodies)
-        return self._present_cache[key]
-
     def step(self, stamp):
-        """Simulates the scan whose first beam is taken at scenario time stamp (s, increasing)."""
+        """Simulates the scan whose first beam is taken at scenario time stamp (s); successive
+        calls (and batches) must have increasing stamps."""
+        return self.step_batch(np.array([stamp]))[0]
+
+    def step_batch(self, stamps):
+        """SimFrames of scans starting at the increasing scenario times stamps (s), simulated
+        together. Random draws are made scan by scan, so the result does not depend on how the
+        scans are batched."""
         world, scanner = self.world, self.scanner
-        times = stamp + self.beam_offsets if world.motion_during_sweep else np.full(scanner.beams, stamp)
-        mount = np.array([world.mount.x, world.mount.y, world.mount.yaw])
-        jitter = self.jitter_rng.standard_normal(3) * [world.mount.jitter_xy, world.mount.jitter_xy,
-                                                     world.mount.jitter_yaw]
-        mount = mount + jitter
-        robot_poses = world.robot.poses(times)
-        sensor_poses = compose(robot_poses, mount)
-        directions = sensor_poses[:, 2] + self.beam_angles
+        stamps = np.asarray(stamps, dtype=float)
+        count = len(stamps)
+        offsets = self.beam_offsets if world.motion_during_sweep else np.zeros(scanner.beams)
+        times = stamps[:, None] + offsets                                            # (K, B)
+        nominal = np.array([world.mount.x, world.mount.y, world.mount.yaw])
+        sigma = np.array([world.mount.jitter_xy, world.mount.jitter_xy, world.mount.jitter_yaw])
+        mounts = np.array([nominal + sigma * self.jitter_rng.standard_normal(3) for _ in range(count)])
+        robot_poses = world.robot.poses(times.ravel()).reshape(count, scanner.beams, 3)
+        sensor_poses = compose(robot_poses, mounts[:, None, :])
+        directions = sensor_poses[..., 2] + self.beam_angles
 
+        # obstacle states at each sweep's first and last beam, and a displacement window earlier
         moving = world.moving_objects
-        present = np.array([o.obstacle.path.appear <= stamp < o.obstacle.path.leave for o in moving],
-                           dtype=bool)
-        subset, bodies = self._moving_subset(present)
-        # obstacle states at the sweep's first and last beam, and a displacement window earlier
-        state_times = np.array([times[0], times[-1], stamp - self.displacement_window])
-        states = {i: moving[i].obstacle.path.state(state_times) for i in np.flatnonzero(present)}
-        body_poses = np.zeros((0, 2, 3))
-        if len(bodies):
-            body_poses = np.concatenate([moving[i].obstacle.body_poses(state)[:, :2]
-                                         for i, state in states.items()], axis=0)
-        hits = cast_rays(sensor_poses[:, :2], directions, self.static_primitives, subset, body_poses,
-                         self._static_hits)
-        ranges = measured_ranges(scanner, hits, self.noise_rng)
+        state_times = np.concatenate([times[:, 0], times[:, -1], stamps - self.displacement_window])
+        states = [o.obstacle.path.state(state_times) for o in moving]
+        present = np.array([[o.obstacle.path.appear <= t < o.obstacle.path.leave for o in moving]
+                            for t in stamps], dtype=bool).reshape(count, len(moving))
+        body_poses = np.zeros((count, 0, 2, 3))
+        if len(self.body_owner):
+            poses = [o.obstacle.body_poses(state) for o, state in zip(moving, states)]  # (n, 3K, 3)
+            poses = np.concatenate(poses, axis=0).reshape(len(self.body_owner), 3, count, 3)
+            body_poses = poses[:, :2].transpose(2, 0, 1, 3)                            # (K, N, 2, 3)
+        outlines = [o.obstacle.outlines(state) for o, state in zip(moving, states)]
+        hits = cast_rays(sensor_poses[..., :2], directions, self.static_primitives,
+                         self.moving_primitives, body_poses, present[:, self.body_owner])
         ideal = ideal_ranges(scanner, hits)
+        travelled = world.robot.distance(stamps)
+        velocities = world.robot.velocities(stamps)
+        frames = []
+        for k, stamp in enumerate(stamps):
+            scan_hits = RayHits(hits.ranges[k], hits.objects[k], hits.materials[k], hits.incidence_cos[k])
+            ranges = measured_ranges(scanner, scan_hits, self.noise_rng)
+            odom_pose = self._odometry_step(stamp, travelled[k], robot_poses[k, 0, 2])
+            frames.append(SimFrame(
+                stamp=float(stamp), ranges=ranges, ideal_ranges=ideal[k], robot_pose=robot_poses[k, 0],
+                robot_velocity=velocities[k], sensor_pose=sensor_poses[k, 0], mount_pose=mounts[k],
+                odom_pose=odom_pose, odom_velocity=self.odometry.velocity.copy(),
+                objects=self._truth(k, count, states, outlines, present[k], hits.objects[k])))
+        return frames
 
-        # wheel odometry from the true motion since the previous scan
-        travelled = float(world.robot.distance(times[:1])[0])
-        heading = float(robot_poses[0, 2])
+    def _odometry_step(self, stamp, travelled, heading):
+        """Wheel odometry pose after the true motion since the previous scan."""
         if self._last is None:
             distance_step = heading_step = dt = 0.0
         else:
@@ -135,43 +136,39 @@ class Simulator:
             heading_step = heading - self._last[2]
             dt = stamp - self._last[0]
         self._last = (stamp, travelled, heading)
-        odom_pose = self.odometry.update(distance_step, heading_step, dt)
+        return self.odometry.update(distance_step, heading_step, dt)
 
-        return SimFrame(
-            stamp=stamp, ranges=ranges, ideal_ranges=ideal, robot_pose=robot_poses[0],
-            robot_velocity=world.robot.velocities(np.array([stamp]))[0], sensor_pose=sensor_poses[0],
-            mount_pose=mount, odom_pose=odom_pose, odom_velocity=self.odometry.velocity.copy(),
-            objects=self._truth(states, hits.objects))
-
-    def _truth(self, states, hit_objects):
-        """ObjectTruth from the PathStates (at the stamp, the sweep's end, and displacement_window
-        before the stamp) of the moving obstacles present, by index."""
+    def _truth(self, k, count, states, outlines, present, hit_objects):
+        """ObjectTruth of scan k of a batch of count scans; states and outlines: each moving
+        obstacle's PathState and outlines at the first beams, the last beams and
+        displacement_window before the stamps."""
         moving = self.world.moving_objects
-        object_count = len(self._static_ids) + len(moving)
-        beams = np.bincount(hit_objects[hit_objects >= 0], minlength=object_count)
+        static_count = len(self._static_ids)
+        beams = np.bincount(hit_objects[hit_objects >= 0], minlength=static_count + len(moving))
         ids = [self._static_ids]
         positions = [self._static_positions]
-        velocities = [np.zeros((len(self._static_ids), 2))]
-        displacements = [np.zeros(len(self._static_ids))]
+        velocities = [np.zeros((static_count, 2))]
+        displacements = [np.zeros(static_count)]
         kinds = list(self._static_kinds)
-        outlines = list(self._static_outlines)
-        first_seen = [np.zeros(len(self._static_ids))]
-        beam_counts = [beams[:len(self._static_ids)]]
-        for index, state in states.items():
+        outline_list = list(self._static_outlines)
+        first_seen = [np.zeros(static_count)]
+        beam_counts = [beams[:static_count]]
+        for index in np.flatnonzero(present):
             obj = moving[index]
-            path = obj.obstacle.path
+            state = states[index]
+            now = state.positions[k]
+            before = state.positions[2 * count + k]
             ids.append(np.array([obj.id]))
-            positions.append(state.positions[:1])
-            velocities.append(state.velocities[:1])
-            step = state.positions[0] - state.positions[2]
-            displacements.append(np.array([math.hypot(step[0], step[1])]))
+            positions.append(now[None])
+            velocities.append(state.velocities[k][None])
+            displacements.append(np.array([math.hypot(now[0] - before[0], now[1] - before[1])]))
             kinds.append(obj.kind)
-            outlines.append(obj.obstacle.outline(state))
-            first_seen.append(np.array([path.appear]))
-            beam_counts.append(beams[len(self._static_ids) + index:len(self._static_ids) + index + 1])
+            outline_list.append(outlines[index][k])
+            first_seen.append(np.array([obj.obstacle.path.appear]))
+            beam_counts.append(beams[static_count + index:static_count + index + 1])
         velocity = np.concatenate(velocities)
         return ObjectTruth(
             ids=np.concatenate(ids), kinds=kinds, positions=np.concatenate(positions),
             velocities=velocity, moving=np.hypot(velocity[:, 0], velocity[:, 1]) > MOVING_SPEED,
             beams=np.concatenate(beam_counts), displacements=np.concatenate(displacements),
-            outlines=outlines, first_seen=np.concatenate(first_seen))
+            outlines=outline_list, first_seen=np.concatenate(first_seen))

@@ -37,6 +37,13 @@ def test_same_seed_same_bag_other_seed_other_bag(world, tmp_path):
     assert digest(paths[0]) != digest(paths[2])
 
 
+def test_bag_does_not_depend_on_the_batch_size(world, tmp_path):
+    single, batched = str(tmp_path / 'single.bag'), str(tmp_path / 'batched.bag')
+    write_bag(world, single, 1.0, seed=7, batch_size=1)
+    write_bag(world, batched, 1.0, seed=7, batch_size=16)
+    assert digest(single) == digest(batched)
+
+
 def test_bag_topics_counts_and_stamps(world, tmp_path):
     path = str(tmp_path / 'run.bag')
     count, _ = write_bag(world, path, 2.0, seed=1, time_origin=1.0)

@@ -4,7 +4,8 @@ import math
 import numpy as np
 import pytest
 
-from laser_moving_obstacles.sim.raycast import Primitives, cast_rays
+from laser_moving_obstacles.sim.raycast import Primitives
+from laser_moving_obstacles.sim.raycast import cast_rays as cast_batch
 from laser_moving_obstacles.sim.scanner_presets import PRESETS
 
 UTM = PRESETS['utm30lx']
@@ -16,6 +17,13 @@ def primitives(segments=(), circles=(), body=0):
     s, c = len(segments), len(circles)
     return Primitives(segments[:, :2], segments[:, 2:], np.full(s, body), np.arange(s), np.zeros(s, int),
                       circles[:, :2], circles[:, 2], np.full(c, body), s + np.arange(c), np.zeros(c, int))
+
+
+def cast_rays(origins, directions, static, moving=None, body_poses=None):
+    """One scan through the batch caster."""
+    hits = cast_batch(origins[None], directions[None], static, moving,
+                      None if body_poses is None else body_poses[None])
+    return type(hits)(hits.ranges[0], hits.objects[0], hits.materials[0], hits.incidence_cos[0])
 
 
 def still(origin, yaw, scanner=UTM):
@@ -92,7 +100,7 @@ def test_full_circle_scanner_wraps_around_behind():
 def test_moving_body_is_cast_in_its_own_frame():
     origins, angles = still((0.0, 0.0), 0.0)
     # a wall along the body's y axis, body at x = 3 turned by 0.2 rad
-    pose = np.array([[[3.0, 0.0, 0.2], [3.0, 0.0, 0.2]]])
+    pose = np.array([[[3.0, 0.0, 0.2], [3.0, 0.0, 0.2]]])        # (bodies, first/last beam, 3)
     moving = cast_rays(origins, angles, Primitives.empty(), primitives([[0, -50, 0, 50]]), pose)
     c, s = math.cos(0.2), math.sin(0.2)
     fixed = cast_rays(origins, angles, primitives([[3 + 50 * s, -50 * c, 3 - 50 * s, 50 * c]]))
@@ -121,3 +129,22 @@ def test_obstacle_moving_during_the_sweep_is_seen_where_it_was_at_each_beam():
     # each hit beam points at where the circle was at that beam's time
     miss = np.abs(np.sin(angles[hit_beams]) * 4.0 / np.cos(angles[hit_beams]) - centre_y)
     assert np.all(miss < 0.06)
+
+
+def test_a_batch_of_scans_equals_the_scans_cast_one_by_one():
+    rng = np.random.default_rng(5)
+    segments = [[-6, -6, 6, -6], [6, -6, 6, 6], [6, 6, -6, 6], [-6, 6, -6, -6], [2, 1, 3, 2]]
+    circles = [[1.0, -2.0, 0.3], [-3.0, 1.0, 0.5]]
+    moving = primitives(circles=[[0.0, 0.0, 0.2]])
+    moving.circle_object[:] = 7
+    origins = np.stack([np.tile(rng.uniform(-2, 2, 2), (UTM.beams, 1)) for _ in range(4)])
+    directions = np.stack([UTM.beam_angles() + rng.uniform(-3, 3) for _ in range(4)])
+    poses = np.array([[[[x, 2.0, 0.0], [x + 0.05, 2.0, 0.0]]] for x in (-1.0, 0.0, 1.0, 2.0)])
+    present = np.array([[True], [False], [True], [True]])
+    batch = cast_batch(origins, directions, primitives(segments, circles), moving, poses, present)
+    for k in range(4):
+        single = cast_rays(origins[k], directions[k], primitives(segments, circles),
+                           moving if present[k, 0] else None, poses[k])
+        np.testing.assert_array_equal(batch.ranges[k], single.ranges)
+        np.testing.assert_array_equal(batch.objects[k], single.objects)
+    assert np.any(batch.objects[0] == 7) and not np.any(batch.objects[1] == 7)
