@@ -20,6 +20,19 @@ WORLDS_DIRECTORY = os.path.normpath(os.path.join(os.path.dirname(__file__), '..'
                                                  'config', 'worlds'))
 
 
+def worlds_directory():
+    """config/worlds of the source tree, or of the installed package (found by rospkg)."""
+    if os.path.isdir(WORLDS_DIRECTORY):
+        return WORLDS_DIRECTORY
+    try:
+        import rospkg
+        return os.path.join(rospkg.RosPack().get_path('laser_moving_obstacles'), 'config', 'worlds')
+    except ImportError:
+        return WORLDS_DIRECTORY
+    except rospkg.ResourceNotFound:
+        return WORLDS_DIRECTORY
+
+
 class WorldFileError(ValueError):
     """A world file that cannot be used; the message names file, line and key."""
 
@@ -361,16 +374,17 @@ def parse_world(text, source='<world>', preset=None, scanner_parameters=None):
 
 def shipped_worlds():
     """Names of the worlds in config/worlds."""
-    if not os.path.isdir(WORLDS_DIRECTORY):
+    directory = worlds_directory()
+    if not os.path.isdir(directory):
         return []
-    return sorted(os.path.splitext(f)[0] for f in os.listdir(WORLDS_DIRECTORY) if f.endswith('.yaml'))
+    return sorted(os.path.splitext(f)[0] for f in os.listdir(directory) if f.endswith('.yaml'))
 
 
 def resolve_world_path(world):
     """Path of a world given as a file path or as the name of a shipped world."""
     if os.path.isfile(world):
         return world
-    candidate = os.path.join(WORLDS_DIRECTORY, world if world.endswith('.yaml') else world + '.yaml')
+    candidate = os.path.join(worlds_directory(), world if world.endswith('.yaml') else world + '.yaml')
     if os.path.isfile(candidate):
         return candidate
     raise WorldFileError('%s: no such world file, and not a shipped world (shipped: %s)'
