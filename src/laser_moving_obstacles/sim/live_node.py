@@ -6,7 +6,7 @@ import rospy
 from rosgraph_msgs.msg import Clock
 from tf2_msgs.msg import TFMessage
 
-from .ros_messages import MessageFactory, ros_time
+from .ros_messages import TOPIC_TYPES, MessageFactory, ros_time
 from .simulation import Simulator
 
 
@@ -24,12 +24,8 @@ class LiveSimulator:
         self.factory = MessageFactory(world.scanner, frames, time_origin)
         self.clock_publisher = rospy.Publisher('/clock', Clock, queue_size=10)
         self.static_publisher = rospy.Publisher('/tf_static', TFMessage, queue_size=1, latch=True)
-        self.publishers = {}
-
-    def _publisher(self, topic, message):
-        if topic not in self.publishers:
-            self.publishers[topic] = rospy.Publisher(topic, type(message), queue_size=10)
-        return self.publishers[topic]
+        self.publishers = {topic: rospy.Publisher(topic, data_class, queue_size=10)
+                           for topic, data_class in TOPIC_TYPES.items()}
 
     def run(self):
         """Runs until shutdown (or duration seconds of simulated time)."""
@@ -51,6 +47,6 @@ class LiveSimulator:
                 if next_scan == 0:
                     self.static_publisher.publish(self.factory.static_transforms(frame, mount))
                 for topic, message in self.factory.messages(frame):
-                    self._publisher(topic, message).publish(message)
+                    self.publishers[topic].publish(message)
                 next_scan += 1
             sim_time += self.clock_step

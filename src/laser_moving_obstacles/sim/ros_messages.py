@@ -18,6 +18,9 @@ IDEAL_SCAN_TOPIC = 'scan_ideal'
 ODOM_TOPIC = 'odom'
 GROUND_TRUTH_POSE_TOPIC = 'ground_truth/pose'
 GROUND_TRUTH_OBSTACLES_TOPIC = 'ground_truth/obstacles'
+TOPIC_TYPES = {'/tf': TFMessage, ODOM_TOPIC: Odometry, GROUND_TRUTH_POSE_TOPIC: Odometry,
+               GROUND_TRUTH_OBSTACLES_TOPIC: MovingObstacleArray, SCAN_TOPIC: LaserScan,
+               IDEAL_SCAN_TOPIC: LaserScan}
 
 
 @dataclass
