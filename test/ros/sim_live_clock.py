@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
-"""rostest node: the live simulator publishes /clock advancing at the requested rate, scans
-stamped 25 ms apart on simulated time, and ground truth and TF with the same stamps."""
+"""rostest node: the live simulator publishes /clock advancing at the requested rate (~rate,
+times real time), scans stamped 25 ms apart on simulated time, and ground truth and TF with the
+same stamps."""
+import math
 import threading
 import time
 import unittest
@@ -9,6 +11,7 @@ import rospy
 import rostest
 import tf2_ros
 from laser_moving_obstacles.msg import MovingObstacleArray
+from laser_moving_obstacles.sim.world_file import load_world
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
@@ -37,6 +40,8 @@ class LiveSimulatorTest(unittest.TestCase):
     def setUpClass(cls):
         rospy.init_node('sim_live_clock_test')
         cls.duration = rospy.get_param('~listen_duration', 4.0)
+        cls.rate = rospy.get_param('~rate', 1.0)
+        cls.world = load_world(rospy.get_param('~world'))
         cls.clock = Recorder('/clock', Clock)
         cls.scan = Recorder('scan', LaserScan)
         cls.truth = Recorder('ground_truth/obstacles', MovingObstacleArray)
@@ -48,18 +53,18 @@ class LiveSimulatorTest(unittest.TestCase):
             time.sleep(0.05)
         time.sleep(cls.duration)
 
-    def test_clock_advances_at_real_time(self):
+    def test_clock_advances_at_the_requested_rate(self):
         ticks = self.clock.messages()
         self.assertGreater(len(ticks), 100)
         stamps = [m.clock.to_sec() for _, m in ticks]
         self.assertTrue(all(b > a for a, b in zip(stamps, stamps[1:])), 'clock must increase')
         wall = ticks[-1][0] - ticks[0][0]
         simulated = stamps[-1] - stamps[0]
-        self.assertAlmostEqual(simulated / wall, 1.0, delta=0.1)
+        self.assertAlmostEqual(simulated / wall, self.rate, delta=0.1 * self.rate)
 
     def test_scans_every_25_ms_of_simulated_time(self):
         scans = [m for _, m in self.scan.messages()]
-        self.assertGreater(len(scans), 0.8 * 40 * self.duration)
+        self.assertGreater(len(scans), 0.8 * 40 * self.rate * self.duration)
         stamps = [m.header.stamp.to_sec() for m in scans]
         steps = [b - a for a, b in zip(stamps, stamps[1:])]
         for step in steps:
@@ -75,12 +80,17 @@ class LiveSimulatorTest(unittest.TestCase):
         matched = sum(1 for _, m in truth if m.header.stamp in scan_stamps)
         self.assertGreater(matched, 0.9 * len(truth))
         self.assertGreater(sum(1 for _, m in odom if m.header.stamp in scan_stamps), 0.9 * len(odom))
-        self.assertGreaterEqual(len(truth[-1][1].obstacles), 16)
+        ids = {o.id for o in truth[-1][1].obstacles}
+        self.assertLessEqual({o.id for o in self.world.static_objects}, ids)
 
     def test_tf_chain_from_odom_to_laser(self):
         latest = self.scan.messages()[-1][1].header.stamp
         transform = self.tf_buffer.lookup_transform('odom', 'laser', latest, rospy.Duration(2.0))
-        self.assertAlmostEqual(transform.transform.translation.x, 0.15, delta=1e-6)
+        # laser in odom = odometry pose composed with the nominal mounting
+        odom = [m for _, m in self.odom.messages() if m.header.stamp == latest][0]
+        yaw = 2 * math.atan2(odom.pose.pose.orientation.z, odom.pose.pose.orientation.w)
+        expected_x = odom.pose.pose.position.x + self.world.mount.x * math.cos(yaw) - self.world.mount.y * math.sin(yaw)
+        self.assertAlmostEqual(transform.transform.translation.x, expected_x, delta=1e-6)
 
 
 if __name__ == '__main__':
