@@ -131,7 +131,8 @@ def _segment_intervals(start, end, shift, margin):
     length_sq = np.maximum((edge * edge).sum(axis=-1), _EPS)
     along = np.minimum(np.maximum(-(start * edge).sum(axis=-1) / length_sq, 0.0), 1.0)
     closest = np.hypot(start[..., 0] + along * edge[..., 0], start[..., 1] + along * edge[..., 1])
-    pad = shift / np.maximum(closest, _EPS) + margin
+    # a point at distance >= closest seen from up to shift away turns by at most asin(shift / closest)
+    pad = np.arcsin(np.minimum(shift / np.maximum(closest, _EPS), 1.0)) + margin
     half_width = np.where(closest > shift, 0.5 * np.abs(sweep) + pad, np.pi)
     return start_angle + 0.5 * sweep, half_width
 
@@ -142,6 +143,8 @@ def _circle_intervals(center, radius, shift, margin):
     gap = distance - radius
     outside = gap > shift
     half = np.arcsin(np.minimum(radius / np.maximum(distance, _EPS), 1.0))
+    # moving by shift turns the centre by asin(shift / d) and widens the half width to
+    # asin(r / (d - shift)); shift / (d - r) bounds the sum to first order, margin the rest
     pad = shift / np.maximum(gap, _EPS) + margin
     return np.arctan2(center[..., 1], center[..., 0]), np.where(outside, half + pad, np.pi)
 

@@ -32,9 +32,12 @@ def still(origin, yaw, scanner=UTM):
 
 
 def brute_force(origin, angles, segments, circles):
-    """Nearest hit per beam by testing every beam against every primitive in plain Python."""
+    """Nearest hit per beam by testing every beam against every primitive in plain Python;
+    origin: one (x, y) or one per beam."""
     result = np.full(len(angles), np.inf)
+    origins = np.broadcast_to(np.asarray(origin, dtype=float), (len(angles), 2))
     for i, a in enumerate(angles):
+        origin = origins[i]
         dx, dy = math.cos(a), math.sin(a)
         for x0, y0, x1, y1 in segments:
             ex, ey, wx, wy = x1 - x0, y1 - y0, x0 - origin[0], y0 - origin[1]
@@ -86,6 +89,19 @@ def test_matches_brute_force_in_a_cluttered_room():
     hits = cast_rays(origins, angles, primitives(segments, circles))
     np.testing.assert_allclose(hits.ranges, brute_force(origin, angles, segments, circles), rtol=1e-12)
     assert np.all(hits.objects >= 0)
+
+
+def test_fast_turning_and_driving_sensor_near_small_objects_matches_brute_force():
+    rng = np.random.default_rng(6)
+    segments = [[-4, -4, 4, -4], [4, -4, 4, 4], [4, 4, -4, 4], [-4, 4, -4, -4], [0.4, -0.3, 0.5, 0.2]]
+    circles = np.column_stack([rng.uniform(-1, 1, (12, 2)), rng.uniform(0.02, 0.1, 12)])
+    circles = circles[np.hypot(circles[:, 0], circles[:, 1]) > circles[:, 2] + 0.35]
+    beams = UTM.beams
+    # 0.3 m and 0.4 rad during one sweep: far beyond a real robot, to stress the padding
+    origins = np.column_stack([np.linspace(-0.15, 0.15, beams), np.zeros(beams)])
+    angles = UTM.beam_angles() + np.linspace(0.0, 0.4, beams)
+    hits = cast_rays(origins, angles, primitives(segments, circles))
+    np.testing.assert_allclose(hits.ranges, brute_force(origins, angles, segments, circles), rtol=1e-12)
 
 
 def test_full_circle_scanner_wraps_around_behind():
