@@ -20,6 +20,7 @@ find_package(catkin REQUIRED COMPONENTS
   tf2_ros
   tf2_geometry_msgs
   rosbag
+  diagnostic_updater
   message_generation
 )
 find_package(Eigen3 REQUIRED)
@@ -37,7 +38,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES laser_moving_obstacles_core laser_moving_obstacles_nodelet
   CATKIN_DEPENDS roscpp nodelet sensor_msgs geometry_msgs nav_msgs std_msgs visualization_msgs
-                 tf2 tf2_ros message_runtime
+                 tf2 tf2_ros diagnostic_updater message_runtime
   DEPENDS EIGEN3
 )
 

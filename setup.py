@@ -3,6 +3,7 @@ from setuptools import setup
 from catkin_pkg.python_setup import generate_distutils_setup
 
 setup(**generate_distutils_setup(
-    packages=['laser_moving_obstacles'],
+    packages=['laser_moving_obstacles', 'laser_moving_obstacles.sim', 'laser_moving_obstacles.datasets',
+              'laser_moving_obstacles.evaluation'],
     package_dir={'': 'src'},
 ))

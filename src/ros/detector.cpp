@@ -1,32 +1,57 @@
 #include "laser_moving_obstacles/ros/detector.h"
 
+#include <algorithm>
+#include <chrono>
 #include <exception>
+#include <vector>
 
-#include "laser_moving_obstacles/core/perception_params_check.h"
-#include "laser_moving_obstacles/ros/perception_parameters.h"
+#include "laser_moving_obstacles/ros/detector_parameters.h"
 #include "laser_moving_obstacles/ros/scan_conversion.h"
 #include "laser_moving_obstacles/ros/scan_markers.h"
 
 namespace laser_moving_obstacles {
 
+namespace {
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
+}  // namespace
+
 Detector::Detector(ros::NodeHandle nh, ros::NodeHandle private_nh, std::string name)
-    : nh_(nh), private_nh_(private_nh), name_(std::move(name)) {
-  PerceptionParams params = loadPerceptionParams(private_nh_);
-  const std::string problem = describePerceptionParamsProblem(params);
+    : nh_(nh), private_nh_(private_nh), name_(std::move(name)), diagnostics_(nh, private_nh, name_) {
+  DetectorParams params = loadDetectorParams(private_nh_);
+  const std::string problem = describeDetectorParamsProblem(params);
   if (!problem.empty()) {
-    ROS_ERROR("[%s] invalid parameter %s; using the defaults for all perception parameters",
-              name_.c_str(), problem.c_str());
-    params = PerceptionParams();
+    ROS_ERROR("[%s] invalid parameter %s; using the defaults for every detector parameter", name_.c_str(),
+              problem.c_str());
+    params = DetectorParams();
   }
-  perception_.setParams(params);
+  PipelineSettings settings;
+  private_nh_.param("odom_frame", settings.odom_frame, settings.odom_frame);
+  private_nh_.param("base_frame", settings.base_frame, settings.base_frame);
+  private_nh_.param("use_wheel_odometry", settings.use_wheel_odometry, settings.use_wheel_odometry);
+  settings.odom_frame = withoutLeadingSlash(settings.odom_frame);
+  settings.base_frame = withoutLeadingSlash(settings.base_frame);
+  private_nh_.param("publish_tf", publish_tf_, publish_tf_);
+  private_nh_.param("tf_ownership_wait", tf_ownership_wait_, tf_ownership_wait_);
   private_nh_.param("marker_lifetime", marker_lifetime_, marker_lifetime_);
-  if (!(marker_lifetime_ >= 0.0)) {
-    ROS_ERROR("[%s] invalid parameter marker_lifetime = %f: must be >= 0 s; using 0.5", name_.c_str(),
-              marker_lifetime_);
-    marker_lifetime_ = 0.5;
-  }
+  if (!(marker_lifetime_ >= 0.0)) marker_lifetime_ = 0.5;
+  if (!(tf_ownership_wait_ >= 0.0)) tf_ownership_wait_ = 0.5;
+  if (!publish_tf_) tf_owner_ = TfOwner::Other;
+  pipeline_ = std::make_unique<ScanPipeline>(params, settings);
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
+
+  diagnostics_.setHardwareID(name_);
+  diagnostics_.add("moving obstacle detector", this, &Detector::diagnose);
 
   // Advertise before subscribing, so the first scan's results have somewhere to go.
+  obstacles_publisher_ = nh_.advertise<MovingObstacleArray>("moving_obstacles", 10);
+  odometry_publisher_ = nh_.advertise<nav_msgs::Odometry>("laser_odom", 10);
+  static_scan_publisher_ = nh_.advertise<sensor_msgs::LaserScan>("scan_static", 10);
   markers_publisher_ = nh_.advertise<visualization_msgs::MarkerArray>("markers", 5);
   scan_subscriber_ = nh_.subscribe("scan", 5, &Detector::scanCallback, this);
 }
@@ -34,54 +59,136 @@ Detector::Detector(ros::NodeHandle nh, ros::NodeHandle private_nh, std::string n
 void Detector::scanCallback(const sensor_msgs::LaserScan::ConstPtr& scan) {
   try {
     processScan(*scan);
+    diagnostics_.update();
   } catch (const std::exception& error) {
+    ++skipped_;
     ROS_ERROR_THROTTLE(5.0, "[%s] scan at %.3f skipped: %s", name_.c_str(), scan->header.stamp.toSec(),
                        error.what());
   } catch (...) {
+    ++skipped_;
     ROS_ERROR_THROTTLE(5.0, "[%s] scan at %.3f skipped: unknown error", name_.c_str(),
                        scan->header.stamp.toSec());
   }
 }
 
-void Detector::checkStream(const sensor_msgs::LaserScan& scan) {
-  if (!last_frame_id_.empty() && scan.header.frame_id != last_frame_id_) {
-    ROS_WARN("[%s] scan frame changed from '%s' to '%s'", name_.c_str(), last_frame_id_.c_str(),
-             scan.header.frame_id.c_str());
+void Detector::decideTfOwnership(const ros::Time& stamp) {
+  if (tf_owner_ != TfOwner::Undecided) return;
+  const PipelineSettings& settings = pipeline_->settings();
+  if (tf_buffer_.canTransform(settings.odom_frame, settings.base_frame, ros::Time(0))) {
+    tf_owner_ = TfOwner::Other;
+    ROS_INFO("[%s] %s -> %s is published by another node: using it as the odometry prior and not "
+             "publishing it", name_.c_str(), settings.odom_frame.c_str(), settings.base_frame.c_str());
+    return;
   }
-  if (last_beam_count_ != 0 && scan.ranges.size() != last_beam_count_) {
-    ROS_WARN("[%s] scan size changed from %zu to %zu beams", name_.c_str(), last_beam_count_,
-             scan.ranges.size());
+  if (first_stamp_.isZero()) first_stamp_ = stamp;
+  if ((stamp - first_stamp_).toSec() >= tf_ownership_wait_) {
+    tf_owner_ = TfOwner::Us;
+    ROS_INFO("[%s] no %s -> %s from another node: publishing the laser odometry on TF", name_.c_str(),
+             settings.odom_frame.c_str(), settings.base_frame.c_str());
   }
-  if (!last_stamp_.isZero() && scan.header.stamp < last_stamp_) {
-    ROS_WARN("[%s] time went backwards (%.3f after %.3f): starting over", name_.c_str(),
-             scan.header.stamp.toSec(), last_stamp_.toSec());
+}
+
+void Detector::logNotes(const sensor_msgs::LaserScan& scan) {
+  const PipelineNotes& notes = pipeline_->notes();
+  const PipelineSettings& settings = pipeline_->settings();
+  const char* name = name_.c_str();
+  if (!notes.skipped.empty()) {
+    ROS_WARN_THROTTLE(5.0, "[%s] scan at %.3f skipped: %s", name, scan.header.stamp.toSec(), notes.skipped.c_str());
   }
-  const long announced = announcedBeamCount(scan);
-  if (announced != static_cast<long>(scan.ranges.size()) && !warned_announced_count_) {
-    ROS_WARN("[%s] scan has %zu ranges but its angle fields announce %ld; using angle_min and "
-             "angle_increment", name_.c_str(), scan.ranges.size(), announced);
-    warned_announced_count_ = true;
+  if (notes.time_went_backwards) {
+    ROS_WARN("[%s] time went backwards (scan at %.3f): odometry and tracks start over", name,
+             scan.header.stamp.toSec());
   }
-  last_frame_id_ = scan.header.frame_id;
-  last_beam_count_ = scan.ranges.size();
-  last_stamp_ = scan.header.stamp;
+  if (notes.frame_changed) ROS_WARN("[%s] scan frame changed to '%s'", name, pipeline_->frames().sensor_frame.c_str());
+  if (notes.size_changed) ROS_WARN("[%s] scan size changed to %zu beams", name, scan.ranges.size());
+  if (notes.angles_disagree) {
+    ROS_WARN_ONCE("[%s] scans have %zu ranges but their angle fields announce %ld; using angle_min and "
+                  "angle_increment", name, scan.ranges.size(), announcedBeamCount(scan));
+  }
+  if (notes.no_mounting) {
+    ROS_WARN_THROTTLE(10.0, "[%s] no TF %s -> %s: assuming the scanner at %s's origin", name,
+                      settings.base_frame.c_str(), pipeline_->frames().sensor_frame.c_str(),
+                      settings.base_frame.c_str());
+  }
+  if (notes.no_wheel_prior && tf_owner_ == TfOwner::Other) {
+    ROS_WARN_THROTTLE(10.0, "[%s] no TF %s -> %s at %.3f: laser odometry with a constant-velocity guess",
+                      name, settings.odom_frame.c_str(), settings.base_frame.c_str(), scan.header.stamp.toSec());
+  }
 }
 
 void Detector::processScan(const sensor_msgs::LaserScan& scan) {
-  const std::string problem = describeLaserScanProblem(scan);
-  if (!problem.empty()) {
-    ROS_WARN_THROTTLE(5.0, "[%s] scan at %.3f skipped: %s", name_.c_str(), scan.header.stamp.toSec(),
-                      problem.c_str());
+  const auto start = std::chrono::steady_clock::now();
+  decideTfOwnership(scan.header.stamp);
+  const bool processed = pipeline_->process(scan, tf_buffer_, tf_owner_ != TfOwner::Us);
+  if (pipeline_->notes().time_went_backwards) {
+    tf_buffer_.clear();  // its history belongs to the other timeline
+    scan_stamps_.clear();
+  }
+  logNotes(scan);
+  if (!processed) {
+    ++skipped_;
     return;
   }
-  checkStream(scan);
-  const ScanFeatures& features = perception_.process(viewOf(scan));
+  publish(scan);
 
+  ++scans_;
+  const OdometryEstimate& odometry = pipeline_->result().odometry;
+  fallbacks_ += isFallback(odometry.status);
+  last_odometry_status_ = describe(odometry.status);
+  last_goodness_ = odometry.goodness;
+  processing_ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  scan_stamps_.push_back(scan.header.stamp.toSec());
+  if (processing_ms_.size() > 100) processing_ms_.pop_front();
+  if (scan_stamps_.size() > 100) scan_stamps_.pop_front();
+}
+
+void Detector::publish(const sensor_msgs::LaserScan& scan) {
+  const ros::Time& stamp = scan.header.stamp;
+  const MovingObstacleArrayPtr obstacles = pipeline_->makeObstacles(stamp);
+  obstacles_publisher_.publish(obstacles);
+  odometry_publisher_.publish(pipeline_->makeOdometry(stamp));
+
+  if (tf_owner_ == TfOwner::Us) {
+    const DetectorFrames& frames = pipeline_->frames();
+    geometry_msgs::TransformStamped transform;
+    transform.header.stamp = stamp;
+    transform.header.frame_id = frames.fixed_frame;
+    transform.child_frame_id = frames.base_frame;
+    transform.transform = toTransformMessage(frames.basePose(pipeline_->result()));
+    tf_broadcaster_.sendTransform(transform);
+  }
+  if (static_scan_publisher_.getNumSubscribers() > 0) {
+    static_scan_publisher_.publish(makeStaticScan(scan, pipeline_->result().moving_beams));
+  }
   if (markers_publisher_.getNumSubscribers() > 0) {
     std_msgs::Header header = scan.header;
-    header.frame_id = withoutLeadingSlash(scan.header.frame_id);
-    markers_publisher_.publish(makeScanMarkers(features, header, marker_lifetime_));
+    header.frame_id = pipeline_->frames().sensor_frame;
+    visualization_msgs::MarkerArrayPtr markers = makeScanMarkers(pipeline_->features(), header, marker_lifetime_);
+    appendObstacleMarkers(*obstacles, marker_lifetime_, *markers);
+    markers_publisher_.publish(markers);
   }
+}
+
+void Detector::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  const std::vector<double> times(processing_ms_.begin(), processing_ms_.end());
+  const double rate = scan_stamps_.size() >= 2 && scan_stamps_.back() > scan_stamps_.front()
+                          ? (scan_stamps_.size() - 1) / (scan_stamps_.back() - scan_stamps_.front())
+                          : 0.0;
+  if (scans_ == 0) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no scan processed yet");
+  } else if (fallbacks_ > 0 && last_odometry_status_ != "ok") {
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "laser odometry: " + last_odometry_status_);
+  } else {
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "running");
+  }
+  status.add("scan rate (Hz)", rate);
+  status.add("processing time, median of the last 100 scans (ms)", median(times));
+  status.add("scans processed", scans_);
+  status.add("scans skipped", skipped_);
+  status.add("laser odometry", last_odometry_status_);
+  status.add("ICP goodness", last_goodness_);
+  status.add("odometry fallbacks", fallbacks_);
+  status.add("TF owner", tf_owner_ == TfOwner::Us ? "this node" : tf_owner_ == TfOwner::Other ? "another node" : "undecided");
 }
 
 }  // namespace laser_moving_obstacles

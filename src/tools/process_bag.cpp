@@ -1,43 +1,51 @@
-// Runs the detector's pipeline over the scans of a bag as fast as the CPU allows.
+// Runs the detector's pipeline (the same ScanPipeline as the nodelet) over the scans of a bag as
+// fast as the CPU allows, with the bag's TF for the sensor mounting and the wheel odometry.
 //
-//   process_bag --input IN.bag [--output OUT.bag] [--scan-topic T] [--per-scan] [--limit N]
+//   process_bag --input IN.bag [--output OUT.bag] [--scan-topic T] [--params P.yaml]
+//               [--scan-static] [--markers] [--per-scan] [--limit N]
 //
-// Prints, per scan with --per-scan, what the perception found, and at the end
-// "N scans, X scans/s, Y us/scan median". With --output, writes the `markers` of every scan,
-// stamped like the scan.
+// Writes `moving_obstacles` and `laser_odom` (and `scan_static`, `markers` when asked) stamped
+// like the input scans, and ends by printing "N scans, X scans/s, Y us/scan median".
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <ros/time.h>
 #include <sensor_msgs/LaserScan.h>
+#include <tf2/buffer_core.h>
+#include <tf2_msgs/TFMessage.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
+#include <set>
 #include <string>
 #include <vector>
 
-#include "laser_moving_obstacles/core/scan_perception.h"
+#include "laser_moving_obstacles/core/detector_params_file.h"
 #include "laser_moving_obstacles/ros/scan_conversion.h"
 #include "laser_moving_obstacles/ros/scan_markers.h"
+#include "laser_moving_obstacles/ros/scan_pipeline.h"
 
 using namespace laser_moving_obstacles;
 
 namespace {
 
 struct Options {
-  std::string input, output, scan_topic;
-  bool per_scan = false;
+  std::string input, output, scan_topic, params;
+  PipelineSettings settings;
+  bool scan_static = false, markers = false, per_scan = false;
   long limit = -1;
 };
 
 void usage(const char* program) {
   std::fprintf(stderr,
-               "usage: %s --input IN.bag [--output OUT.bag] [--scan-topic TOPIC] [--per-scan] [--limit N]\n"
+               "usage: %s --input IN.bag [--output OUT.bag] [--scan-topic TOPIC] [--params P.yaml]\n"
+               "          [--odom-frame F] [--base-frame F] [--no-wheel-odometry]\n"
+               "          [--scan-static] [--markers] [--per-scan] [--limit N]\n"
                "  --scan-topic  LaserScan topic to read (default: the bag's first LaserScan topic)\n"
-               "  --per-scan    print what was found in each scan\n"
-               "  --limit N     stop after N scans\n",
+               "  --params      YAML file of detector parameters (format of config/default.yaml)\n"
+               "  --scan-static also write scan_static; --markers also write markers\n"
+               "  --per-scan    print what was found in each scan; --limit N: stop after N scans\n",
                program);
 }
 
@@ -50,21 +58,26 @@ bool parse(int argc, char** argv, Options& options) {
       return true;
     };
     std::string number;
-    if (arg == "--input") {
-      if (!value(options.input)) return false;
-    } else if (arg == "--output") {
-      if (!value(options.output)) return false;
-    } else if (arg == "--scan-topic") {
-      if (!value(options.scan_topic)) return false;
-    } else if (arg == "--per-scan") {
-      options.per_scan = true;
-    } else if (arg == "--limit") {
-      if (!value(number)) return false;
+    bool ok = true;
+    if (arg == "--input") ok = value(options.input);
+    else if (arg == "--output") ok = value(options.output);
+    else if (arg == "--scan-topic") ok = value(options.scan_topic);
+    else if (arg == "--params") ok = value(options.params);
+    else if (arg == "--odom-frame") ok = value(options.settings.odom_frame);
+    else if (arg == "--base-frame") ok = value(options.settings.base_frame);
+    else if (arg == "--no-wheel-odometry") options.settings.use_wheel_odometry = false;
+    else if (arg == "--scan-static") options.scan_static = true;
+    else if (arg == "--markers") options.markers = true;
+    else if (arg == "--per-scan") options.per_scan = true;
+    else if (arg == "--limit") {
+      ok = value(number);
       options.limit = std::strtol(number.c_str(), nullptr, 10);
-    } else if (arg == "-h" || arg == "--help") {
-      return false;
     } else {
-      std::fprintf(stderr, "unknown argument: %s\n", arg.c_str());
+      if (arg != "-h" && arg != "--help") std::fprintf(stderr, "unknown argument: %s\n", arg.c_str());
+      return false;
+    }
+    if (!ok) {
+      std::fprintf(stderr, "%s needs a value\n", arg.c_str());
       return false;
     }
   }
@@ -79,6 +92,21 @@ std::string firstLaserScanTopic(const rosbag::Bag& bag) {
   return std::string();
 }
 
+/// Every transform of the bag's /tf and /tf_static, so lookups can be made at any scan's stamp.
+void loadTransforms(const rosbag::Bag& bag, tf2::BufferCore& buffer) {
+  rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{"/tf", "/tf_static", "tf", "tf_static"}));
+  for (const rosbag::MessageInstance& message : view) {
+    const tf2_msgs::TFMessage::ConstPtr transforms = message.instantiate<tf2_msgs::TFMessage>();
+    if (!transforms) continue;
+    const bool is_static = message.getTopic().find("tf_static") != std::string::npos;
+    for (geometry_msgs::TransformStamped transform : transforms->transforms) {
+      transform.header.frame_id = withoutLeadingSlash(transform.header.frame_id);
+      transform.child_frame_id = withoutLeadingSlash(transform.child_frame_id);
+      buffer.setTransform(transform, "bag", is_static);
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -89,57 +117,106 @@ int main(int argc, char** argv) {
   }
   ros::Time::init();
   try {
+    DetectorParams params;
+    if (!options.params.empty()) {
+      const ParamsFileResult file = loadDetectorParamsFile(options.params, params);
+      if (!file.error.empty()) {
+        std::fprintf(stderr, "process_bag: %s\n", file.error.c_str());
+        return 2;
+      }
+      const std::set<std::string> node_settings = {"odom_frame", "base_frame", "use_wheel_odometry", "publish_tf",
+                                                   "tf_ownership_wait", "marker_lifetime"};
+      for (const std::string& key : file.unknown_keys) {
+        if (!node_settings.count(key)) std::fprintf(stderr, "process_bag: %s: unknown parameter %s ignored\n",
+                                                    options.params.c_str(), key.c_str());
+      }
+    }
+    const std::string problem = describeDetectorParamsProblem(params);
+    if (!problem.empty()) {
+      std::fprintf(stderr, "process_bag: invalid parameter %s\n", problem.c_str());
+      return 2;
+    }
+
     rosbag::Bag input(options.input, rosbag::bagmode::Read);
     if (options.scan_topic.empty()) options.scan_topic = firstLaserScanTopic(input);
     if (options.scan_topic.empty()) {
       std::fprintf(stderr, "%s holds no sensor_msgs/LaserScan topic\n", options.input.c_str());
       return 1;
     }
+    rosbag::View whole(input);
+    tf2::BufferCore transforms(whole.getEndTime() - whole.getBeginTime() + ros::Duration(10.0));
+    loadTransforms(input, transforms);
+
     rosbag::Bag output;
     if (!options.output.empty()) output.open(options.output, rosbag::bagmode::Write);
 
-    ScanPerception perception;
+    ScanPipeline pipeline(params, options.settings);
     std::vector<double> microseconds;
-    std::size_t skipped = 0;
+    std::size_t skipped = 0, resets = 0, fallbacks = 0, moving_reports = 0;
     const auto wall_start = std::chrono::steady_clock::now();
     rosbag::View view(input, rosbag::TopicQuery(options.scan_topic));
     for (const rosbag::MessageInstance& message : view) {
       if (options.limit >= 0 && static_cast<long>(microseconds.size()) >= options.limit) break;
       const sensor_msgs::LaserScan::ConstPtr scan = message.instantiate<sensor_msgs::LaserScan>();
       if (!scan) continue;
-      const std::string problem = describeLaserScanProblem(*scan);
-      if (!problem.empty()) {
-        if (skipped++ == 0) std::fprintf(stderr, "skipping scan at %.3f: %s\n", scan->header.stamp.toSec(), problem.c_str());
-        continue;
-      }
       const auto start = std::chrono::steady_clock::now();
-      const ScanFeatures& features = perception.process(viewOf(*scan));
+      const bool processed = pipeline.process(*scan, transforms, true);
       const double elapsed =
           std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+      resets += pipeline.notes().time_went_backwards;
+      if (!processed) {
+        if (skipped++ == 0) {
+          std::fprintf(stderr, "skipping scan at %.3f: %s\n", scan->header.stamp.toSec(),
+                       pipeline.notes().skipped.c_str());
+        }
+        continue;
+      }
       microseconds.push_back(elapsed);
+      const DetectionResult& result = pipeline.result();
+      fallbacks += isFallback(result.odometry.status);
+      std::size_t moving = 0;
+      for (const TrackedObject& object : result.objects) moving += object.state == ObstacleState::Moving;
+      moving_reports += moving;
 
       if (options.per_scan) {
+        const ScanFeatures& features = pipeline.features();
         std::size_t apparent = 0;
         for (const SignificantPoint& point : features.significant_points) apparent += point.apparent;
         std::printf("scan %5zu  t=%.3f  %4zu beams  %3zu segments  %4zu simplified points  "
-                    "%3zu real + %3zu apparent significant points  %7.1f us\n",
+                    "%3zu real + %3zu apparent significant points  %2zu moving  odometry %-10s %7.1f us\n",
                     microseconds.size() - 1, scan->header.stamp.toSec(), scan->ranges.size(),
                     features.objects.size(), features.polyline_beams.size(),
-                    features.significant_points.size() - apparent, apparent, elapsed);
+                    features.significant_points.size() - apparent, apparent, moving,
+                    describe(result.odometry.status), elapsed);
       }
       if (!options.output.empty()) {
-        std_msgs::Header header = scan->header;
-        header.frame_id = withoutLeadingSlash(header.frame_id);
-        output.write("markers", message.getTime(), makeScanMarkers(features, header, 0.0));
+        const ros::Time& stamp = scan->header.stamp;
+        const MovingObstacleArrayPtr obstacles = pipeline.makeObstacles(stamp);
+        output.write("/moving_obstacles", message.getTime(), obstacles);
+        output.write("/laser_odom", message.getTime(), pipeline.makeOdometry(stamp));
+        if (options.scan_static) {
+          output.write("/scan_static", message.getTime(), makeStaticScan(*scan, result.moving_beams));
+        }
+        if (options.markers) {
+          std_msgs::Header header = scan->header;
+          header.frame_id = pipeline.frames().sensor_frame;
+          visualization_msgs::MarkerArrayPtr markers = makeScanMarkers(pipeline.features(), header, 0.0);
+          appendObstacleMarkers(*obstacles, 0.0, *markers);
+          output.write("/markers", message.getTime(), markers);
+        }
       }
     }
-    const double wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    const double wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     if (skipped > 0) std::fprintf(stderr, "%zu scans skipped\n", skipped);
+    if (resets > 0) std::fprintf(stderr, "time went backwards %zu times: the pipeline started over\n", resets);
     if (microseconds.empty()) {
       std::fprintf(stderr, "no scan processed on %s\n", options.scan_topic.c_str());
       return 1;
     }
+    std::fprintf(stderr, "odometry: %s (%s), %zu fallbacks; %zu MOVING reports\n",
+                 pipeline.anchoredToWheelOdometry() ? "wheel odometry prior" : "constant-velocity prior",
+                 options.settings.use_wheel_odometry ? "TF from the bag" : "wheel odometry disabled", fallbacks,
+                 moving_reports);
     std::vector<double> sorted = microseconds;
     std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
     std::printf("%zu scans, %.0f scans/s, %.1f us/scan median\n", microseconds.size(),

@@ -1,17 +1,25 @@
 #pragma once
 
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
 
+#include <deque>
+#include <memory>
 #include <string>
 
-#include "laser_moving_obstacles/core/scan_perception.h"
+#include "laser_moving_obstacles/ros/scan_pipeline.h"
 
 namespace laser_moving_obstacles {
 
 /// The ROS side of the detector, shared by the nodelet and the node: subscribes to `scan`, runs
-/// the ROS-free pipeline on each message without copying it, and publishes the results as shared
-/// pointers. Every callback catches what it calls: nothing escapes into the nodelet manager.
+/// the ScanPipeline on each message without copying it, and publishes `moving_obstacles`,
+/// `laser_odom`, TF odom_frame -> base_frame, `scan_static`, `markers` and `/diagnostics`, all as
+/// shared pointers and stamped with the scan's stamp. Every callback catches what it calls:
+/// nothing escapes into the nodelet manager.
 class Detector {
  public:
   /// `nh` resolves the topics, `private_nh` the parameters; `name` prefixes log messages.
@@ -20,22 +28,41 @@ class Detector {
  private:
   void scanCallback(const sensor_msgs::LaserScan::ConstPtr& scan);
   void processScan(const sensor_msgs::LaserScan& scan);
-  /// Warns (once per change) about input that can be processed but looks wrong.
-  void checkStream(const sensor_msgs::LaserScan& scan);
+  void logNotes(const sensor_msgs::LaserScan& scan);
+  /// Decides, over the first `tf_ownership_wait` seconds of scans, whether another node owns
+  /// odom_frame -> base_frame (then it is the wheel odometry prior and we do not publish it).
+  void decideTfOwnership(const ros::Time& stamp);
+  void publish(const sensor_msgs::LaserScan& scan);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   ros::NodeHandle nh_;
   ros::NodeHandle private_nh_;
   std::string name_;
-  ros::Publisher markers_publisher_;
+
+  std::unique_ptr<ScanPipeline> pipeline_;
+  tf2_ros::Buffer tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  tf2_ros::TransformBroadcaster tf_broadcaster_;
+  diagnostic_updater::Updater diagnostics_;
+
+  ros::Publisher obstacles_publisher_, odometry_publisher_, static_scan_publisher_, markers_publisher_;
   ros::Subscriber scan_subscriber_;
 
-  ScanPerception perception_;
-  double marker_lifetime_ = 0.5;  // s
+  // Settings
+  bool publish_tf_ = true;
+  double tf_ownership_wait_ = 0.5;  // s
+  double marker_lifetime_ = 0.5;    // s
 
-  std::size_t last_beam_count_ = 0;
-  std::string last_frame_id_;
-  ros::Time last_stamp_;
-  bool warned_announced_count_ = false;
+  // TF ownership
+  enum class TfOwner { Undecided, Us, Other } tf_owner_ = TfOwner::Undecided;
+  ros::Time first_stamp_;
+
+  // Statistics for diagnostics
+  std::deque<double> processing_ms_;  // last 100 scans
+  std::deque<double> scan_stamps_;    // last 100 scans
+  std::size_t scans_ = 0, skipped_ = 0, fallbacks_ = 0;
+  std::string last_odometry_status_ = "no scan yet";
+  double last_goodness_ = 0.0;
 };
 
 }  // namespace laser_moving_obstacles

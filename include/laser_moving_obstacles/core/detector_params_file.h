@@ -1,0 +1,20 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "laser_moving_obstacles/core/detector_params.h"
+
+namespace laser_moving_obstacles {
+
+/// What reading a parameter file gave.
+struct ParamsFileResult {
+  std::string error;                      ///< empty when the file was read
+  std::vector<std::string> unknown_keys;  ///< top-level keys that are not pipeline parameters
+};
+
+/// Overrides `params` with the values of a YAML file of `name: value` lines (the format of
+/// config/default.yaml). Keys that forEachParameter() does not know are returned, not applied.
+ParamsFileResult loadDetectorParamsFile(const std::string& path, DetectorParams& params);
+
+}  // namespace laser_moving_obstacles

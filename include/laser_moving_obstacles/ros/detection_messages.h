@@ -1,0 +1,59 @@
+#pragma once
+
+#include <geometry_msgs/Pose.h>
+#include <geometry_msgs/Transform.h>
+#include <nav_msgs/Odometry.h>
+#include <sensor_msgs/LaserScan.h>
+#include <std_msgs/Header.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <string>
+#include <vector>
+
+#include "laser_moving_obstacles/MovingObstacleArray.h"
+#include "laser_moving_obstacles/core/motion_detector.h"
+#include "laser_moving_obstacles/core/pose2.h"
+#include "laser_moving_obstacles/core/scan_features.h"
+
+namespace laser_moving_obstacles {
+
+geometry_msgs::Pose toPoseMessage(const Pose2& pose);
+geometry_msgs::Transform toTransformMessage(const Pose2& pose);
+/// The planar part of a transform (its yaw about z).
+Pose2 toPose2(const geometry_msgs::Transform& transform);
+
+/// Where the detector's estimate sits in the fixed frame. The detection core starts its odometry
+/// at the origin on its first scan; `fixed_from_origin` places that origin in the odometry frame,
+/// and `base_from_sensor` is the sensor's mounting on the robot.
+struct DetectorFrames {
+  Pose2 fixed_from_origin;
+  Pose2 base_from_sensor;
+  std::string fixed_frame;  ///< odom_frame
+  std::string base_frame;
+  std::string sensor_frame;
+
+  Pose2 sensorPose(const DetectionResult& result) const { return fixed_from_origin * result.odometry.pose; }
+  Pose2 basePose(const DetectionResult& result) const { return sensorPose(result) * base_from_sensor.inverse(); }
+};
+
+/// Every tracked object of the scan in the fixed frame, with the sensor's pose.
+MovingObstacleArrayPtr makeObstacleArray(const ScanFeatures& features, const DetectionResult& result,
+                                         const DetectorFrames& frames, const ros::Time& stamp);
+
+/// The laser odometry of base_frame in the fixed frame, with its covariance (x, y, yaw; the
+/// unobserved z, roll and pitch get a large variance) and the velocity in base_frame; `interval`
+/// is the time since the previous scan (s), which scales the velocity's covariance.
+nav_msgs::OdometryPtr makeLaserOdometry(const DetectionResult& result, const DetectorFrames& frames,
+                                        const ros::Time& stamp, double interval);
+
+/// The scan with the beams on moving objects set to NaN (REP-117: no valid measurement), so that
+/// mapping and costmaps neither mark nor clear through them.
+sensor_msgs::LaserScanPtr makeStaticScan(const sensor_msgs::LaserScan& scan,
+                                         const std::vector<std::uint32_t>& moving_beams);
+
+/// Markers of the tracked objects in the fixed frame: outlines coloured by state (grey unknown,
+/// blue static, red moving), velocity arrows and ids of moving objects.
+void appendObstacleMarkers(const MovingObstacleArray& obstacles, double lifetime_seconds,
+                           visualization_msgs::MarkerArray& markers);
+
+}  // namespace laser_moving_obstacles

@@ -1,0 +1,89 @@
+#pragma once
+
+#include <nav_msgs/Odometry.h>
+#include <sensor_msgs/LaserScan.h>
+#include <tf2/buffer_core.h>
+
+#include <optional>
+#include <string>
+
+#include "laser_moving_obstacles/MovingObstacleArray.h"
+#include "laser_moving_obstacles/core/detector_params.h"
+#include "laser_moving_obstacles/core/motion_detector.h"
+#include "laser_moving_obstacles/core/scan_perception.h"
+#include "laser_moving_obstacles/ros/detection_messages.h"
+
+namespace laser_moving_obstacles {
+
+/// Frames and TF use of the pipeline.
+struct PipelineSettings {
+  std::string odom_frame = "odom";
+  std::string base_frame = "base_link";
+  /// Take the sensor's motion between scans from TF odom_frame -> base_frame (wheel odometry)
+  /// as the prior of the laser odometry, when TF has it at the scan's stamp.
+  bool use_wheel_odometry = true;
+};
+
+/// What happened on one scan that a user should hear about; the caller logs it.
+struct PipelineNotes {
+  std::string skipped;          ///< why the scan was not processed, or empty
+  bool no_mounting = false;     ///< no TF base_frame -> scan frame: sensor assumed at base_frame
+  bool no_wheel_prior = false;  ///< wheel odometry wanted but not in TF at this stamp
+  bool time_went_backwards = false;
+  bool frame_changed = false;
+  bool size_changed = false;
+  bool angles_disagree = false;  ///< ranges.size() differs from what the angle fields announce
+};
+
+/// One scan through the whole detector: the perception (segments, polylines, significant points),
+/// then laser odometry, matching, displacement and tracking, with the sensor mounting and the
+/// wheel odometry prior read from a TF buffer. The nodelet and process_bag share it, so both
+/// compute exactly the same thing. Messages are built as shared pointers for publishing.
+class ScanPipeline {
+ public:
+  ScanPipeline(const DetectorParams& params, const PipelineSettings& settings);
+
+  void setParams(const DetectorParams& params);
+  const DetectorParams& params() const { return params_; }
+  const PipelineSettings& settings() const { return settings_; }
+
+  /// Processes a scan. `tf` may be empty; `wheel_odometry_allowed` is false where odom_frame ->
+  /// base_frame in `tf` is the detector's own output. Returns false when the scan was skipped
+  /// (notes().skipped says why).
+  bool process(const sensor_msgs::LaserScan& scan, const tf2::BufferCore& tf, bool wheel_odometry_allowed);
+
+  const PipelineNotes& notes() const { return notes_; }
+  const ScanFeatures& features() const { return perception_.features(); }
+  const DetectionResult& result() const { return detector_.result(); }
+  const DetectorFrames& frames() const { return frames_; }
+  /// s since the previous processed scan (0 on the first).
+  double interval() const { return interval_; }
+  /// Whether the fixed frame's origin was taken from wheel odometry (else: base_frame at the first scan).
+  bool anchoredToWheelOdometry() const { return anchored_to_wheel_odometry_; }
+
+  MovingObstacleArrayPtr makeObstacles(const ros::Time& stamp) const;
+  nav_msgs::OdometryPtr makeOdometry(const ros::Time& stamp) const;
+
+  /// Forgets everything: the next scan starts over (odometry at base_frame's origin).
+  void reset();
+
+ private:
+  std::optional<Pose2> lookup(const tf2::BufferCore& tf, const std::string& target, const std::string& source,
+                              const ros::Time& stamp) const;
+
+  DetectorParams params_;
+  PipelineSettings settings_;
+  ScanPerception perception_;
+  MotionDetector detector_;
+  DetectorFrames frames_;
+  PipelineNotes notes_;
+
+  bool started_ = false;
+  bool anchored_to_wheel_odometry_ = false;
+  std::optional<Pose2> previous_wheel_sensor_pose_;
+  ros::Time previous_stamp_;
+  std::size_t previous_size_ = 0;
+  double interval_ = 0.0;
+};
+
+}  // namespace laser_moving_obstacles

@@ -1,0 +1,218 @@
+#include "laser_moving_obstacles/ros/detection_messages.h"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <limits>
+
+#include "laser_moving_obstacles/ros/scan_conversion.h"
+
+namespace laser_moving_obstacles {
+
+namespace {
+
+geometry_msgs::Point toPointMessage(const Eigen::Vector2d& p) {
+  geometry_msgs::Point point;
+  point.x = p.x();
+  point.y = p.y();
+  return point;
+}
+
+geometry_msgs::Quaternion yawQuaternion(double yaw) {
+  geometry_msgs::Quaternion q;
+  q.z = std::sin(0.5 * yaw);
+  q.w = std::cos(0.5 * yaw);
+  return q;
+}
+
+std_msgs::ColorRGBA rgba(float r, float g, float b, float a = 1.f) {
+  std_msgs::ColorRGBA c;
+  c.r = r;
+  c.g = g;
+  c.b = b;
+  c.a = a;
+  return c;
+}
+
+}  // namespace
+
+geometry_msgs::Pose toPoseMessage(const Pose2& pose) {
+  geometry_msgs::Pose message;
+  message.position.x = pose.x;
+  message.position.y = pose.y;
+  message.orientation = yawQuaternion(pose.yaw);
+  return message;
+}
+
+geometry_msgs::Transform toTransformMessage(const Pose2& pose) {
+  geometry_msgs::Transform message;
+  message.translation.x = pose.x;
+  message.translation.y = pose.y;
+  message.rotation = yawQuaternion(pose.yaw);
+  return message;
+}
+
+Pose2 toPose2(const geometry_msgs::Transform& transform) {
+  const geometry_msgs::Quaternion& q = transform.rotation;
+  const double yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  return Pose2(transform.translation.x, transform.translation.y, yaw);
+}
+
+MovingObstacleArrayPtr makeObstacleArray(const ScanFeatures& features, const DetectionResult& result,
+                                         const DetectorFrames& frames, const ros::Time& stamp) {
+  MovingObstacleArrayPtr array(new MovingObstacleArray);
+  array->header.stamp = stamp;
+  array->header.frame_id = frames.fixed_frame;
+  const Pose2 sensor_pose = frames.sensorPose(result);
+  array->sensor_pose = toPoseMessage(sensor_pose);
+  const Eigen::Matrix2d rotation = Eigen::Rotation2Dd(frames.fixed_from_origin.yaw).toRotationMatrix();
+
+  array->obstacles.resize(result.objects.size());
+  for (std::size_t i = 0; i < result.objects.size(); ++i) {
+    const TrackedObject& tracked = result.objects[i];
+    MovingObstacle& obstacle = array->obstacles[i];
+    obstacle.id = tracked.id;
+    obstacle.state = static_cast<std::uint8_t>(tracked.state);
+    obstacle.confidence = tracked.confidence;
+    obstacle.position = toPointMessage(frames.fixed_from_origin.transform(tracked.position));
+    const Eigen::Vector2d velocity = frames.fixed_from_origin.rotate(tracked.velocity);
+    obstacle.velocity.x = velocity.x();
+    obstacle.velocity.y = velocity.y();
+    const Eigen::Matrix2d covariance = rotation * tracked.velocity_covariance * rotation.transpose();
+    obstacle.velocity_covariance = {static_cast<float>(covariance(0, 0)), static_cast<float>(covariance(0, 1)),
+                                    static_cast<float>(covariance(1, 0)), static_cast<float>(covariance(1, 1))};
+    obstacle.observations = tracked.observations;
+    obstacle.displacement = static_cast<float>(tracked.displacement);
+    obstacle.first_seen = ros::Time(std::max(0.0, tracked.first_seen));
+
+    const ScanObject& object = features.objects[tracked.object];
+    obstacle.significant_points.reserve(object.significant_points.size());
+    obstacle.apparent.reserve(object.significant_points.size());
+    for (std::uint32_t k = object.significant_points.begin; k < object.significant_points.end; ++k) {
+      const SignificantPoint& point = features.significant_points[k];
+      obstacle.significant_points.push_back(toPointMessage(sensor_pose.transform(point.position.cast<double>())));
+      obstacle.apparent.push_back(point.apparent);
+    }
+    obstacle.outline.reserve(object.polyline.size());
+    for (std::uint32_t k = object.polyline.begin; k < object.polyline.end; ++k) {
+      obstacle.outline.push_back(
+          toPointMessage(sensor_pose.transform(features.point(features.polyline_beams[k]).cast<double>())));
+    }
+  }
+  return array;
+}
+
+nav_msgs::OdometryPtr makeLaserOdometry(const DetectionResult& result, const DetectorFrames& frames,
+                                        const ros::Time& stamp, double interval) {
+  nav_msgs::OdometryPtr odometry(new nav_msgs::Odometry);
+  odometry->header.stamp = stamp;
+  odometry->header.frame_id = frames.fixed_frame;
+  odometry->child_frame_id = frames.base_frame;
+  odometry->pose.pose = toPoseMessage(frames.basePose(result));
+
+  // Covariance of (x, y, yaw), rotated from the core's origin frame into the fixed frame. The
+  // base and the sensor share the heading's uncertainty; the lever arm is neglected.
+  const double c = std::cos(frames.fixed_from_origin.yaw), s = std::sin(frames.fixed_from_origin.yaw);
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  rotation.topLeftCorner<2, 2>() << c, -s, s, c;
+  const Eigen::Matrix3d covariance = rotation * result.odometry.covariance * rotation.transpose();
+  constexpr double kUnobserved = 1e6;
+  const int index[3] = {0, 1, 5};  // x, y, yaw in ROS's (x, y, z, roll, pitch, yaw) order
+  for (int d : {2, 3, 4}) {
+    odometry->pose.covariance[d * 6 + d] = kUnobserved;
+    odometry->twist.covariance[d * 6 + d] = kUnobserved;
+  }
+  for (int r = 0; r < 3; ++r) {
+    for (int k = 0; k < 3; ++k) odometry->pose.covariance[index[r] * 6 + index[k]] = covariance(r, k);
+  }
+
+  // Velocity of the base origin in base_frame, from the sensor's: rotate into the base, then
+  // remove the lever arm's part (omega x r).
+  const Eigen::Vector3d& sensor_velocity = result.odometry.velocity;
+  const double omega = sensor_velocity.z();
+  const Eigen::Vector2d in_base = frames.base_from_sensor.rotate(sensor_velocity.head<2>());
+  odometry->twist.twist.linear.x = in_base.x() + omega * frames.base_from_sensor.y;
+  odometry->twist.twist.linear.y = in_base.y() - omega * frames.base_from_sensor.x;
+  odometry->twist.twist.angular.z = omega;
+  // The velocity is the last motion over the scan interval: its covariance scales by 1 / dt^2.
+  const double per_interval = interval > 0.0 ? 1.0 / (interval * interval) : kUnobserved;
+  for (int r = 0; r < 3; ++r) {
+    for (int k = 0; k < 3; ++k) {
+      odometry->twist.covariance[index[r] * 6 + index[k]] = result.odometry.motion_covariance(r, k) * per_interval;
+    }
+  }
+  return odometry;
+}
+
+sensor_msgs::LaserScanPtr makeStaticScan(const sensor_msgs::LaserScan& scan,
+                                         const std::vector<std::uint32_t>& moving_beams) {
+  sensor_msgs::LaserScanPtr cleaned(new sensor_msgs::LaserScan(scan));
+  cleaned->header.frame_id = withoutLeadingSlash(scan.header.frame_id);
+  const float not_a_measurement = std::numeric_limits<float>::quiet_NaN();
+  for (std::uint32_t beam : moving_beams) {
+    if (beam < cleaned->ranges.size()) cleaned->ranges[beam] = not_a_measurement;
+    if (beam < cleaned->intensities.size()) cleaned->intensities[beam] = 0.f;
+  }
+  return cleaned;
+}
+
+void appendObstacleMarkers(const MovingObstacleArray& obstacles, double lifetime_seconds,
+                           visualization_msgs::MarkerArray& markers) {
+  const std_msgs::ColorRGBA state_colours[3] = {rgba(0.6f, 0.6f, 0.6f), rgba(0.2f, 0.4f, 0.9f),
+                                                rgba(0.9f, 0.1f, 0.1f)};
+  visualization_msgs::Marker clear;
+  clear.header = obstacles.header;
+  clear.ns = "obstacles";
+  clear.action = visualization_msgs::Marker::DELETEALL;
+  markers.markers.push_back(clear);
+
+  visualization_msgs::Marker outlines;
+  outlines.header = obstacles.header;
+  outlines.ns = "obstacles";
+  outlines.id = 0;
+  outlines.type = visualization_msgs::Marker::LINE_LIST;
+  outlines.action = visualization_msgs::Marker::ADD;
+  outlines.pose.orientation.w = 1.0;
+  outlines.scale.x = 0.03;
+  outlines.lifetime = ros::Duration(lifetime_seconds);
+  int next_id = 1;
+  for (const MovingObstacle& obstacle : obstacles.obstacles) {
+    const std_msgs::ColorRGBA& colour = state_colours[std::min<int>(obstacle.state, 2)];
+    for (std::size_t k = 0; k + 1 < obstacle.outline.size(); ++k) {
+      outlines.points.push_back(obstacle.outline[k]);
+      outlines.points.push_back(obstacle.outline[k + 1]);
+      outlines.colors.push_back(colour);
+      outlines.colors.push_back(colour);
+    }
+    if (obstacle.state != MovingObstacle::MOVING) continue;
+    visualization_msgs::Marker arrow = outlines;
+    arrow.id = next_id++;
+    arrow.type = visualization_msgs::Marker::ARROW;
+    arrow.points.clear();
+    arrow.colors.clear();
+    arrow.points.push_back(obstacle.position);
+    geometry_msgs::Point tip = obstacle.position;
+    tip.x += obstacle.velocity.x;  // one second ahead
+    tip.y += obstacle.velocity.y;
+    arrow.points.push_back(tip);
+    arrow.scale.x = 0.05;
+    arrow.scale.y = 0.1;
+    arrow.scale.z = 0.1;
+    arrow.color = state_colours[2];
+    markers.markers.push_back(arrow);
+
+    visualization_msgs::Marker label = arrow;
+    label.id = next_id++;
+    label.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+    label.points.clear();
+    label.pose.position = obstacle.position;
+    label.pose.position.z = 0.3;
+    label.scale.z = 0.2;
+    label.color = rgba(1.f, 1.f, 1.f);
+    label.text = std::to_string(obstacle.id);
+    markers.markers.push_back(label);
+  }
+  markers.markers.push_back(outlines);
+}
+
+}  // namespace laser_moving_obstacles

@@ -1,0 +1,106 @@
+#include "laser_moving_obstacles/ros/scan_pipeline.h"
+
+#include <tf2/exceptions.h>
+
+#include "laser_moving_obstacles/ros/scan_conversion.h"
+
+namespace laser_moving_obstacles {
+
+ScanPipeline::ScanPipeline(const DetectorParams& params, const PipelineSettings& settings)
+    : params_(params), settings_(settings), perception_(params.perception), detector_(params.detection) {
+  frames_.fixed_frame = settings_.odom_frame;
+  frames_.base_frame = settings_.base_frame;
+}
+
+void ScanPipeline::setParams(const DetectorParams& params) {
+  params_ = params;
+  perception_.setParams(params.perception);
+  detector_.setParams(params.detection);
+}
+
+void ScanPipeline::reset() {
+  detector_.reset();
+  started_ = false;
+  anchored_to_wheel_odometry_ = false;
+  previous_wheel_sensor_pose_.reset();
+  previous_stamp_ = ros::Time();
+  interval_ = 0.0;
+}
+
+std::optional<Pose2> ScanPipeline::lookup(const tf2::BufferCore& tf, const std::string& target,
+                                          const std::string& source, const ros::Time& stamp) const {
+  try {
+    return toPose2(tf.lookupTransform(target, source, stamp).transform);
+  } catch (const tf2::TransformException&) {
+    return std::nullopt;
+  }
+}
+
+bool ScanPipeline::process(const sensor_msgs::LaserScan& scan, const tf2::BufferCore& tf,
+                           bool wheel_odometry_allowed) {
+  notes_ = PipelineNotes();
+  notes_.skipped = describeLaserScanProblem(scan);
+  if (!notes_.skipped.empty()) return false;
+
+  const std::string frame = withoutLeadingSlash(scan.header.frame_id);
+  notes_.angles_disagree = announcedBeamCount(scan) != static_cast<long>(scan.ranges.size());
+  if (started_) {
+    notes_.frame_changed = frame != frames_.sensor_frame;
+    notes_.size_changed = scan.ranges.size() != previous_size_;
+    if (scan.header.stamp < previous_stamp_) {
+      // A bag looping or a clock reset: odometry and tracks start over.
+      notes_.time_went_backwards = true;
+      reset();
+    }
+  }
+
+  // The mounting: static in practice, looked up at the latest time.
+  if (!started_ || notes_.frame_changed) {
+    frames_.sensor_frame = frame;
+    const std::optional<Pose2> mounting = lookup(tf, settings_.base_frame, frame, ros::Time(0));
+    notes_.no_mounting = !mounting;
+    frames_.base_from_sensor = mounting.value_or(Pose2());
+  }
+
+  // Wheel odometry of the sensor at this scan's stamp, when wanted and in TF.
+  std::optional<Pose2> wheel_sensor_pose;
+  if (settings_.use_wheel_odometry && wheel_odometry_allowed) {
+    const std::optional<Pose2> base = lookup(tf, settings_.odom_frame, settings_.base_frame, scan.header.stamp);
+    if (base) wheel_sensor_pose = *base * frames_.base_from_sensor;
+    notes_.no_wheel_prior = !base;
+  }
+  std::optional<Pose2> prior;
+  if (wheel_sensor_pose && previous_wheel_sensor_pose_) {
+    prior = previous_wheel_sensor_pose_->inverse() * *wheel_sensor_pose;
+  }
+
+  if (!started_) {
+    // Place the core's origin (the sensor at the first scan) in the fixed frame: where wheel
+    // odometry says the sensor is, or with base_frame at the fixed frame's origin.
+    anchored_to_wheel_odometry_ = wheel_sensor_pose.has_value();
+    frames_.fixed_from_origin = wheel_sensor_pose.value_or(frames_.base_from_sensor);
+  }
+
+  perception_.process(viewOf(scan));
+  const DetectionResult& result = detector_.process(perception_.features(), scan.header.stamp.toSec(), prior);
+  if (result.skipped) {
+    notes_.skipped = "same stamp as the previous scan";
+    return false;
+  }
+  interval_ = started_ ? (scan.header.stamp - previous_stamp_).toSec() : 0.0;
+  started_ = true;
+  previous_stamp_ = scan.header.stamp;
+  previous_size_ = scan.ranges.size();
+  if (wheel_sensor_pose) previous_wheel_sensor_pose_ = wheel_sensor_pose;
+  return true;
+}
+
+MovingObstacleArrayPtr ScanPipeline::makeObstacles(const ros::Time& stamp) const {
+  return makeObstacleArray(perception_.features(), detector_.result(), frames_, stamp);
+}
+
+nav_msgs::OdometryPtr ScanPipeline::makeOdometry(const ros::Time& stamp) const {
+  return makeLaserOdometry(detector_.result(), frames_, stamp, interval_);
+}
+
+}  // namespace laser_moving_obstacles
