@@ -30,3 +30,49 @@ eccentricity_ratio: 0.2        # of the chord (paper: 1/5)
 
 # Output
 marker_lifetime: 0.5           # s
+
+# Frames and TF
+odom_frame: odom               # fixed frame of moving_obstacles and laser_odom
+base_frame: base_link          # the robot; base_frame -> scan frame from TF is the sensor's mounting
+use_wheel_odometry: true       # TF odom_frame -> base_frame from another node is the ICP prior
+publish_tf: true               # publish odom_frame -> base_frame, unless another node already does
+tf_ownership_wait: 0.5         # s of scans to look for another publisher before publishing TF
+
+# Matching of significant points between scans (Fig. 21)
+match_distance: 0.15           # m, pairing gate for a static point
+max_object_speed: 2.5          # m/s, the gate grows by this times the scan interval
+max_match_distance: 1.0        # m, largest gate
+max_scan_interval: 5.0         # s, a longer gap restarts tracking
+
+# Classification (eq. 16). paper_mode: true reproduces the paper (scan counts, rate-dependent).
+paper_mode: false
+paper_min_observations: 5      # dim(O) >= 5
+paper_window_scans: 10         # at most 10 scans
+paper_displacement_threshold: 0.2  # m, t
+window_duration: 0.5           # s, velocity window
+min_observation_time: 0.2      # s, UNKNOWN before
+moving_speed: 0.3              # m/s, MOVING above
+static_speed_ratio: 0.6        # back to STATIC below this fraction of moving_speed
+min_speed_significance: 3.0    # speed / its sigma to become MOVING
+min_real_fraction: 0.5         # share of displacements from real (not apparent) points
+position_sigma: 0.02           # m, per-scan position noise of an object
+
+# Laser odometry (MRPT CICP against a key scan)
+icp_max_iterations: 100
+icp_initial_match_distance: 0.75  # m
+icp_initial_match_angle: 0.0026   # rad
+icp_threshold_decay: 0.5
+icp_final_match_distance: 0.03    # m
+icp_decimation: 1
+icp_max_points: 400            # decimation grows so that at most this many points search (0: off)
+min_range: 0.0                 # m, nearer returns are the robot itself and are ignored
+use_key_scan: true
+key_scan_distance: 0.1         # m
+key_scan_angle: 0.1745         # rad
+odometry_min_points: 20
+odometry_min_goodness: 0.3
+odometry_max_prior_difference_distance: 0.2  # m per scan
+odometry_max_prior_difference_angle: 0.1     # rad per scan
+odometry_max_speed: 3.0        # m/s
+odometry_max_yaw_rate: 3.0     # rad/s
+odometry_min_constraint_ratio: 0.03
