@@ -25,7 +25,7 @@ LMO_DEBIAN_PACKAGES=(
   python3-visualization-msgs python3-tf2-ros python3-rosgraph-msgs python3-tf2-msgs libgtest-dev
   libmrpt-slam-dev libmrpt-maps-dev libmrpt-obs-dev libmrpt-ros1bridge-dev libnanoflann-dev libeigen3-dev
   python3-numpy python3-scipy python3-matplotlib python3-yaml python3-pytest
-  libbenchmark-dev python3-setuptools python3-rospkg rosbash cmake g++ make
+  libbenchmark-dev python3-setuptools python3-rospkg rosbash rviz cmake g++ make
 )
 
 lmo_log() { printf '[laser_moving_obstacles] %s\n' "$*" >&2; }

@@ -1,0 +1,23 @@
+<!-- A recorded bag played on simulated time through the detector (nodelet in its own manager).
+     roslaunch laser_moving_obstacles replay.launch bag:=/path/run.bag scan:=/scan -->
+<launch>
+  <arg name="bag" doc="bag file to play"/>
+  <arg name="rate" default="1.0" doc="speed, multiple of real time"/>
+  <arg name="start" default="0" doc="seconds into the bag to start at"/>
+  <arg name="loop" default="false" doc="play again from the start (the detector resets on the time jump)"/>
+  <arg name="scan" default="/scan" doc="LaserScan topic in the bag"/>
+  <arg name="params" default="$(find laser_moving_obstacles)/config/default.yaml"/>
+  <arg name="manager" default="laser_nodelet_manager"/>
+  <arg name="rviz" default="false"/>
+
+  <param name="use_sim_time" value="true"/>
+  <node pkg="rosbag" type="play" name="player" output="screen"
+        args="--clock --rate $(arg rate) --start $(arg start) $(eval '--loop' if arg('loop') else '') $(arg bag)"/>
+  <include file="$(find laser_moving_obstacles)/launch/detector_nodelet.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="start_manager" value="true"/>
+    <arg name="scan" value="$(arg scan)"/>
+    <arg name="params" value="$(arg params)"/>
+  </include>
+  <include if="$(arg rviz)" file="$(find laser_moving_obstacles)/launch/rviz.launch"/>
+</launch>
