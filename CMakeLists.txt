@@ -21,6 +21,7 @@ find_package(catkin REQUIRED COMPONENTS
   tf2_geometry_msgs
   rosbag
   diagnostic_updater
+  dynamic_reconfigure
   message_generation
 )
 find_package(Eigen3 REQUIRED)
@@ -33,12 +34,13 @@ catkin_python_setup()
 
 add_message_files(FILES MovingObstacle.msg MovingObstacleArray.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+generate_dynamic_reconfigure_options(cfg/Detector.cfg)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES laser_moving_obstacles_core laser_moving_obstacles_nodelet
   CATKIN_DEPENDS roscpp nodelet sensor_msgs geometry_msgs nav_msgs std_msgs visualization_msgs
-                 tf2 tf2_ros diagnostic_updater message_runtime
+                 tf2 tf2_ros diagnostic_updater dynamic_reconfigure message_runtime
   DEPENDS EIGEN3
 )
 
@@ -64,7 +66,7 @@ add_library(laser_moving_obstacles_nodelet ${ROS_SOURCES})
 target_include_directories(laser_moving_obstacles_nodelet PUBLIC
   ${PROJECT_SOURCE_DIR}/include ${catkin_INCLUDE_DIRS})
 target_link_libraries(laser_moving_obstacles_nodelet laser_moving_obstacles_core ${catkin_LIBRARIES})
-add_dependencies(laser_moving_obstacles_nodelet ${PROJECT_NAME}_generate_messages_cpp)
+add_dependencies(laser_moving_obstacles_nodelet ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
 target_compile_options(laser_moving_obstacles_nodelet PRIVATE -Wall -Wextra)
 
 add_executable(detector_node src/ros/detector_node_main.cpp)
@@ -81,7 +83,7 @@ foreach(tool_source ${TOOL_SOURCES})
   add_executable(${tool} ${tool_source})
   target_include_directories(${tool} PRIVATE ${PROJECT_SOURCE_DIR}/include ${catkin_INCLUDE_DIRS})
   target_link_libraries(${tool} laser_moving_obstacles_nodelet laser_moving_obstacles_core ${catkin_LIBRARIES})
-  add_dependencies(${tool} ${PROJECT_NAME}_generate_messages_cpp)
+  add_dependencies(${tool} ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
   target_compile_options(${tool} PRIVATE -Wall -Wextra)
   list(APPEND TOOL_TARGETS ${tool})
 endforeach()
@@ -128,6 +130,7 @@ if(CATKIN_ENABLE_TESTING)
   file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/core/*.cpp)
   catkin_add_gtest(core_tests ${CORE_TEST_SOURCES})
   target_link_libraries(core_tests laser_moving_obstacles_core)
+  target_compile_definitions(core_tests PRIVATE LMO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   file(GLOB LAUNCH_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/launch/*.launch)
   foreach(launch_file ${LAUNCH_FILES})

@@ -29,6 +29,7 @@
   <depend>rosbag</depend>
   <depend>diagnostic_updater</depend>
   <depend>diagnostic_msgs</depend>
+  <depend>dynamic_reconfigure</depend>
   <depend>eigen</depend>
   <depend>mrpt2</depend>
   <depend>nanoflann</depend>

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <boost/any.hpp>
 #include <exception>
+#include <type_traits>
 #include <vector>
 
 #include "laser_moving_obstacles/ros/detector_parameters.h"
@@ -45,6 +47,10 @@ Detector::Detector(ros::NodeHandle nh, ros::NodeHandle private_nh, std::string n
   pipeline_ = std::make_unique<ScanPipeline>(params, settings);
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);
 
+  reconfigure_server_ = std::make_unique<dynamic_reconfigure::Server<DetectorConfig>>(private_nh_);
+  reconfigure_server_->setCallback(
+      [this](DetectorConfig& config, std::uint32_t level) { reconfigure(config, level); });
+
   diagnostics_.setHardwareID(name_);
   diagnostics_.add("moving obstacle detector", this, &Detector::diagnose);
 
@@ -56,7 +62,34 @@ Detector::Detector(ros::NodeHandle nh, ros::NodeHandle private_nh, std::string n
   scan_subscriber_ = nh_.subscribe("scan", 5, &Detector::scanCallback, this);
 }
 
+void Detector::reconfigure(DetectorConfig& config, std::uint32_t /*level*/) {
+  std::lock_guard<std::mutex> lock(pipeline_mutex_);
+  DetectorParams params = pipeline_->params();
+  for (const DetectorConfig::AbstractParamDescriptionConstPtr& description : DetectorConfig::__getParamDescriptions__()) {
+    boost::any value;
+    description->getValue(config, value);
+    forEachParameter(params, [&](const char* name, auto& field) {
+      if (description->name != name) return;
+      using Field = std::decay_t<decltype(field)>;
+      if constexpr (std::is_same_v<Field, bool>) {
+        field = boost::any_cast<bool>(value);
+      } else if constexpr (std::is_floating_point_v<Field>) {
+        field = boost::any_cast<double>(value);
+      } else {
+        field = static_cast<Field>(std::max(0, boost::any_cast<int>(value)));
+      }
+    });
+  }
+  const std::string problem = describeDetectorParamsProblem(params);
+  if (!problem.empty()) {
+    ROS_ERROR("[%s] reconfiguration refused: %s", name_.c_str(), problem.c_str());
+    return;
+  }
+  pipeline_->setParams(params);
+}
+
 void Detector::scanCallback(const sensor_msgs::LaserScan::ConstPtr& scan) {
+  std::lock_guard<std::mutex> lock(pipeline_mutex_);
   try {
     processScan(*scan);
     diagnostics_.update();

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/server.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <tf2_ros/buffer.h>
@@ -9,8 +10,10 @@
 
 #include <deque>
 #include <memory>
+#include <mutex>
 #include <string>
 
+#include "laser_moving_obstacles/DetectorConfig.h"
 #include "laser_moving_obstacles/ros/scan_pipeline.h"
 
 namespace laser_moving_obstacles {
@@ -34,12 +37,16 @@ class Detector {
   void decideTfOwnership(const ros::Time& stamp);
   void publish(const sensor_msgs::LaserScan& scan);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+  /// dynamic_reconfigure: applies the thresholds of config/Detector.cfg between two scans.
+  void reconfigure(DetectorConfig& config, std::uint32_t level);
 
   ros::NodeHandle nh_;
   ros::NodeHandle private_nh_;
   std::string name_;
 
+  std::mutex pipeline_mutex_;  // scans and reconfiguration may come from different threads
   std::unique_ptr<ScanPipeline> pipeline_;
+  std::unique_ptr<dynamic_reconfigure::Server<DetectorConfig>> reconfigure_server_;
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
