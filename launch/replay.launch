@@ -11,8 +11,10 @@
   <arg name="rviz" default="false"/>
 
   <param name="use_sim_time" value="true"/>
-  <node pkg="rosbag" type="play" name="player" output="screen"
-        args="--clock --rate $(arg rate) --start $(arg start) $(eval '--loop' if arg('loop') else '') $(arg bag)"/>
+  <node unless="$(arg loop)" pkg="rosbag" type="play" name="player" output="screen"
+        args="--clock --rate $(arg rate) --start $(arg start) $(arg bag)"/>
+  <node if="$(arg loop)" pkg="rosbag" type="play" name="player" output="screen"
+        args="--clock --loop --rate $(arg rate) --start $(arg start) $(arg bag)"/>
   <include file="$(find laser_moving_obstacles)/launch/detector_nodelet.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="start_manager" value="true"/>

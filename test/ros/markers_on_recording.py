@@ -17,7 +17,8 @@ import rostest
 from sensor_msgs.msg import LaserScan
 from visualization_msgs.msg import MarkerArray
 
-NAMESPACES = ('segments', 'polylines', 'real_significant_points', 'apparent_significant_points')
+SCAN_NAMESPACES = ('segments', 'polylines', 'real_significant_points', 'apparent_significant_points')
+OBSTACLE_NAMESPACE = 'obstacles'  # tracked objects, in the fixed frame
 
 
 class MarkersOnRecording(unittest.TestCase):
@@ -66,11 +67,18 @@ class MarkersOnRecording(unittest.TestCase):
         expected_frame = scans[0].header.frame_id.lstrip('/')
         objects_seen = 0
         for scan in answered:
-            markers = {marker.ns: marker for marker in self.received[scan.header.stamp].markers}
-            self.assertEqual(sorted(markers), sorted(NAMESPACES))
-            for marker in markers.values():
-                self.assertEqual(marker.header.frame_id, expected_frame)
+            message = self.received[scan.header.stamp]
+            markers = {marker.ns: marker for marker in message.markers if marker.ns in SCAN_NAMESPACES}
+            self.assertEqual(sorted(markers), sorted(SCAN_NAMESPACES))
+            for marker in message.markers:
+                self.assertIn(marker.ns, SCAN_NAMESPACES + (OBSTACLE_NAMESPACE,))
                 self.assertEqual(marker.header.stamp, scan.header.stamp)
+                expected = expected_frame if marker.ns in SCAN_NAMESPACES else 'odom'
+                self.assertEqual(marker.header.frame_id, expected)
+            obstacle_outlines = [marker for marker in message.markers
+                                 if marker.ns == OBSTACLE_NAMESPACE and marker.type == marker.LINE_LIST]
+            self.assertEqual(len(obstacle_outlines), 1)
+            self.assertGreater(len(obstacle_outlines[0].points), 0)
             points = scan_points(scan)
             segment_points = markers['segments'].points
             self.assertGreater(len(segment_points), 0)
