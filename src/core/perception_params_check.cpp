@@ -48,8 +48,8 @@ std::string describePerceptionParamsProblem(const PerceptionParams& params) {
                 "must be >= 1");
 
   const SimplificationParams& simplification = params.simplification;
-  check.require(positive(simplification.angle_threshold) && simplification.angle_threshold < M_PI,
-                "simplify_angle_threshold", simplification.angle_threshold, "must be in (0, pi) rad");
+  check.require(positive(simplification.angle_threshold) && simplification.angle_threshold <= M_PI / 2,
+                "simplify_angle_threshold", simplification.angle_threshold, "must be in (0, pi/2] rad");
   check.require(simplification.max_skipped >= 0, "simplify_max_skipped", simplification.max_skipped,
                 "must be >= 0");
   check.require(simplification.angle_beams >= 1, "simplify_angle_beams", simplification.angle_beams,

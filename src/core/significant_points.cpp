@@ -84,6 +84,8 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
                                   ScanFeatures& features) {
   features.significant_points.clear();
   const double min_leg_squared = params.min_leg_length * params.min_leg_length;
+  const double cos_min_angle = std::cos(params.min_corner_angle);
+  const double cos_max_angle = std::cos(params.max_corner_angle);
   std::vector<CornerCandidate>& candidates = candidates_;
   std::vector<Eigen::Matrix<double, 5, 1>>& sums = leg_sums_;
   std::vector<std::size_t>& vertex_positions = vertex_positions_;
@@ -143,18 +145,18 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
           fitLine(sums, vertex_positions[previous], vertex_positions[i], here, features.point(vertices[previous]));
       const FittedLine forward =
           fitLine(sums, vertex_positions[i], vertex_positions[next], here, features.point(vertices[next]));
-      const double angle =
-          std::acos(std::max(-1.0, std::min(1.0, backward.direction.dot(forward.direction))));
-      if (angle >= params.min_corner_angle && angle <= params.max_corner_angle) {
+      // gamma in [delta_m, delta_M]  <=>  cos(delta_M) <= cos(gamma) <= cos(delta_m)
+      const double cos_angle = backward.direction.dot(forward.direction);
+      if (cos_angle >= cos_max_angle && cos_angle <= cos_min_angle) {
         // The corner itself is where the two legs' lines cross, which the noise of the vertex's
         // own range does not move.
         candidates.push_back(
-            {vertices[i], angle, intersection(backward, forward, here, params.min_leg_length)});
+            {vertices[i], cos_angle, intersection(backward, forward, here, params.min_leg_length)});
       }
     }
     // The sharpest candidate wins over the others within mLen of it.
     std::sort(candidates.begin(), candidates.end(),
-              [](const CornerCandidate& a, const CornerCandidate& b) { return a.angle < b.angle; });
+              [](const CornerCandidate& a, const CornerCandidate& b) { return a.cos_angle > b.cos_angle; });
     const std::size_t inner_begin = features.significant_points.size();
     for (const CornerCandidate& candidate : candidates) {
       const Point2& position = candidate.position;

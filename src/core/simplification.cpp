@@ -59,7 +59,8 @@ class LegTracker {
 // min_leg_length metres, so that range noise on closely spaced beams does not count as a turn.
 void simplifyObjects(const SimplificationParams& params, ScanFeatures& features) {
   features.polyline_beams.clear();
-  const double cos_threshold = std::cos(params.angle_threshold);
+  const float cos_threshold = static_cast<float>(std::cos(std::min(params.angle_threshold, 0.5 * M_PI)));
+  const float cos_threshold_squared = cos_threshold * cos_threshold;
   for (ScanObject& object : features.objects) {
     object.polyline.begin = static_cast<std::uint32_t>(features.polyline_beams.size());
     const std::uint32_t* beams = features.segment_beams.data() + object.beams.begin;
@@ -74,10 +75,11 @@ void simplifyObjects(const SimplificationParams& params, ScanFeatures& features)
         const std::size_t start = legs.backwardStart(i, anchor);
         const std::size_t end = legs.forwardEnd(i);
         const Point2& here = features.point(beams[i]);
-        const Eigen::Vector2d arriving = (here - features.point(beams[start])).cast<double>();
-        const Eigen::Vector2d leaving = (features.point(beams[end]) - here).cast<double>();
-        // turn < p  <=>  cos(turn) > cos(p)
-        keep = arriving.dot(leaving) <= cos_threshold * arriving.norm() * leaving.norm();
+        const Point2 arriving = here - features.point(beams[start]);
+        const Point2 leaving = features.point(beams[end]) - here;
+        // turn < p  <=>  cos(turn) > cos(p), squared to spare the square roots (p < 90 deg)
+        const float dot = arriving.dot(leaving);
+        keep = dot <= 0.f || dot * dot <= cos_threshold_squared * arriving.squaredNorm() * leaving.squaredNorm();
       }
       if (keep) {
         features.polyline_beams.push_back(beams[i]);

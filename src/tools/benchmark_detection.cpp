@@ -6,8 +6,6 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <limits>
-#include <random>
 #include <vector>
 
 #include "laser_moving_obstacles/core/correspondence.h"
@@ -16,65 +14,21 @@
 #include "laser_moving_obstacles/core/motion_detector.h"
 #include "laser_moving_obstacles/core/object_tracker.h"
 #include "laser_moving_obstacles/core/scan_perception.h"
+#include "synthetic_room.h"
 
 namespace lmo = laser_moving_obstacles;
 
 namespace {
 
-constexpr std::size_t kBeams = 1081;
-constexpr double kAngleMin = -135.0 * M_PI / 180.0;
-constexpr double kAngleIncrement = 0.25 * M_PI / 180.0;
 constexpr double kRate = 40.0;  // Hz
 constexpr int kSequence = 400;  // scans, 10 s
 
-/// Distance along a unit ray from `origin` to a segment or circle, +inf when missed.
-double raySegment(const Eigen::Vector2d& o, const Eigen::Vector2d& d, const Eigen::Vector2d& a,
-                  const Eigen::Vector2d& b) {
-  const Eigen::Vector2d e = b - a, w = a - o;
-  const double denominator = d.x() * e.y() - d.y() * e.x();
-  if (std::fabs(denominator) < 1e-12) return std::numeric_limits<double>::infinity();
-  const double t = (w.x() * e.y() - w.y() * e.x()) / denominator;
-  const double s = (w.x() * d.y() - w.y() * d.x()) / denominator;
-  return (t > 0.0 && s >= 0.0 && s <= 1.0) ? t : std::numeric_limits<double>::infinity();
-}
-
-double rayCircle(const Eigen::Vector2d& o, const Eigen::Vector2d& d, const Eigen::Vector2d& c, double r) {
-  const Eigen::Vector2d w = c - o;
-  const double along = d.dot(w), discriminant = along * along - (w.squaredNorm() - r * r);
-  if (discriminant < 0.0) return std::numeric_limits<double>::infinity();
-  const double t = along - std::sqrt(discriminant);
-  return t > 0.0 ? t : std::numeric_limits<double>::infinity();
-}
-
-/// A furnished 10 m x 8 m room, a robot driving at 0.5 m/s and two people walking at 1 m/s,
-/// scanned with 1 cm range noise.
+/// The office of officeWithWalkers(): a robot driving at 0.5 m/s and two people walking at
+/// 1 m/s, scanned at 40 Hz with 1 cm range noise.
 std::vector<std::vector<float>> makeSequence() {
-  std::mt19937 generator(3);
-  std::normal_distribution<double> noise(0.0, 0.01);
-  using V = Eigen::Vector2d;
-  const std::vector<std::pair<V, V>> walls = {
-      {V(-5, -4), V(5, -4)}, {V(5, -4), V(5, 4)}, {V(5, 4), V(-5, 4)}, {V(-5, 4), V(-5, -4)},
-      {V(-2, -2), V(-1.2, -2)}, {V(-1.2, -2), V(-1.2, -1.4)}, {V(2, 1), V(3, 1.5)}, {V(3, 1.5), V(2.8, 2.2)}};
-  const std::vector<std::pair<V, double>> pillars = {{V(1, 2.5), 0.2}, {V(-3, 2), 0.15}, {V(3.5, -2.5), 0.25}};
   std::vector<std::vector<float>> sequence;
   for (int scan = 0; scan < kSequence; ++scan) {
-    const double t = scan / kRate;
-    const double phase = std::fmod(t, 8.0);
-    const lmo::Pose2 robot(-3.0 + 0.5 * std::min(phase, 8.0 - phase), 0.0, 0.05 * std::sin(t));
-    std::vector<std::pair<V, double>> circles = pillars;
-    circles.push_back({V(-1.0 + std::fmod(t, 4.0), -3.0), 0.15});
-    circles.push_back({V(0.5, 3.0 - std::fmod(t, 5.0)), 0.15});
-    std::vector<float> ranges(kBeams);
-    const V origin(robot.x, robot.y);
-    for (std::size_t beam = 0; beam < kBeams; ++beam) {
-      const double angle = robot.yaw + kAngleMin + beam * kAngleIncrement;
-      const V direction(std::cos(angle), std::sin(angle));
-      double nearest = std::numeric_limits<double>::infinity();
-      for (const auto& wall : walls) nearest = std::min(nearest, raySegment(origin, direction, wall.first, wall.second));
-      for (const auto& circle : circles) nearest = std::min(nearest, rayCircle(origin, direction, circle.first, circle.second));
-      ranges[beam] = static_cast<float>(nearest + noise(generator));
-    }
-    sequence.push_back(std::move(ranges));
+    sequence.push_back(lmo::testing_support::officeScan(scan / kRate, 0.01, static_cast<unsigned>(scan + 1)));
   }
   return sequence;
 }
@@ -84,14 +38,7 @@ const std::vector<std::vector<float>>& sequence() {
   return scans;
 }
 
-lmo::ScanGeometry geometry() {
-  lmo::ScanGeometry g;
-  g.angle_min = static_cast<float>(kAngleMin);
-  g.angle_increment = static_cast<float>(kAngleIncrement);
-  g.range_min = 0.1f;
-  g.range_max = 30.0f;
-  return g;
-}
+lmo::ScanGeometry geometry() { return lmo::testing_support::SyntheticScanner().geometry; }
 
 /// Perception of the whole sequence, done once.
 const std::vector<lmo::ScanFeatures>& perceived() {

@@ -38,7 +38,7 @@ class SignificantPointFinder {
  private:
   struct CornerCandidate {
     std::uint32_t beam;  // the polyline vertex
-    double angle;        // rad, interior angle
+    double cos_angle;    // cosine of the interior angle: the larger, the sharper
     Point2 position;     // where the legs' lines cross
   };
   std::vector<CornerCandidate> candidates_;

@@ -64,5 +64,38 @@ inline std::vector<Point2> scanPointsFrom(const SyntheticScanner& scanner, const
   return scanPoints(scanner, scanner.scan(seenFrom(world, sensor_pose)));
 }
 
+/// The world and the sensor's pose at one instant.
+struct SceneAtTime {
+  std::vector<Shape> shapes;  ///< fixed frame
+  Pose2 sensor_pose;
+};
+
+/// A furnished 10 m x 8 m office with pillars and boxes, a robot driving back and forth at
+/// 0.5 m/s while swaying, and two people (0.15 m circles) crossing at 1 m/s; `t` in seconds.
+inline SceneAtTime officeWithWalkers(double t) {
+  using V = Eigen::Vector2d;
+  SceneAtTime scene;
+  scene.shapes = {Shape::segment(V(-5, -4), V(5, -4)),   Shape::segment(V(5, -4), V(5, 4)),
+                  Shape::segment(V(5, 4), V(-5, 4)),     Shape::segment(V(-5, 4), V(-5, -4)),
+                  Shape::segment(V(-2, -2), V(-1.2, -2)), Shape::segment(V(-1.2, -2), V(-1.2, -1.4)),
+                  Shape::segment(V(2, 1), V(3, 1.5)),     Shape::segment(V(3, 1.5), V(2.8, 2.2)),
+                  Shape::circle(V(1, 2.5), 0.2),          Shape::circle(V(-3, 2), 0.15),
+                  Shape::circle(V(3.5, -2.5), 0.25),
+                  Shape::circle(V(-1.0 + std::fmod(t, 4.0), -3.0), 0.15),
+                  Shape::circle(V(0.5, 3.0 - std::fmod(t, 5.0)), 0.15)};
+  const double phase = std::fmod(t, 8.0);
+  scene.sensor_pose = Pose2(-3.0 + 0.5 * std::min(phase, 8.0 - phase), 0.0, 0.05 * std::sin(t));
+  return scene;
+}
+
+/// Ranges of the office at time `t` as a UTM-30LX-like scanner with `noise_sigma` sees them.
+inline std::vector<float> officeScan(double t, double noise_sigma, unsigned seed) {
+  SyntheticScanner scanner;
+  scanner.noise_sigma = noise_sigma;
+  scanner.seed = seed;
+  const SceneAtTime scene = officeWithWalkers(t);
+  return scanner.scan(seenFrom(scene.shapes, scene.sensor_pose));
+}
+
 }  // namespace testing_support
 }  // namespace laser_moving_obstacles
