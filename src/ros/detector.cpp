@@ -113,7 +113,7 @@ void Detector::decideTfOwnership(const ros::Time& stamp) {
              "publishing it", name_.c_str(), settings.odom_frame.c_str(), settings.base_frame.c_str());
     return;
   }
-  if (first_stamp_.isZero()) first_stamp_ = stamp;
+  if (first_stamp_.isZero() || stamp < first_stamp_) first_stamp_ = stamp;  // also after a time jump back
   if ((stamp - first_stamp_).toSec() >= tf_ownership_wait_) {
     tf_owner_ = TfOwner::Us;
     ROS_INFO("[%s] no %s -> %s from another node: publishing the laser odometry on TF", name_.c_str(),
@@ -125,27 +125,33 @@ void Detector::logNotes(const sensor_msgs::LaserScan& scan) {
   const PipelineNotes& notes = pipeline_->notes();
   const PipelineSettings& settings = pipeline_->settings();
   const char* name = name_.c_str();
-  if (!notes.skipped.empty()) {
-    ROS_WARN_THROTTLE(5.0, "[%s] scan at %.3f skipped: %s", name, scan.header.stamp.toSec(), notes.skipped.c_str());
+  if (!notes.skipped.empty() && skip_warnings_.shouldLog(notes.skipped)) {
+    ROS_WARN("[%s] scan at %.3f skipped: %s", name, scan.header.stamp.toSec(), notes.skipped.c_str());
   }
   if (notes.time_went_backwards) {
     ROS_WARN("[%s] time went backwards (scan at %.3f): odometry and tracks start over", name,
              scan.header.stamp.toSec());
   }
-  if (notes.frame_changed) ROS_WARN("[%s] scan frame changed to '%s'", name, pipeline_->frames().sensor_frame.c_str());
+  if (notes.frame_changed) {
+    ROS_WARN("[%s] scan frame changed to '%s': odometry and tracks start over from the current pose", name,
+             pipeline_->frames().sensor_frame.c_str());
+  }
+  if (notes.mounting_found) {
+    ROS_INFO("[%s] found TF %s -> %s: odometry and tracks start over from the current pose", name,
+             settings.base_frame.c_str(), pipeline_->frames().sensor_frame.c_str());
+  }
   if (notes.size_changed) ROS_WARN("[%s] scan size changed to %zu beams", name, scan.ranges.size());
-  if (notes.angles_disagree) {
-    ROS_WARN_ONCE("[%s] scans have %zu ranges but their angle fields announce %ld; using angle_min and "
-                  "angle_increment", name, scan.ranges.size(), announcedBeamCount(scan));
+  if (notes.angles_disagree && angle_warnings_.shouldLog()) {
+    ROS_WARN("[%s] scans have %zu ranges but their angle fields announce %ld; using angle_min and "
+             "angle_increment", name, scan.ranges.size(), announcedBeamCount(scan));
   }
-  if (notes.no_mounting) {
-    ROS_WARN_THROTTLE(10.0, "[%s] no TF %s -> %s: assuming the scanner at %s's origin", name,
-                      settings.base_frame.c_str(), pipeline_->frames().sensor_frame.c_str(),
-                      settings.base_frame.c_str());
+  if (notes.no_mounting && mounting_warnings_.shouldLog(pipeline_->frames().sensor_frame)) {
+    ROS_WARN("[%s] no TF %s -> %s: assuming the scanner at %s's origin", name, settings.base_frame.c_str(),
+             pipeline_->frames().sensor_frame.c_str(), settings.base_frame.c_str());
   }
-  if (notes.no_wheel_prior && tf_owner_ == TfOwner::Other) {
-    ROS_WARN_THROTTLE(10.0, "[%s] no TF %s -> %s at %.3f: laser odometry with a constant-velocity guess",
-                      name, settings.odom_frame.c_str(), settings.base_frame.c_str(), scan.header.stamp.toSec());
+  if (notes.no_wheel_prior && tf_owner_ == TfOwner::Other && prior_warnings_.shouldLog()) {
+    ROS_WARN("[%s] no TF %s -> %s at %.3f: laser odometry with a constant-velocity guess",
+             name, settings.odom_frame.c_str(), settings.base_frame.c_str(), scan.header.stamp.toSec());
   }
 }
 

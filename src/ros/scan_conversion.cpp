@@ -10,6 +10,9 @@ std::string withoutLeadingSlash(const std::string& frame_id) {
 }
 
 std::string describeLaserScanProblem(const sensor_msgs::LaserScan& scan) {
+  // An empty scan carries neither points nor a geometry to check: processing it would only make
+  // the odometry fall back.
+  if (scan.ranges.empty()) return "the scan has no beams";
   const std::string problem = describeScanProblem(viewOf(scan).geometry(), scan.ranges.size());
   if (!problem.empty()) return problem;
   if (withoutLeadingSlash(scan.header.frame_id).empty()) return "header.frame_id is empty";

@@ -22,9 +22,16 @@ void ScanPipeline::reset() {
   detector_.reset();
   started_ = false;
   anchored_to_wheel_odometry_ = false;
+  start_base_pose_ = Pose2();
   previous_wheel_sensor_pose_.reset();
   previous_stamp_ = ros::Time();
   interval_ = 0.0;
+}
+
+void ScanPipeline::restartFromCurrentBasePose() {
+  const Pose2 base_pose = frames_.basePose(detector_.result());
+  reset();
+  start_base_pose_ = base_pose;
 }
 
 std::optional<Pose2> ScanPipeline::lookup(const tf2::BufferCore& tf, const std::string& target,
@@ -54,12 +61,21 @@ bool ScanPipeline::process(const sensor_msgs::LaserScan& scan, const tf2::Buffer
     }
   }
 
-  // The mounting: static in practice, looked up at the latest time.
-  if (!started_ || notes_.frame_changed) {
-    frames_.sensor_frame = frame;
+  // The mounting: static in practice, looked up at the latest time, and again on every scan while
+  // TF lacks it (a static transform may arrive after the first scans).
+  if (!started_ || notes_.frame_changed || !mounting_known_) {
     const std::optional<Pose2> mounting = lookup(tf, settings_.base_frame, frame, ros::Time(0));
     notes_.no_mounting = !mounting;
+    if (started_ && (notes_.frame_changed || mounting)) {
+      // Another sensor frame, or the mounting just found: the key scan and the tracks belong to
+      // the old sensor pose. Start over from base_frame's current pose, so laser_odom and TF stay
+      // continuous.
+      notes_.mounting_found = !notes_.frame_changed;
+      restartFromCurrentBasePose();
+    }
+    frames_.sensor_frame = frame;
     frames_.base_from_sensor = mounting.value_or(Pose2());
+    mounting_known_ = mounting.has_value();
   }
 
   // Wheel odometry of the sensor at this scan's stamp, when wanted and in TF.
@@ -76,9 +92,10 @@ bool ScanPipeline::process(const sensor_msgs::LaserScan& scan, const tf2::Buffer
 
   if (!started_) {
     // Place the core's origin (the sensor at the first scan) in the fixed frame: where wheel
-    // odometry says the sensor is, or with base_frame at the fixed frame's origin.
+    // odometry says the sensor is, or with base_frame where it was last (the fixed frame's origin
+    // on the very first scan).
     anchored_to_wheel_odometry_ = wheel_sensor_pose.has_value();
-    frames_.fixed_from_origin = wheel_sensor_pose.value_or(frames_.base_from_sensor);
+    frames_.fixed_from_origin = wheel_sensor_pose.value_or(start_base_pose_ * frames_.base_from_sensor);
   }
 
   perception_.process(viewOf(scan));

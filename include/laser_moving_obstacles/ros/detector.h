@@ -15,6 +15,7 @@
 
 #include "laser_moving_obstacles/DetectorConfig.h"
 #include "laser_moving_obstacles/ros/scan_pipeline.h"
+#include "laser_moving_obstacles/ros/warning_throttle.h"
 
 namespace laser_moving_obstacles {
 
@@ -59,6 +60,10 @@ class Detector {
   bool publish_tf_ = true;
   double tf_ownership_wait_ = 0.5;  // s
   double marker_lifetime_ = 0.5;    // s
+
+  // Repeated warnings: per reason, per frame, once
+  WarningThrottle skip_warnings_{5.0}, mounting_warnings_{10.0}, prior_warnings_{10.0};
+  WarningThrottle angle_warnings_ = WarningThrottle::once();
 
   // TF ownership
   enum class TfOwner { Undecided, Us, Other } tf_owner_ = TfOwner::Undecided;

@@ -18,7 +18,7 @@ inline ScanView viewOf(const sensor_msgs::LaserScan& scan) {
 std::string withoutLeadingSlash(const std::string& frame_id);
 
 /// Why a LaserScan cannot be processed, or an empty string. Checks what describeScanProblem()
-/// checks, plus an empty frame_id.
+/// checks, plus no beams at all and an empty frame_id.
 std::string describeLaserScanProblem(const sensor_msgs::LaserScan& scan);
 
 /// Beams the angle fields announce: (angle_max - angle_min) / angle_increment + 1, or -1 when

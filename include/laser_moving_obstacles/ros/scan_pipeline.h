@@ -30,7 +30,8 @@ struct PipelineNotes {
   bool no_mounting = false;     ///< no TF base_frame -> scan frame: sensor assumed at base_frame
   bool no_wheel_prior = false;  ///< wheel odometry wanted but not in TF at this stamp
   bool time_went_backwards = false;
-  bool frame_changed = false;
+  bool frame_changed = false;   ///< odometry and tracks restarted from base_frame's current pose
+  bool mounting_found = false;  ///< TF base_frame -> scan frame appeared: restarted the same way
   bool size_changed = false;
   bool angles_disagree = false;  ///< ranges.size() differs from what the angle fields announce
 };
@@ -68,6 +69,8 @@ class ScanPipeline {
   void reset();
 
  private:
+  /// Forgets odometry and tracks, but the next scan starts where base_frame is now.
+  void restartFromCurrentBasePose();
   std::optional<Pose2> lookup(const tf2::BufferCore& tf, const std::string& target, const std::string& source,
                               const ros::Time& stamp) const;
 
@@ -80,6 +83,8 @@ class ScanPipeline {
 
   bool started_ = false;
   bool anchored_to_wheel_odometry_ = false;
+  bool mounting_known_ = false;  ///< base_from_sensor comes from TF (else: sensor at base_frame)
+  Pose2 start_base_pose_;        ///< base_frame in the fixed frame when the odometry (re)starts
   std::optional<Pose2> previous_wheel_sensor_pose_;
   ros::Time previous_stamp_;
   std::size_t previous_size_ = 0;
