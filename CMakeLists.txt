@@ -142,8 +142,17 @@ if(CATKIN_ENABLE_TESTING)
 
   file(GLOB ROSTESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/ros/*.test)
   foreach(rostest_file ${ROSTESTS})
-    add_rostest(${rostest_file} DEPENDENCIES detector_node laser_moving_obstacles_nodelet)
+    add_rostest(${rostest_file} DEPENDENCIES detector_node laser_moving_obstacles_nodelet
+                ${PROJECT_NAME}_generate_messages_py)
   endforeach()
+
+  # Zero-copy check: a gtest that loads the detector nodelet into its own process;
+  # test/ros/zero_copy.test (found by the rostest glob above) runs it.
+  catkin_add_executable_with_gtest(zero_copy_test test/ros/zero_copy_test.cpp EXCLUDE_FROM_ALL)
+  target_include_directories(zero_copy_test PRIVATE ${PROJECT_SOURCE_DIR}/include ${catkin_INCLUDE_DIRS})
+  target_link_libraries(zero_copy_test ${catkin_LIBRARIES})
+  add_dependencies(zero_copy_test ${PROJECT_NAME}_generate_messages_cpp laser_moving_obstacles_nodelet)
+  add_dependencies(tests zero_copy_test)
 
   # Python unit tests (pytest), reported as JUnit XML next to the other results.
   set(PYTEST_RESULTS ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-python.xml)
