@@ -123,22 +123,51 @@ const std::vector<TrackedObject>& ObjectTracker::update(
     next_tracks_[object] = std::move(tracks_[static_cast<std::size_t>(object_track_[object])]);
   }
 
+  // Objects and tracks whose pairs point to more than one partner split or merged: their centroid
+  // jumps without the object moving.
+  reshaped_objects_.assign(object_count, 0);
+  std::vector<std::uint8_t> reshaped_tracks(tracks_.size(), 0);
+  std::vector<std::int32_t> object_partner(object_count, -1), track_partner(tracks_.size(), -1);
+  for (const Vote& vote : votes_) {
+    if (object_partner[vote.object] >= 0 && object_partner[vote.object] != static_cast<std::int32_t>(vote.track))
+      reshaped_objects_[vote.object] = 1;
+    object_partner[vote.object] = static_cast<std::int32_t>(vote.track);
+    if (track_partner[vote.track] >= 0 && track_partner[vote.track] != static_cast<std::int32_t>(vote.object))
+      reshaped_tracks[vote.track] = 1;
+    track_partner[vote.track] = static_cast<std::int32_t>(vote.object);
+  }
+  for (const Vote& vote : votes_)
+    if (reshaped_tracks[vote.track]) reshaped_objects_[vote.object] = 1;
+
   objects_.resize(object_count);
   for (std::uint32_t object = 0; object < object_count; ++object) {
     Track& track = next_tracks_[object];
     const bool has_history = track.object.observations > 0;
+    const Eigen::Vector2d previous_position = track.object.position;
     if (has_history && object < displacements.size() && displacements[object].pairs > 0) {
       const ObjectDisplacement& displacement = displacements[object];
       // The paper averages every pair (eq. 15); the default takes the robust median of the real
       // pairs, so that apparent points and points wandering along curved outlines do not count.
       const Eigen::Vector2d in_sensor_frame =
           params_.mode == ClassificationMode::PaperFaithful ? displacement.mean : displacement.robust;
-      addSample(track, stamp, sensor_pose.rotate(in_sensor_frame), displacement.real_pairs > 0);
+      // A sample is real when most of its pairs are: an object seen between two occluders has
+      // one misjudged real end at most, and that end slides with the shadows.
+      addSample(track, stamp, sensor_pose.rotate(in_sensor_frame),
+                2 * displacement.real_pairs > displacement.pairs);
+      track.samples.back().start_position = previous_position;
     }
     track.last_stamp = stamp;
     ++track.object.observations;
     track.object.object = object;
     track.object.position = sensor_pose.transform(objectCentroid(current, current.objects[object]));
+    if (reshaped_objects_[object] && has_history) {
+      // Re-reference the centroid history to the new shape, moved by this scan's displacement.
+      const Eigen::Vector2d moved = track.samples.empty() || track.samples.back().stamp != stamp
+                                        ? Eigen::Vector2d::Zero()
+                                        : track.samples.back().displacement;
+      const Eigen::Vector2d jump = track.object.position - (previous_position + moved);
+      for (DisplacementSample& sample : track.samples) sample.start_position += jump;
+    }
     classify(track, stamp);
     objects_[object] = track.object;
   }
@@ -154,6 +183,11 @@ void ObjectTracker::addSample(Track& track, double stamp, const Eigen::Vector2d&
   sample.displacement = displacement;
   sample.real = real;
   track.samples.push_back(sample);
+}
+
+double ObjectTracker::centroidSpeed(const Track& track, double duration) {
+  if (track.samples.empty() || duration <= 0.0) return 0.0;
+  return (track.object.position - track.samples.front().start_position).norm() / duration;
 }
 
 void ObjectTracker::expireSamples(Track& track, double stamp) const {
@@ -246,7 +280,11 @@ void ObjectTracker::classify(Track& track, double stamp) const {
   const double threshold =
       was_moving ? params_.moving_speed * params_.static_speed_ratio : params_.moving_speed;
   const double real_fraction = static_cast<double>(real_samples) / static_cast<double>(count);
+  // Significant points of a static object can slide along its outline (the ends of a wall seen
+  // between table legs, the eccentric point of a pillar) while its centroid stays: the centroid
+  // must move too.
   const bool moving = speed > threshold && real_fraction >= params_.min_real_fraction &&
+                      centroidSpeed(track, duration) > threshold &&
                       (was_moving || speed > params_.min_speed_significance * speed_sigma);
   const double moving_probability = normalCdf((speed - threshold) / speed_sigma);
   object.state = moving ? ObstacleState::Moving : ObstacleState::Static;

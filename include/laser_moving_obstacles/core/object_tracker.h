@@ -94,6 +94,8 @@ class ObjectTracker {
     double duration = 0.0;  ///< s since the previous scan of the track
     Eigen::Vector2d displacement = Eigen::Vector2d::Zero();  ///< m, fixed frame
     bool real = false;      ///< from real-real pairs
+    /// m, fixed frame: the object's centroid in the track's previous scan.
+    Eigen::Vector2d start_position = Eigen::Vector2d::Zero();
   };
   struct Track {
     TrackedObject object;
@@ -109,6 +111,8 @@ class ObjectTracker {
   void countVotes(const ScanFeatures& current, const std::vector<SignificantPoint>& previous_points,
                   const std::vector<SignificantPointPair>& pairs);
   void addSample(Track& track, double stamp, const Eigen::Vector2d& displacement, bool real) const;
+  /// m/s, speed of the object's centroid over the samples of the window.
+  static double centroidSpeed(const Track& track, double duration);
   /// Drops the samples that have left the window (time or scan count, by mode).
   void expireSamples(Track& track, double stamp) const;
   void classify(Track& track, double stamp) const;
@@ -120,6 +124,7 @@ class ObjectTracker {
   std::vector<Vote> votes_;
   std::vector<std::int32_t> object_track_;  ///< per current object: continued track, or -1
   std::vector<std::uint8_t> track_taken_;
+  std::vector<std::uint8_t> reshaped_objects_;  ///< per current object: split or merged this scan
   std::vector<TrackedObject> objects_;
 };
 

@@ -1,0 +1,108 @@
+"""Helpers of the detection behaviour tests: find process_bag, simulate a shipped world into a bag,
+run the detector over a bag, and read the result as per-scan objects for the evaluation package."""
+import os
+import pathlib
+import re
+import subprocess
+
+import numpy as np
+import pytest
+
+REPO = pathlib.Path(__file__).resolve().parents[3]
+REAL_DATA = pathlib.Path(os.environ.get('LMO_SHARED', REPO.parent / 'shared')) / 'data' / 'real'
+MAX_TIME_DIFFERENCE = 0.02   # s, pairing of a run's scan with its ground truth
+SUMMARY = re.compile(r'(\d+) scans, (\d+) scans/s, ([0-9.]+) us/scan median')
+
+
+def process_bag_executable():
+    """Path of the built process_bag, or skips the test with the reason."""
+    try:
+        from catkin.find_in_workspaces import find_in_workspaces
+    except ImportError:
+        pytest.skip('catkin is not importable: run with /usr/bin/python3 and a sourced workspace')
+    found = find_in_workspaces(['libexec'], project='laser_moving_obstacles', path='process_bag',
+                               first_matching_workspace_only=True)
+    if not found or not os.access(found[0], os.X_OK):
+        pytest.skip('process_bag not found: build the package and source devel/setup.bash')
+    return found[0]
+
+
+def real_recording(name):
+    """Path of a real recording in the shared data folder, or skips the test."""
+    path = REAL_DATA / name
+    if not path.exists():
+        pytest.skip('real recording %s not found in %s' % (name, REAL_DATA))
+    return path
+
+
+def simulate(world_name, path, duration, seed):
+    """Writes `duration` s of a shipped world to the bag at `path`."""
+    from laser_moving_obstacles.sim.bag_output import write_bag
+    from laser_moving_obstacles.sim.world_file import load_world
+    write_bag(load_world(world_name), str(path), duration, seed=seed)
+    return path
+
+
+def run_detector(input_bag, output_bag, params=None):
+    """Runs process_bag; returns its summary (scans, scans per second, median us per scan)."""
+    command = [process_bag_executable(), '--input', str(input_bag), '--output', str(output_bag)]
+    if params:
+        command += ['--params', str(params)]
+    result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            universal_newlines=True, timeout=120)
+    assert result.returncode == 0, result.stderr
+    match = SUMMARY.search(result.stdout)
+    assert match, 'no summary line in process_bag output: %r' % result.stdout
+    return {'scans': int(match.group(1)), 'scans_per_s': float(match.group(2)),
+            'us_per_scan_median': float(match.group(3))}
+
+
+def detections_of(run_bag):
+    """(MovingObstacleArray messages, their ScanObjects in the sensor frame) of a run."""
+    from laser_moving_obstacles.evaluation.loaders import read_bag_topics, sensor_frame_objects
+    arrays = read_bag_topics(run_bag, ['/moving_obstacles'])['/moving_obstacles']
+    return arrays, [sensor_frame_objects(array) for array in arrays]
+
+
+def truth_of(simulated_bag):
+    """Ground-truth ScanObjects of a simulated bag."""
+    from laser_moving_obstacles.evaluation.loaders import read_bag_topics, sensor_frame_objects
+    messages = read_bag_topics(simulated_bag, ['/ground_truth/obstacles'])['/ground_truth/obstacles']
+    return [sensor_frame_objects(message, truth=True) for message in messages]
+
+
+def moving_far_from_movers(pairs, clearance):
+    """MOVING detections farther than `clearance` (m) from every truly moving object, visible or
+    not, per scan: static structure reported as moving. A person is two leg objects, so the
+    evaluation's one-to-one matching would count the second leg as a false alarm; this does not."""
+    from laser_moving_obstacles.evaluation.matching import distance_matrix
+    counts = []
+    for detected, truth in pairs:
+        moving = detected.positions[detected.moving]
+        movers = truth.positions[truth.moving]
+        if len(moving) == 0:
+            counts.append(0)
+        elif len(movers) == 0:
+            counts.append(len(moving))
+        else:
+            counts.append(int((distance_matrix(moving, movers).min(axis=1) > clearance).sum()))
+    return np.array(counts)
+
+
+def moving_coverage(pairs, gate, settle):
+    """Fraction of the scans in which a true object moves, is visible and has been moving for at
+    least `settle` s, in which a MOVING detection matches it within `gate` m."""
+    from laser_moving_obstacles.evaluation.detection import match_moving
+    onset = {}
+    covered = total = 0
+    for detected, truth in pairs:
+        matched = {t for _, t in match_moving(detected, truth, gate)[0]}
+        for t, true_id in enumerate(truth.ids):
+            if not truth.moving[t]:
+                onset.pop(int(true_id), None)
+                continue
+            started = onset.setdefault(int(true_id), truth.stamp)
+            if truth.visible[t] and truth.stamp - started >= settle:
+                total += 1
+                covered += t in matched
+    return covered / total if total else None
