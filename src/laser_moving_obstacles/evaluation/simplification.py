@@ -6,8 +6,26 @@ writes that line with its slope, which fails for vertical lines; ``distance_to_l
 cross product, valid for any direction. The noise and filtered columns of Table 2 are the RMS range
 differences of the measured and median-filtered beams from the ideal ones over the same beams.
 """
+import warnings
+
 import numpy as np
-from scipy.signal import medfilt
+
+
+def finite_median_filter(ranges, window):
+    """Median of each beam's window over the beams that returned something (finite ranges).
+
+    A beam without a return stays NaN; one next to no-returns is the median of its finite
+    neighbours, not pulled towards 0 m.
+    """
+    ranges = np.asarray(ranges, dtype=float)
+    half = window // 2
+    padded = np.concatenate([np.full(half, np.nan), np.where(np.isfinite(ranges), ranges, np.nan),
+                             np.full(half, np.nan)])
+    windows = np.lib.stride_tricks.sliding_window_view(padded, window)
+    with warnings.catch_warnings():
+        warnings.simplefilter('ignore', RuntimeWarning)  # all-NaN windows of no-return beams
+        filtered = np.nanmedian(windows, axis=1)
+    return np.where(np.isfinite(ranges), filtered, np.nan)
 
 
 def distance_to_line(points, a, b):
@@ -74,8 +92,7 @@ class SimplificationTable:
         """``objects``: (id, outline N x 2 in the sensor frame) of one scan."""
         measured = np.asarray(measured_ranges, dtype=float)
         ideal = np.asarray(ideal_ranges, dtype=float)
-        finite_measured = np.where(np.isfinite(measured), measured, 0.0)
-        filtered = np.where(np.isfinite(measured), medfilt(finite_measured, self.median_window), np.nan)
+        filtered = finite_median_filter(measured, self.median_window)
         for object_id, outline in objects:
             outline = np.asarray(outline, dtype=float).reshape(-1, 2)
             if len(outline) < 2:

@@ -52,3 +52,16 @@ def test_table_columns_for_known_noise_and_compression():
     assert row['rmse_simplified_mm'] == pytest.approx(1000.0 * expected, rel=1e-9)
     assert (row['beams'], row['vertices']) == (101, 3)
     assert row['compression'] == pytest.approx(101 / 3)
+
+
+def test_median_filter_ignores_beams_without_return():
+    from laser_moving_obstacles.evaluation.simplification import finite_median_filter
+    ranges = np.array([np.inf, 2.0, 2.1, 2.2, np.nan, 5.0, 9.0, 5.2, np.inf])
+    filtered = finite_median_filter(ranges, 3)
+    assert np.isnan(filtered[0]) and np.isnan(filtered[4]) and np.isnan(filtered[8])
+    # An edge beam next to a no-return is the median of its finite neighbours only.
+    assert filtered[1] == pytest.approx(2.05)
+    assert filtered[3] == pytest.approx(2.15)
+    assert filtered[2] == pytest.approx(2.1)
+    # The outlier in the middle of three is removed.
+    assert filtered[6] == pytest.approx(5.2)
