@@ -1,0 +1,104 @@
+"""The detector on real recordings (../shared/data/real, see DATA.md). Issue 4: on the leg_tracker
+demo (standing robot, people walking past) the people are MOVING and the walls never; on the Malaga
+figure-eight the laser odometry ends closer to the reference than the wheel odometry does."""
+import math
+
+import numpy as np
+import pytest
+
+from detection_runs import detections_of, real_recording, run_detector
+
+PEOPLE_BAG = 'people_walking_static_robot_leg_tracker_demo.bag'
+WALL_MIN_OUTLINE = 1.5      # m, an object with a longer outline is a wall
+WALL_POINT_DISTANCE = 0.2   # m, points this near to a structure seen in every scan are on a wall
+PERSON_MAX_EXTENT = 0.8     # m, a person (or one leg) is smaller than this
+PERSON_MIN_TRAVEL = 1.0     # m, a tracked small object that goes this far is a walking person
+
+
+def outline_length(obstacle):
+    points = [(p.x, p.y) for p in obstacle.outline]
+    return sum(math.dist(a, b) for a, b in zip(points, points[1:]))
+
+
+def extent(obstacle):
+    points = np.array([(p.x, p.y) for p in obstacle.outline]).reshape(-1, 2)
+    return float(np.linalg.norm(points.max(axis=0) - points.min(axis=0))) if len(points) else 0.0
+
+
+def permanent_structure(arrays, cell=0.1):
+    """Centres of the cells of size `cell` (m, fixed frame) that some long object's outline touches
+    in at least half of the scans (people walking past hide parts of them): the walls."""
+    counts = {}
+    for array in arrays:
+        cells = set()
+        for obstacle in array.obstacles:
+            if outline_length(obstacle) > WALL_MIN_OUTLINE:
+                points = np.array([(p.x, p.y) for p in obstacle.outline])
+                for a, b in zip(points, points[1:]):   # the polyline sampled every half cell
+                    steps = max(1, int(np.linalg.norm(b - a) / (0.5 * cell)))
+                    samples = a + np.outer(np.linspace(0.0, 1.0, steps + 1), b - a)
+                    cells.update(map(tuple, np.floor(samples / cell).astype(int)))
+        for key in cells:
+            counts[key] = counts.get(key, 0) + 1
+    return np.array([((i + 0.5) * cell, (j + 0.5) * cell) for (i, j), n in counts.items()
+                     if n >= 0.5 * len(arrays)]).reshape(-1, 2)
+
+
+@pytest.fixture(scope='module')
+def people_run(tmp_path_factory):
+    bag = real_recording(PEOPLE_BAG)
+    out = tmp_path_factory.mktemp('people') / 'run.bag'
+    summary = run_detector(bag, out)
+    arrays, _ = detections_of(out)
+    return summary, arrays
+
+
+def test_every_scan_of_the_people_recording_is_processed(people_run):
+    summary, arrays = people_run
+    assert summary['scans'] == 1265 and len(arrays) == 1265
+
+
+def test_walls_of_the_people_recording_are_never_moving(people_run):
+    from laser_moving_obstacles.evaluation.matching import distance_matrix
+    _, arrays = people_run
+    structure = permanent_structure(arrays)
+    assert len(structure) >= 10, 'no wall seen in half of the scans'
+    moving_walls = []
+    for array in arrays:
+        for obstacle in array.obstacles:
+            if obstacle.state != obstacle.MOVING:
+                continue
+            points = np.array([(p.x, p.y) for p in obstacle.outline]).reshape(-1, 2)
+            near_wall = len(points) and distance_matrix(points, structure).min() < WALL_POINT_DISTANCE
+            if outline_length(obstacle) > WALL_MIN_OUTLINE or near_wall:
+                moving_walls.append((array.header.stamp.to_sec(), obstacle.id))
+    assert moving_walls == [], '%d MOVING wall reports, first %s' % (len(moving_walls), moving_walls[:5])
+
+
+def test_walking_people_are_reported_moving(people_run):
+    _, arrays = people_run
+    tracks = {}   # id: (positions, ever MOVING)
+    for array in arrays:
+        for obstacle in array.obstacles:
+            if extent(obstacle) >= PERSON_MAX_EXTENT:
+                continue
+            positions, moving = tracks.setdefault(obstacle.id, ([], [False]))
+            positions.append((obstacle.position.x, obstacle.position.y))
+            moving[0] |= obstacle.state == obstacle.MOVING
+    walkers = {key: moving[0] for key, (positions, moving) in tracks.items()
+               if np.linalg.norm(np.ptp(np.array(positions), axis=0)) > PERSON_MIN_TRAVEL}
+    assert len(walkers) >= 2, 'fewer than two small objects walked %.1f m' % PERSON_MIN_TRAVEL
+    assert sum(walkers.values()) >= 0.8 * len(walkers), walkers
+
+
+def test_laser_odometry_of_the_figure_eight_beats_the_wheel_odometry(tmp_path):
+    from laser_moving_obstacles.evaluation.evaluate_run import EvaluationOptions, evaluate
+    bag = real_recording('sick_figure8_malaga_with_reference.bag')
+    reference = real_recording('sick_figure8_malaga_reference_tum.txt')
+    run_detector(bag, tmp_path / 'run.bag')
+    laser = evaluate(tmp_path / 'run.bag', reference, tmp_path / 'laser', EvaluationOptions(plots=False))
+    wheel = evaluate(bag, reference, tmp_path / 'wheel', EvaluationOptions(plots=False))
+    laser_ate = laser['odometry']['laser_odom']['absolute']['rmse_m']
+    wheel_ate = wheel['odometry']['odom']['absolute']['rmse_m']
+    assert laser['odometry']['laser_odom']['absolute']['poses'] >= 340
+    assert laser_ate < 0.6 * wheel_ate, (laser_ate, wheel_ate)   # measured 0.15 m against 0.39 m
