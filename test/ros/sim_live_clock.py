@@ -84,10 +84,14 @@ class LiveSimulatorTest(unittest.TestCase):
         self.assertLessEqual({o.id for o in self.world.static_objects}, ids)
 
     def test_tf_chain_from_odom_to_laser(self):
-        latest = self.scan.messages()[-1][1].header.stamp
+        # The newest scan whose odometry has arrived too (odom follows its scan).
+        odom_by_stamp = {m.header.stamp: m for _, m in self.odom.messages()}
+        stamps = [m.header.stamp for _, m in self.scan.messages() if m.header.stamp in odom_by_stamp]
+        self.assertGreater(len(stamps), 0, 'no odometry for any scan')
+        latest = stamps[-1]
         transform = self.tf_buffer.lookup_transform('odom', 'laser', latest, rospy.Duration(2.0))
         # laser in odom = odometry pose composed with the nominal mounting
-        odom = [m for _, m in self.odom.messages() if m.header.stamp == latest][0]
+        odom = odom_by_stamp[latest]
         yaw = 2 * math.atan2(odom.pose.pose.orientation.z, odom.pose.pose.orientation.w)
         expected_x = odom.pose.pose.position.x + self.world.mount.x * math.cos(yaw) - self.world.mount.y * math.sin(yaw)
         self.assertAlmostEqual(transform.transform.translation.x, expected_x, delta=1e-6)
