@@ -43,6 +43,8 @@ match_distance: 0.15           # m, pairing gate for a static point
 max_object_speed: 2.5          # m/s, the gate grows by this times the scan interval
 max_match_distance: 1.0        # m, largest gate
 max_scan_interval: 5.0         # s, a longer gap restarts tracking
+static_surface_fraction: 0.5   # a MOVING object lying this much where the scan one window earlier saw a surface is STATIC
+static_surface_tolerance: 0.03 # m, (+ 3 sigmas) how close to that earlier surface counts as on it
 
 # Classification (eq. 16). paper_mode: true reproduces the paper (scan counts, rate-dependent).
 paper_mode: false

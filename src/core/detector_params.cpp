@@ -28,6 +28,10 @@ std::string describeDetectorParamsProblem(const DetectorParams& params) {
   require(std::isfinite(d.max_match_distance) && d.max_match_distance >= d.match_distance,
           "max_match_distance", d.max_match_distance, "must be >= match_distance");
   require(positive(d.max_scan_interval), "max_scan_interval", d.max_scan_interval, "must be > 0 s");
+  require(std::isfinite(d.static_surface_fraction) && d.static_surface_fraction > 0.0 && d.static_surface_fraction <= 1.01,
+          "static_surface_fraction", d.static_surface_fraction, "must be in (0, 1] (above 1: never)");
+  require(std::isfinite(d.static_surface_tolerance) && d.static_surface_tolerance >= 0.0, "static_surface_tolerance",
+          d.static_surface_tolerance, "must be >= 0 m");
 
   const ObjectTrackerParams& t = d.tracker;
   require(t.paper_min_observations >= 1, "paper_min_observations", t.paper_min_observations, "must be >= 1");

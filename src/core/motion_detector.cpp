@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace laser_moving_obstacles {
 
 namespace {
+
+/// s, the static-surface check never compares with a scan more recent than this.
+constexpr double kMinStaticSurfaceAge = 0.1;
 
 using Clock = std::chrono::steady_clock;
 
@@ -27,6 +31,7 @@ void MotionDetector::setParams(const MotionDetectorParams& params) {
 void MotionDetector::reset() {
   odometry_.reset();
   tracker_.reset();
+  static_surfaces_.reset();
   previous_points_.clear();
   has_previous_ = false;
 }
@@ -46,6 +51,7 @@ const DetectionResult& MotionDetector::process(const ScanFeatures& features, dou
     result_.reset = DetectorReset::TimeWentBackwards;
   } else if (stamp - previous_stamp_ > params_.max_scan_interval) {
     tracker_.reset();
+    static_surfaces_.reset();
     previous_points_.clear();
     result_.reset = DetectorReset::LongGap;
   }
@@ -69,6 +75,28 @@ const DetectionResult& MotionDetector::process(const ScanFeatures& features, dou
 
   result_.objects = tracker_.update(stamp, result_.odometry.pose, features, previous_points_, pairs,
                                     displacements);
+  // Points that drift along a surface which stays put do not make it move: an object is only
+  // reported MOVING when most of it is where an earlier scan saw no surface. The earlier scan is
+  // the one the object, at its estimated speed, has moved twice the tolerance away from (within
+  // the tracker's window): a walking leg is compared with a scan too recent for the other leg to
+  // have stood where it is now.
+  const double window = params_.tracker.window_duration;
+  if (params_.tracker.mode == ClassificationMode::RateIndependent) {
+    const Pose2 sensor_from_fixed = result_.odometry.pose.inverse();
+    for (TrackedObject& object : result_.objects) {
+      if (object.state != ObstacleState::Moving) continue;
+      const double range = sensor_from_fixed.transform(object.position).norm();
+      const double tolerance =
+          params_.static_surface_tolerance + 3.0 * std::sqrt(2.0) * params_.range_noise.sigma(range);
+      const double speed = object.velocity.norm();
+      const double age = std::min(window, std::max(kMinStaticSurfaceAge, speed > 0.0 ? 2.0 * tolerance / speed : window));
+      const double seen_before = static_surfaces_.seenBeforeFraction(
+          features, features.objects[object.object], result_.odometry.pose, stamp, age,
+          params_.static_surface_tolerance, params_.range_noise);
+      if (seen_before >= params_.static_surface_fraction) object.state = ObstacleState::Static;
+    }
+  }
+  static_surfaces_.remember(stamp, result_.odometry.pose, features, window);
   result_.moving_beams.clear();
   for (const TrackedObject& object : result_.objects) {
     if (object.state != ObstacleState::Moving) continue;

@@ -31,12 +31,13 @@ void ScanPerception::computePoints(const ScanView& scan) {
 
 const ScanFeatures& ScanPerception::process(const ScanView& scan) {
   features_.clear();
+  features_.geometry = scan.geometry();
   if (!describeScanProblem(scan.geometry(), scan.size()).empty()) return features_;
   updateBeamDirections(scan);
   computePoints(scan);
   segmenter_.segment(scan, params_.segmentation, params_.noise, features_);
   simplifyObjects(params_.simplification, features_);
-  significant_point_finder_.find(scan, params_.significant_points, features_);
+  significant_point_finder_.find(scan, params_.significant_points, params_.noise, features_);
   return features_;
 }
 

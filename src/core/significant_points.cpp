@@ -7,33 +7,54 @@
 
 namespace laser_moving_obstacles {
 
-// Eqs. 6-8. The outline point is real when some beam of its neighbourhood (the beams beyond the
-// object's end) reaches farther: the object visibly ends there. When none does, something nearer
-// hides where it really ends and the point is apparent. Per REP-117, a no-return (+inf, or at
-// least range_max) is farther and a too-close reading (-inf, below range_min) is nearer; NaN and
-// beams beyond the field of view tell nothing, so an object cut off by the edge of the scan, or
-// seen only next to unknown beams, is apparent.
-bool isApparentOutline(const ScanView& scan, std::uint32_t beam, int direction,
-                       const SignificantPointParams& params) {
+// Eqs. 6-8. Eq. 6 calls an outline point real when some beam of its neighbourhood H (the 5 beams
+// beyond the object's end) reaches farther, and apparent when all of them are nearer. Read
+// geometrically, what decides is the beam right beyond the end: when it is nearer, something in
+// front hides where the object really ends, even if beams farther out (past a thin occluder such
+// as a table leg) see the background; when it is farther, the object visibly ends there. So the
+// nearest beam of H that tells anything decides, and the rest of H lets the test look past beams
+// that tell nothing: NaN, and nothing either beyond the field of view. Per REP-117 a no-return
+// (+inf, or at least range_max) is farther and a too-close reading (-inf, below range_min) is
+// nearer. An end next to unknown beams only, or cut by the edge of the scan, is apparent.
+OutlineNeighbour findOutlineNeighbour(const ScanView& scan, std::uint32_t beam, int direction,
+                                     const SignificantPointParams& params) {
   const float range = scan.range(beam);
   for (int step = 1; step <= params.outline_neighbourhood; ++step) {
     const long neighbour = static_cast<long>(beam) + direction * step;
     if (neighbour < 0 || neighbour >= static_cast<long>(scan.size())) break;
-    switch (scan.status(static_cast<std::size_t>(neighbour))) {
+    const std::uint32_t index = static_cast<std::uint32_t>(neighbour);
+    switch (scan.status(index)) {
       case BeamStatus::NoReturn:
-        return false;
-      case BeamStatus::Valid:
-        if (scan.range(static_cast<std::size_t>(neighbour)) > range) return false;
-        break;
+        return {OutlineNeighbour::Farther, index};
       case BeamStatus::TooClose:
+        return {OutlineNeighbour::Nearer, index};
+      case BeamStatus::Valid:
+        return {scan.range(index) > range ? OutlineNeighbour::Farther : OutlineNeighbour::Nearer, index};
       case BeamStatus::Invalid:
         break;
     }
   }
-  return true;
+  return {OutlineNeighbour::Unknown, beam};
+}
+
+bool isApparentOutline(const ScanView& scan, std::uint32_t beam, int direction,
+                       const SignificantPointParams& params) {
+  return findOutlineNeighbour(scan, beam, direction, params).kind != OutlineNeighbour::Farther;
 }
 
 namespace {
+
+/// Whether the surface an object ends with goes on at `next` (the farther point beyond its end):
+/// the object was only cut there because the surface is seen at a grazing angle, and that cut
+/// moves with the sensor. `end` is the end point and `inner` a point of the object about mLen
+/// before it; `next` continues the surface when it lies ahead of the end and within the noise of
+/// the line through them.
+bool surfaceContinues(const Point2& inner, const Point2& end, const Point2& next, double tolerance) {
+  const Eigen::Vector2d along = (end - inner).cast<double>();
+  const Eigen::Vector2d ahead = (next - end).cast<double>();
+  if (along.squaredNorm() <= 0.0 || ahead.dot(along) <= 0.0) return false;
+  return distanceToLine(next, inner, end) <= tolerance;
+}
 
 /// Least-squares line through the points of a run of an object's beams: its centroid and its unit
 /// direction, oriented from `from` towards `towards`.
@@ -81,8 +102,9 @@ Point2 intersection(const FittedLine& a, const FittedLine& b, const Point2& fall
 // simplification keeps several close vertices around a noisy corner; of the vertices that then
 // qualify, the sharpest within mLen of each other is the corner.
 void SignificantPointFinder::find(const ScanView& scan, const SignificantPointParams& params,
-                                  ScanFeatures& features) {
+                                  const RangeNoiseModel& noise, ScanFeatures& features) {
   features.significant_points.clear();
+  constexpr double continuation_sigmas = 3.0;
   const double min_leg_squared = params.min_leg_length * params.min_leg_length;
   const double cos_min_angle = std::cos(params.min_corner_angle);
   const double cos_max_angle = std::cos(params.max_corner_angle);
@@ -104,7 +126,26 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
     }
     const std::uint32_t first = vertices[0];
     const std::uint32_t last = vertices[count - 1];
-    add(first, SignificantPointKind::FirstOutline, isApparentOutline(scan, first, -1, params));
+    const std::uint32_t* object_beams = features.segment_beams.data() + object.beams.begin;
+    const std::size_t object_size = object.beams.size();
+    // Eqs. 6-8, and an end where the surface only leaves the segment at a grazing angle is not
+    // where the object ends either: apparent.
+    auto outlineIsApparent = [&](std::uint32_t end_beam, int direction) {
+      const OutlineNeighbour neighbour = findOutlineNeighbour(scan, end_beam, direction, params);
+      if (neighbour.kind != OutlineNeighbour::Farther || scan.status(neighbour.beam) != BeamStatus::Valid) {
+        return neighbour.kind != OutlineNeighbour::Farther;
+      }
+      const Point2& end = features.point(end_beam);
+      std::size_t k = direction < 0 ? 0 : object_size - 1;
+      const std::size_t stop = direction < 0 ? object_size - 1 : 0;
+      while (k != stop && (features.point(object_beams[k]) - end).squaredNorm() < min_leg_squared) {
+        k = direction < 0 ? k + 1 : k - 1;
+      }
+      const Point2& inner = features.point(object_beams[k]);
+      const Point2& next = features.point(neighbour.beam);
+      return surfaceContinues(inner, end, next, continuation_sigmas * noise.sigma(scan.range(neighbour.beam)));
+    };
+    add(first, SignificantPointKind::FirstOutline, outlineIsApparent(first, -1));
 
     // Running sums of x, y, xx, xy, yy over the object's beams, and where each vertex lies among
     // them, for the line fits of the legs.
@@ -194,7 +235,7 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
       }
     }
     if (count > 1) {
-      add(last, SignificantPointKind::LastOutline, isApparentOutline(scan, last, +1, params));
+      add(last, SignificantPointKind::LastOutline, outlineIsApparent(last, +1));
     }
     object.significant_points.end = static_cast<std::uint32_t>(features.significant_points.size());
   }

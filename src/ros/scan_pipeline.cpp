@@ -6,8 +6,19 @@
 
 namespace laser_moving_obstacles {
 
+namespace {
+
+/// The detection's parameters, with the scanner's noise taken from the perception's.
+MotionDetectorParams detectionParams(const DetectorParams& params) {
+  MotionDetectorParams detection = params.detection;
+  detection.range_noise = params.perception.noise;
+  return detection;
+}
+
+}  // namespace
+
 ScanPipeline::ScanPipeline(const DetectorParams& params, const PipelineSettings& settings)
-    : params_(params), settings_(settings), perception_(params.perception), detector_(params.detection) {
+    : params_(params), settings_(settings), perception_(params.perception), detector_(detectionParams(params)) {
   frames_.fixed_frame = settings_.odom_frame;
   frames_.base_frame = settings_.base_frame;
 }
@@ -15,7 +26,7 @@ ScanPipeline::ScanPipeline(const DetectorParams& params, const PipelineSettings&
 void ScanPipeline::setParams(const DetectorParams& params) {
   params_ = params;
   perception_.setParams(params.perception);
-  detector_.setParams(params.detection);
+  detector_.setParams(detectionParams(params));
 }
 
 void ScanPipeline::reset() {

@@ -137,11 +137,39 @@ TEST(SignificantPoints, OutlineNeighbourhoodFollowsRep117) {
     return isApparentOutline(ScanView(ranges, geometry), static_cast<std::uint32_t>(before.size()), -1, params);
   };
   EXPECT_FALSE(first_outline_apparent({1, 1, 1, 1, inf}));      // no return beyond it: real
-  EXPECT_FALSE(first_outline_apparent({1, 3, 1, 1, 1}));        // one farther beam: real
+  EXPECT_FALSE(first_outline_apparent({1, 1, 1, 1, 3}));        // the background beyond it: real
   EXPECT_FALSE(first_outline_apparent({1, 1, 1, 1, 20.f}));     // beyond range_max: no return, real
   EXPECT_TRUE(first_outline_apparent({1, 1, 1, 1, 1}));         // all nearer: apparent
+  EXPECT_TRUE(first_outline_apparent({3, 3, 3, 1, 1}));         // a thin occluder right beside it: apparent
+  EXPECT_FALSE(first_outline_apparent({1, 1, 3, nan, nan}));    // past unknown beams, farther: real
+  EXPECT_TRUE(first_outline_apparent({3, 3, 0.05f, nan, nan})); // past unknown beams, too close: apparent
   EXPECT_TRUE(first_outline_apparent({1, 1, -inf, 0.05f, 1}));  // too close counts as nearer
   EXPECT_TRUE(first_outline_apparent({nan, nan, nan, nan, nan}));  // nothing known: apparent
   EXPECT_TRUE(first_outline_apparent({}));                       // cut by the field of view
-  EXPECT_TRUE(first_outline_apparent({3.f, 1, 1, 1, 1, 1}));     // farther, but 6 beams away
+  EXPECT_TRUE(first_outline_apparent({3.f, nan, nan, nan, nan, nan}));  // farther, but 6 beams away
+}
+
+TEST(SignificantPoints, EndOfAGrazingWallCutByTheBreakpointIsApparent) {
+  // A wall along y = 0.5 seen ever more obliquely: beyond about 10 deg of grazing angle the
+  // neighbouring beams land farther apart than the breakpoint threshold and the segment ends,
+  // although the wall goes on. That cut moves with the sensor, so it is not where the wall ends:
+  // apparent. The wall's true near end, with nothing beyond it, is real.
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    SyntheticScanner scanner;
+    scanner.noise_sigma = 0.005;
+    scanner.seed = seed;
+    const std::vector<float> ranges = scanner.scan({Shape::segment({0.3, 0.5}, {25.0, 0.5})});
+    ScanPerception perception;
+    const ScanFeatures& features = perception.process(ScanView(ranges, scanner.geometry));
+    ASSERT_GE(features.objects.size(), 1u);
+    const ScanObject& near_part = features.objects.back();  // the wall's first beams are its last in scan order
+    const SignificantPoint& first = features.significant_points[near_part.significant_points.begin];
+    const SignificantPoint& last = features.significant_points[near_part.significant_points.end - 1];
+    const SignificantPoint& near_end = first.position.x() < last.position.x() ? first : last;
+    const SignificantPoint& cut = first.position.x() < last.position.x() ? last : first;
+    EXPECT_NEAR(near_end.position.x(), 0.3, 0.05);
+    EXPECT_FALSE(near_end.apparent) << "seed " << seed;
+    EXPECT_GT(cut.position.x(), 1.5);
+    EXPECT_TRUE(cut.apparent) << "seed " << seed << ", cut at x = " << cut.position.x();
+  }
 }

@@ -45,6 +45,8 @@ void forEachParameter(DetectorParams& params, Visitor&& visit) {
   visit("max_object_speed", d.max_object_speed);
   visit("max_match_distance", d.max_match_distance);
   visit("max_scan_interval", d.max_scan_interval);
+  visit("static_surface_fraction", d.static_surface_fraction);
+  visit("static_surface_tolerance", d.static_surface_tolerance);
 
   ObjectTrackerParams& t = d.tracker;
   bool paper_mode = t.mode == ClassificationMode::PaperFaithful;

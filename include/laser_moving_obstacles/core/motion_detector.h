@@ -9,7 +9,9 @@
 #include "laser_moving_obstacles/core/laser_odometry.h"
 #include "laser_moving_obstacles/core/object_tracker.h"
 #include "laser_moving_obstacles/core/pose2.h"
+#include "laser_moving_obstacles/core/range_noise_model.h"
 #include "laser_moving_obstacles/core/scan_features.h"
+#include "laser_moving_obstacles/core/static_surface_check.h"
 
 namespace laser_moving_obstacles {
 
@@ -24,6 +26,15 @@ struct MotionDetectorParams {
   double max_match_distance = 1.0;
   /// s, a longer gap between scans restarts tracking (the odometry goes on).
   double max_scan_interval = 5.0;
+  /// A MOVING object (default mode) is reported STATIC while at least this fraction of its
+  /// points lie where the scan of one tracker window earlier saw a surface (StaticSurfaceCheck).
+  double static_surface_fraction = 0.5;
+  /// m, how far from the earlier surface a point may be and still be on it (plus 3 sigmas of
+  /// the difference of two ranges).
+  double static_surface_tolerance = 0.03;
+  /// The scanner's range noise: the same as the perception's (set by the pipeline, not a
+  /// parameter of its own).
+  RangeNoiseModel range_noise;
 };
 
 /// Why the pipeline restarted on a scan.
@@ -81,6 +92,7 @@ class MotionDetector {
   SignificantPointMatcher matcher_;
   DisplacementEstimator displacement_;
   ObjectTracker tracker_;
+  StaticSurfaceCheck static_surfaces_;
   DetectionResult result_;
   std::vector<SignificantPoint> previous_points_;
   Pose2 previous_pose_;

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "laser_moving_obstacles/core/scan_view.h"
+
 namespace laser_moving_obstacles {
 
 using Point2 = Eigen::Vector2f;
@@ -48,6 +50,7 @@ struct ScanObject {
 /// Everything the per-scan perception finds in one scan, in the sensor frame. The pools are
 /// reused from scan to scan, so a steady stream of scans allocates nothing.
 struct ScanFeatures {
+  ScanGeometry geometry;                              ///< of the scan these features come from
   std::vector<Point2> points;                         ///< one per beam; NaN where the beam is invalid
   std::vector<std::uint32_t> segment_beams;           ///< beam indices of all objects
   std::vector<std::uint32_t> polyline_beams;          ///< beam indices of the simplified outlines

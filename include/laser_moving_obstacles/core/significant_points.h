@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "laser_moving_obstacles/core/range_noise_model.h"
 #include "laser_moving_obstacles/core/scan_features.h"
 #include "laser_moving_obstacles/core/scan_view.h"
 
@@ -10,7 +11,8 @@ namespace laser_moving_obstacles {
 
 /// Parameters of the significant points (eqs. 6-10 and the eccentricity test).
 struct SignificantPointParams {
-  /// Beams beyond an outline point that decide whether it is real or apparent (eqs. 7-8: 5).
+  /// Beams beyond an outline point (eqs. 7-8: 5) searched for the nearest one that tells whether
+  /// the point is real or apparent (NaN beams tell nothing).
   int outline_neighbourhood = 5;
   /// m, mLen of eq. 9: both legs of an inner corner must be at least this long.
   double min_leg_length = 0.10;
@@ -22,8 +24,19 @@ struct SignificantPointParams {
   double eccentricity_ratio = 0.2;
 };
 
-/// Whether an outline point on `beam` is apparent (eqs. 6-8): `direction` is -1 for the first
-/// outline point (neighbourhood before it) and +1 for the last one (after it).
+/// The beam beyond an outline point that decides whether it is real or apparent (eqs. 6-8).
+struct OutlineNeighbour {
+  enum Kind { Farther, Nearer, Unknown } kind;
+  std::uint32_t beam;  ///< the deciding beam (the outline point itself when Unknown)
+};
+
+/// The nearest beam beyond an outline point on `beam` that tells whether something hides the
+/// object's end: `direction` is -1 for the first outline point (neighbourhood before it) and +1
+/// for the last one (after it).
+OutlineNeighbour findOutlineNeighbour(const ScanView& scan, std::uint32_t beam, int direction,
+                                     const SignificantPointParams& params);
+
+/// Whether an outline point is apparent by its neighbourhood alone: no farther beam decides.
 bool isApparentOutline(const ScanView& scan, std::uint32_t beam, int direction,
                        const SignificantPointParams& params);
 
@@ -33,7 +46,10 @@ class SignificantPointFinder {
   /// Fills features.significant_points and features.objects[].significant_points from the
   /// polylines: the two outline points, the inner corners, and an eccentric point where needed.
   /// Within an object the points are in scan order.
-  void find(const ScanView& scan, const SignificantPointParams& params, ScanFeatures& features);
+  /// An end whose surface goes on beyond a grazing-angle break (within the range noise) is
+  /// apparent too.
+  void find(const ScanView& scan, const SignificantPointParams& params, const RangeNoiseModel& noise,
+            ScanFeatures& features);
 
  private:
   struct CornerCandidate {

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "laser_moving_obstacles/core/pose2.h"
+#include "laser_moving_obstacles/core/range_noise_model.h"
+#include "laser_moving_obstacles/core/scan_features.h"
+
+namespace laser_moving_obstacles {
+
+/// Remembers the last scans, placed in the fixed frame, to tell whether an object of the current
+/// scan lies where a surface was already seen some time ago. An object whose significant points
+/// drift while its surface stays put (a wall whose visible end slides as the robot drives, a dark
+/// surface whose returns come and go) is static there; a person who walks has left the places
+/// where the older scan saw them. This is the free-space view of motion that the significant
+/// points alone cannot give.
+class StaticSurfaceCheck {
+ public:
+  /// Forgets every scan.
+  void reset();
+
+  /// Remembers a scan (its points per beam and its geometry) with the sensor's pose in the fixed
+  /// frame; scans older than `keep` seconds before `stamp` are forgotten.
+  void remember(double stamp, const Pose2& sensor_pose, const ScanFeatures& features, double keep);
+
+  /// Fraction of the object's points (of the current scan, seen from `sensor_pose`) that the
+  /// newest remembered scan at least `age` seconds older than `stamp` saw at the same place,
+  /// within `tolerance` metres plus 3 sigmas of the difference of two ranges. At most
+  /// `max_checks` points are checked. Returns a negative value when no remembered scan is old
+  /// enough or the older scan saw none of those places (occluded, no return, out of its view).
+  double seenBeforeFraction(const ScanFeatures& features, const ScanObject& object, const Pose2& sensor_pose,
+                            double stamp, double age, double tolerance, const RangeNoiseModel& noise,
+                            std::size_t max_checks = 32) const;
+
+ private:
+  struct RememberedScan {
+    double stamp = 0.0;
+    Pose2 sensor_pose;
+    ScanGeometry geometry;
+    std::vector<float> ranges;  // per beam, NaN where invalid
+  };
+  std::vector<RememberedScan> scans_;  // ring buffer, oldest at head_
+  std::size_t head_ = 0, count_ = 0;
+};
+
+}  // namespace laser_moving_obstacles

@@ -1,0 +1,97 @@
+#include <gtest/gtest.h>
+
+#include "laser_moving_obstacles/core/scan_perception.h"
+#include "laser_moving_obstacles/core/static_surface_check.h"
+#include "synthetic_room.h"
+
+using namespace laser_moving_obstacles;
+using namespace laser_moving_obstacles::testing_support;
+
+namespace {
+
+struct Observation {
+  std::vector<float> ranges;
+  ScanFeatures features;
+};
+
+/// The scene seen from a sensor pose, through the perception.
+Observation observe(const std::vector<Shape>& world, const Pose2& sensor_pose, unsigned seed) {
+  SyntheticScanner scanner;
+  scanner.noise_sigma = 0.01;
+  scanner.seed = seed;
+  Observation observation;
+  observation.ranges = scanner.scan(seenFrom(world, sensor_pose));
+  ScanPerception perception;
+  observation.features = perception.process(ScanView(observation.ranges, scanner.geometry));
+  return observation;
+}
+
+/// Index of the object holding the beam nearest to a direction (sensor frame), or -1.
+int objectAt(const ScanFeatures& features, double angle) {
+  const std::uint32_t beam = SyntheticScanner().beamAt(angle);
+  for (std::size_t o = 0; o < features.objects.size(); ++o) {
+    for (std::uint32_t i = features.objects[o].beams.begin; i < features.objects[o].beams.end; ++i) {
+      if (features.segment_beams[i] == beam) return static_cast<int>(o);
+    }
+  }
+  return -1;
+}
+
+const RangeNoiseModel kNoise;
+
+}  // namespace
+
+TEST(StaticSurfaceCheck, AWallWhoseVisibleEndSlidesWasSeenBefore) {
+  // The sensor drives 0.5 m along a wall whose near end is cut by the field of view: the end
+  // slides, the wall stays.
+  using V = Eigen::Vector2d;
+  const std::vector<Shape> world = {Shape::segment(V(-5, 2), V(8, 2))};
+  StaticSurfaceCheck check;
+  const Observation before = observe(world, Pose2(0, 0, 0), 1);
+  check.remember(0.0, Pose2(0, 0, 0), before.features, 1.0);
+  const Pose2 now_pose(0.5, 0, 0);
+  const Observation now = observe(world, now_pose, 2);
+  const int wall = objectAt(now.features, M_PI / 2);
+  ASSERT_GE(wall, 0);
+  EXPECT_GT(check.seenBeforeFraction(now.features, now.features.objects[wall], now_pose, 0.5, 0.5, 0.03, kNoise), 0.9);
+}
+
+TEST(StaticSurfaceCheck, AMovedObjectWasNotThereBefore) {
+  using V = Eigen::Vector2d;
+  const std::vector<Shape> wall = {Shape::segment(V(4, -3), V(4, 3))};
+  std::vector<Shape> before_world = wall, now_world = wall;
+  before_world.push_back(Shape::circle(V(2.0, 0.3), 0.15));
+  now_world.push_back(Shape::circle(V(2.0, 0.0), 0.15));  // moved 0.3 m sideways
+  StaticSurfaceCheck check;
+  const Observation before = observe(before_world, Pose2(), 1);
+  check.remember(0.0, Pose2(), before.features, 1.0);
+  const Observation now = observe(now_world, Pose2(), 2);
+  const int person = objectAt(now.features, 0.0);
+  ASSERT_GE(person, 0);
+  EXPECT_LT(check.seenBeforeFraction(now.features, now.features.objects[person], Pose2(), 0.5, 0.5, 0.03, kNoise), 0.1);
+  // The wall behind it was seen before.
+  const int wall_object = objectAt(now.features, 0.6);
+  ASSERT_GE(wall_object, 0);
+  EXPECT_GT(check.seenBeforeFraction(now.features, now.features.objects[wall_object], Pose2(), 0.5, 0.5, 0.03, kNoise), 0.9);
+}
+
+TEST(StaticSurfaceCheck, UsesAScanOldEnoughAndForgetsOlderOnes) {
+  using V = Eigen::Vector2d;
+  const std::vector<Shape> wall = {Shape::segment(V(4, -3), V(4, 3))};
+  std::vector<Shape> world = wall;
+  world.push_back(Shape::circle(V(2.0, 0.0), 0.15));
+  StaticSurfaceCheck check;
+  const Observation observation = observe(world, Pose2(), 1);
+  const int post = objectAt(observation.features, 0.0);
+  ASSERT_GE(post, 0);
+  const ScanObject& object = observation.features.objects[post];
+  // Nothing remembered, or nothing old enough: unknown.
+  EXPECT_LT(check.seenBeforeFraction(observation.features, object, Pose2(), 1.0, 0.5, 0.03, kNoise), 0.0);
+  check.remember(0.8, Pose2(), observation.features, 0.5);
+  EXPECT_LT(check.seenBeforeFraction(observation.features, object, Pose2(), 1.0, 0.5, 0.03, kNoise), 0.0);
+  // Many scans later the ring keeps what one window needs and still answers.
+  for (int k = 0; k < 200; ++k) check.remember(1.0 + 0.025 * k, Pose2(), observation.features, 0.5);
+  EXPECT_GT(check.seenBeforeFraction(observation.features, object, Pose2(), 6.0, 0.5, 0.03, kNoise), 0.9);
+  check.reset();
+  EXPECT_LT(check.seenBeforeFraction(observation.features, object, Pose2(), 6.0, 0.5, 0.03, kNoise), 0.0);
+}
