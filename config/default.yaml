@@ -66,7 +66,7 @@ icp_initial_match_angle: 0.0026   # rad
 icp_threshold_decay: 0.5
 icp_final_match_distance: 0.03    # m
 icp_decimation: 1
-icp_max_points: 400            # decimation grows so that at most this many points search (0: off)
+icp_max_points: 250            # decimation grows so that at most this many points search (0: off)
 min_range: 0.0                 # m, nearer returns are the robot itself and are ignored
 use_key_scan: true
 key_scan_distance: 0.1         # m

@@ -34,7 +34,8 @@ inline bool isFallback(OdometryStatus status) {
 
 struct LaserOdometryParams {
   // MRPT CICP (classic point-to-point). Defaults tuned on the real figure-eight recording
-  // (design.md): wide capture, fine final threshold, no decimation.
+  // (design.md): wide capture, fine final threshold; at most 250 query points, which there gives
+  // an ATE of 0.13 m (0.15 m with all 361) at 0.9 ms per scan.
   unsigned max_iterations = 100;             ///< CICP maxIterations (not a hard cap in MRPT)
   double initial_match_distance = 0.75;      ///< m, CICP thresholdDist
   double initial_match_angle = 0.15 * M_PI / 180.0;  ///< rad, CICP thresholdAng
@@ -42,8 +43,8 @@ struct LaserOdometryParams {
   double final_match_distance = 0.03;        ///< m, CICP smallestThresholdDist
   unsigned decimation = 1;                   ///< CICP corresponding_points_decimation, at least
   /// The decimation grows so that at most this many points of a scan look for a correspondence:
-  /// all of a 361-beam SICK, every third of a 1081-beam UTM-30LX (0 disables).
-  std::size_t max_icp_points = 400;
+  /// every second beam of a 361-beam SICK, every fifth of a 1081-beam UTM-30LX (0 disables).
+  std::size_t max_icp_points = 250;
   double min_range = 0.0;  ///< m, points nearer to the sensor are ignored (the robot itself)
 
   // Key scan: matching against one reference scan until the sensor has moved this far removes
