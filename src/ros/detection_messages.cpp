@@ -6,32 +6,17 @@
 #include <limits>
 
 #include "laser_moving_obstacles/ros/scan_conversion.h"
+#include "laser_moving_obstacles/ros/scan_markers.h"
 
 namespace laser_moving_obstacles {
 
 namespace {
-
-geometry_msgs::Point toPointMessage(const Eigen::Vector2d& p) {
-  geometry_msgs::Point point;
-  point.x = p.x();
-  point.y = p.y();
-  return point;
-}
 
 geometry_msgs::Quaternion yawQuaternion(double yaw) {
   geometry_msgs::Quaternion q;
   q.z = std::sin(0.5 * yaw);
   q.w = std::cos(0.5 * yaw);
   return q;
-}
-
-std_msgs::ColorRGBA rgba(float r, float g, float b, float a = 1.f) {
-  std_msgs::ColorRGBA c;
-  c.r = r;
-  c.g = g;
-  c.b = b;
-  c.a = a;
-  return c;
 }
 
 }  // namespace
@@ -158,8 +143,8 @@ sensor_msgs::LaserScanPtr makeStaticScan(const sensor_msgs::LaserScan& scan,
 
 void appendObstacleMarkers(const MovingObstacleArray& obstacles, double lifetime_seconds,
                            visualization_msgs::MarkerArray& markers) {
-  const std_msgs::ColorRGBA state_colours[3] = {rgba(0.6f, 0.6f, 0.6f), rgba(0.2f, 0.4f, 0.9f),
-                                                rgba(0.9f, 0.1f, 0.1f)};
+  const std_msgs::ColorRGBA state_colours[3] = {colourRGBA(0.6f, 0.6f, 0.6f), colourRGBA(0.2f, 0.4f, 0.9f),
+                                                colourRGBA(0.9f, 0.1f, 0.1f)};
   visualization_msgs::Marker clear;
   clear.header = obstacles.header;
   clear.ns = "obstacles";
@@ -208,7 +193,7 @@ void appendObstacleMarkers(const MovingObstacleArray& obstacles, double lifetime
     label.pose.position = obstacle.position;
     label.pose.position.z = 0.3;
     label.scale.z = 0.2;
-    label.color = rgba(1.f, 1.f, 1.f);
+    label.color = colourRGBA(1.f, 1.f, 1.f);
     label.text = std::to_string(obstacle.id);
     markers.markers.push_back(label);
   }

@@ -4,9 +4,7 @@
 
 namespace laser_moving_obstacles {
 
-namespace {
-
-std_msgs::ColorRGBA colour(float r, float g, float b, float a = 1.f) {
+std_msgs::ColorRGBA colourRGBA(float r, float g, float b, float a) {
   std_msgs::ColorRGBA c;
   c.r = r;
   c.g = g;
@@ -15,12 +13,7 @@ std_msgs::ColorRGBA colour(float r, float g, float b, float a = 1.f) {
   return c;
 }
 
-geometry_msgs::Point toPoint(const Point2& p) {
-  geometry_msgs::Point point;
-  point.x = p.x();
-  point.y = p.y();
-  return point;
-}
+namespace {
 
 visualization_msgs::Marker makeMarker(const std_msgs::Header& header, const char* ns, int id,
                                       int type, double scale, double lifetime_seconds) {
@@ -44,8 +37,8 @@ visualization_msgs::MarkerArrayPtr makeScanMarkers(const ScanFeatures& features,
                                                    const std_msgs::Header& header,
                                                    double lifetime_seconds) {
   static const std::array<std_msgs::ColorRGBA, 6> kObjectColours = {
-      colour(0.12f, 0.47f, 0.71f), colour(0.58f, 0.40f, 0.74f), colour(0.09f, 0.75f, 0.81f),
-      colour(0.55f, 0.34f, 0.29f), colour(0.89f, 0.47f, 0.76f), colour(0.50f, 0.50f, 0.50f)};
+      colourRGBA(0.12f, 0.47f, 0.71f), colourRGBA(0.58f, 0.40f, 0.74f), colourRGBA(0.09f, 0.75f, 0.81f),
+      colourRGBA(0.55f, 0.34f, 0.29f), colourRGBA(0.89f, 0.47f, 0.76f), colourRGBA(0.50f, 0.50f, 0.50f)};
 
   visualization_msgs::MarkerArrayPtr markers(new visualization_msgs::MarkerArray);
   markers->markers.reserve(4);
@@ -56,29 +49,29 @@ visualization_msgs::MarkerArrayPtr makeScanMarkers(const ScanFeatures& features,
   segments.colors.reserve(features.segment_beams.size());
   visualization_msgs::Marker polylines = makeMarker(header, marker_namespace::kPolylines, 1,
                                                     visualization_msgs::Marker::LINE_LIST, 0.01, lifetime_seconds);
-  polylines.color = colour(0.1f, 0.1f, 0.1f);
+  polylines.color = colourRGBA(0.1f, 0.1f, 0.1f);
   polylines.points.reserve(2 * features.polyline_beams.size());
   for (std::size_t o = 0; o < features.objects.size(); ++o) {
     const ScanObject& object = features.objects[o];
     const std_msgs::ColorRGBA& object_colour = kObjectColours[o % kObjectColours.size()];
     for (std::uint32_t i = object.beams.begin; i < object.beams.end; ++i) {
-      segments.points.push_back(toPoint(features.point(features.segment_beams[i])));
+      segments.points.push_back(toPointMessage(features.point(features.segment_beams[i])));
       segments.colors.push_back(object_colour);
     }
     for (std::uint32_t i = object.polyline.begin; i + 1 < object.polyline.end; ++i) {
-      polylines.points.push_back(toPoint(features.point(features.polyline_beams[i])));
-      polylines.points.push_back(toPoint(features.point(features.polyline_beams[i + 1])));
+      polylines.points.push_back(toPointMessage(features.point(features.polyline_beams[i])));
+      polylines.points.push_back(toPointMessage(features.point(features.polyline_beams[i + 1])));
     }
   }
 
   visualization_msgs::Marker real = makeMarker(header, marker_namespace::kRealPoints, 2,
                                                visualization_msgs::Marker::SPHERE_LIST, 0.06, lifetime_seconds);
-  real.color = colour(0.17f, 0.63f, 0.17f);
+  real.color = colourRGBA(0.17f, 0.63f, 0.17f);
   visualization_msgs::Marker apparent = makeMarker(header, marker_namespace::kApparentPoints, 3,
                                                    visualization_msgs::Marker::SPHERE_LIST, 0.06, lifetime_seconds);
-  apparent.color = colour(1.0f, 0.50f, 0.05f);
+  apparent.color = colourRGBA(1.0f, 0.50f, 0.05f);
   for (const SignificantPoint& point : features.significant_points) {
-    (point.apparent ? apparent : real).points.push_back(toPoint(point.position));
+    (point.apparent ? apparent : real).points.push_back(toPointMessage(point.position));
   }
 
   markers->markers.push_back(std::move(segments));

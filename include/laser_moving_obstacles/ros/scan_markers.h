@@ -1,5 +1,7 @@
 #pragma once
 
+#include <geometry_msgs/Point.h>
+#include <std_msgs/ColorRGBA.h>
 #include <std_msgs/Header.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -14,6 +16,17 @@ constexpr const char* kPolylines = "polylines";
 constexpr const char* kRealPoints = "real_significant_points";
 constexpr const char* kApparentPoints = "apparent_significant_points";
 }  // namespace marker_namespace
+
+std_msgs::ColorRGBA colourRGBA(float r, float g, float b, float a = 1.f);
+
+/// A planar point (Eigen 2-vector, float or double) as a message, z = 0.
+template <class Vector2>
+geometry_msgs::Point toPointMessage(const Vector2& p) {
+  geometry_msgs::Point point;
+  point.x = p.x();
+  point.y = p.y();
+  return point;
+}
 
 /// Markers in the scan's frame: segment points coloured per object, simplified polylines as line
 /// lists, real significant points in green and apparent ones in orange. Always the same four
