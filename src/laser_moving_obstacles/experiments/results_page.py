@@ -28,6 +28,10 @@ def _table2_lines(table2):
     if circle:
         lines[-1] += (' The circular object %d: 1:%.0f here, 1:%.0f in the paper (1080 points to 24).'
                       % (circle['id'], circle['compression'], PAPER_CIRCLE_COMPRESSION))
+        lines[-1] += (' With M = 5 (`simplify_max_skipped`) read as the maximum number of points'
+                      ' skipped in a row, as the paper\'s text and Table 1 say, no object can be'
+                      ' compressed beyond 1:6: the published 1:45 contradicts Table 1 (eq. 4 read'
+                      ' literally, "skip while k < M", would make M a minimum instead).')
     lines += ['', '![Table 2 against the paper](results/table2.png)', '', '### Object by object', '']
     for row in table2['comparison']:
         lines.append('- **Object %d (%s).** %s' % (row['id'], row['kind'], explain_object(row, objects[row['id']])))
