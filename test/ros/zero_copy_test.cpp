@@ -140,8 +140,10 @@ TEST_F(ZeroCopy, ScanAndOutputsPassAsSharedPointers) {
   }
 
   // (b) A scan the test let go of right after publishing lives on in the detector's thread, and is
-  // destroyed there once its callback returns: nothing serialized or copied it. The rare scan the
-  // detector finished before the test could let go is destroyed here; allow a few.
+  // destroyed there once its callback returns: nothing serialized or copied it. Each scan is a
+  // race the detector wins when it has finished the scan before the test thread looks (the test
+  // thread preempted on a loaded machine): a scan published by value is never held, so 0 of
+  // kScans; passed as a pointer, most are. Half of them separates the two with a wide margin.
   const std::thread::id test_thread = std::this_thread::get_id();
   int held_by_detector = 0, destroyed_by_detector = 0;
   for (int i = 0; i < kScans; ++i) {
@@ -151,8 +153,8 @@ TEST_F(ZeroCopy, ScanAndOutputsPassAsSharedPointers) {
     held_by_detector += held_after_publish[i] >= 2;
     destroyed_by_detector += fates[i].destroyed && fates[i].destroyed_in != test_thread;
   }
-  EXPECT_GE(held_by_detector, kScans - 3);
-  EXPECT_GE(destroyed_by_detector, kScans - 3);
+  EXPECT_GE(held_by_detector, kScans / 2);
+  EXPECT_GE(destroyed_by_detector, kScans / 2);
 
   // (a) Both subscribers of each output got the same object, a new one for every scan.
   std::vector<const void*> distinct;
