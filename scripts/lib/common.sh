@@ -44,7 +44,18 @@ lmo_install_dependencies() {
     sudo=(sudo)
   fi
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
-  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  # A package this Debian release does not have is reported, not fatal: the build then says what
+  # it lacks.
+  local available=()
+  for pkg in "${missing[@]}"; do
+    if apt-cache show "$pkg" >/dev/null 2>&1; then
+      available+=("$pkg")
+    else
+      lmo_log "warning: Debian package $pkg is not available on this release ($(cat /etc/debian_version 2>/dev/null))"
+    fi
+  done
+  [ ${#available[@]} -eq 0 ] && return 0
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${available[@]}"
 }
 
 lmo_build() {
