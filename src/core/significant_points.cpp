@@ -37,11 +37,6 @@ OutlineNeighbour findOutlineNeighbour(const ScanView& scan, std::uint32_t beam, 
   return {OutlineNeighbour::Unknown, beam};
 }
 
-bool isApparentOutline(const ScanView& scan, std::uint32_t beam, int direction,
-                       const SignificantPointParams& params) {
-  return findOutlineNeighbour(scan, beam, direction, params).kind != OutlineNeighbour::Farther;
-}
-
 namespace {
 
 /// Whether the surface an object ends with goes on at `next` (the farther point beyond its end):

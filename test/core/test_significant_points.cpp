@@ -134,7 +134,8 @@ TEST(SignificantPoints, OutlineNeighbourhoodFollowsRep117) {
     std::vector<float> ranges = before;
     ranges.push_back(2.0f);
     ranges.push_back(2.0f);
-    return isApparentOutline(ScanView(ranges, geometry), static_cast<std::uint32_t>(before.size()), -1, params);
+    return findOutlineNeighbour(ScanView(ranges, geometry), static_cast<std::uint32_t>(before.size()), -1, params)
+               .kind != OutlineNeighbour::Farther;
   };
   EXPECT_FALSE(first_outline_apparent({1, 1, 1, 1, inf}));      // no return beyond it: real
   EXPECT_FALSE(first_outline_apparent({1, 1, 1, 1, 3}));        // the background beyond it: real

@@ -36,9 +36,6 @@ struct OutlineNeighbour {
 OutlineNeighbour findOutlineNeighbour(const ScanView& scan, std::uint32_t beam, int direction,
                                      const SignificantPointParams& params);
 
-/// Whether an outline point is apparent by its neighbourhood alone: no farther beam decides.
-bool isApparentOutline(const ScanView& scan, std::uint32_t beam, int direction,
-                       const SignificantPointParams& params);
 
 /// Finds the significant points of every object. Keeps its working buffer between scans.
 class SignificantPointFinder {
