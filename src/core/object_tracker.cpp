@@ -7,12 +7,6 @@ namespace laser_moving_obstacles {
 
 namespace {
 
-/// (m/s)^2 reported for an object whose velocity has not been observed yet.
-constexpr double kUnobservedVelocityVariance = 1e4;
-
-/// Standard normal cumulative distribution.
-double normalCdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
-
 /// m, centroid of an object's valid beams in the sensor frame.
 Eigen::Vector2d objectCentroid(const ScanFeatures& features, const ScanObject& object) {
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
@@ -111,7 +105,7 @@ const std::vector<TrackedObject>& ObjectTracker::update(
     if (origin) {
       track = tracks_[origin->track];
     } else {
-      track.samples.clear();
+      track.history.clear();
       track.object = TrackedObject();
       track.object.first_seen = stamp;
       track.last_stamp = stamp;
@@ -144,7 +138,11 @@ const std::vector<TrackedObject>& ObjectTracker::update(
     Track& track = next_tracks_[object];
     const bool has_history = track.object.observations > 0;
     const Eigen::Vector2d previous_position = track.object.position;
-    if (has_history && object < displacements.size() && displacements[object].pairs > 0) {
+    // The pairs of an object that split or merged this scan join significant points of different
+    // shapes (the inner ends of two legs to the outline of one merged blob): their displacement is
+    // the change of shape, not motion, and is left out.
+    if (has_history && !reshaped_objects_[object] && object < displacements.size() &&
+        displacements[object].pairs > 0) {
       const ObjectDisplacement& displacement = displacements[object];
       // The paper averages every pair (eq. 15); the default takes the robust median of the real
       // pairs, so that apparent points and points wandering along curved outlines do not count.
@@ -152,9 +150,14 @@ const std::vector<TrackedObject>& ObjectTracker::update(
           params_.mode == ClassificationMode::PaperFaithful ? displacement.mean : displacement.robust;
       // A sample is real when most of its pairs are: an object seen between two occluders has
       // one misjudged real end at most, and that end slides with the shadows.
-      addSample(track, stamp, sensor_pose.rotate(in_sensor_frame),
-                2 * displacement.real_pairs > displacement.pairs);
-      track.samples.back().start_position = previous_position;
+      DisplacementSample sample;
+      sample.stamp = stamp;
+      sample.duration = stamp - track.last_stamp;
+      sample.displacement = sensor_pose.rotate(in_sensor_frame);
+      sample.real = 2 * displacement.real_pairs > displacement.pairs;
+      sample.start_position = previous_position;
+      track.history.add(sample);
+      track.object.latest_sample = sample;
     }
     track.last_stamp = stamp;
     ++track.object.observations;
@@ -162,11 +165,10 @@ const std::vector<TrackedObject>& ObjectTracker::update(
     track.object.position = sensor_pose.transform(objectCentroid(current, current.objects[object]));
     if (reshaped_objects_[object] && has_history) {
       // Re-reference the centroid history to the new shape, moved by this scan's displacement.
-      const Eigen::Vector2d moved = track.samples.empty() || track.samples.back().stamp != stamp
-                                        ? Eigen::Vector2d::Zero()
-                                        : track.samples.back().displacement;
-      const Eigen::Vector2d jump = track.object.position - (previous_position + moved);
-      for (DisplacementSample& sample : track.samples) sample.start_position += jump;
+      const Eigen::Vector2d moved = track.object.latest_sample.stamp == stamp
+                                        ? track.object.latest_sample.displacement
+                                        : Eigen::Vector2d::Zero();
+      track.history.shiftStartPositions(track.object.position - (previous_position + moved));
     }
     classify(track, stamp);
     objects_[object] = track.object;
@@ -175,120 +177,19 @@ const std::vector<TrackedObject>& ObjectTracker::update(
   return objects_;
 }
 
-void ObjectTracker::addSample(Track& track, double stamp, const Eigen::Vector2d& displacement,
-                              bool real) const {
-  DisplacementSample sample;
-  sample.stamp = stamp;
-  sample.duration = stamp - track.last_stamp;
-  sample.displacement = displacement;
-  sample.real = real;
-  track.samples.push_back(sample);
-}
-
-double ObjectTracker::centroidSpeed(const Track& track, double duration) {
-  if (track.samples.empty() || duration <= 0.0) return 0.0;
-  return (track.object.position - track.samples.front().start_position).norm() / duration;
-}
-
-void ObjectTracker::expireSamples(Track& track, double stamp) const {
-  std::vector<DisplacementSample>& samples = track.samples;
-  std::size_t expired = 0;
-  if (params_.mode == ClassificationMode::PaperFaithful) {
-    const std::size_t window = static_cast<std::size_t>(std::max(1, params_.paper_window_scans));
-    if (samples.size() > window) expired = samples.size() - window;
-  } else {
-    while (expired < samples.size() && samples[expired].stamp <= stamp - params_.window_duration)
-      ++expired;
-  }
-  samples.erase(samples.begin(), samples.begin() + static_cast<long>(expired));
-}
-
 void ObjectTracker::classify(Track& track, double stamp) const {
   TrackedObject& object = track.object;
-  expireSamples(track, stamp);
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  double duration = 0.0;
-  std::size_t real_samples = 0;
-  for (const DisplacementSample& sample : track.samples) {
-    sum += sample.displacement;
-    duration += sample.duration;
-    if (sample.real) ++real_samples;
-  }
-  object.displacement = sum.norm();
-  const std::size_t count = track.samples.size();
-  if (count == 0 || duration <= 0.0) {
-    object.velocity.setZero();
-    object.velocity_covariance = Eigen::Matrix2d::Identity() * kUnobservedVelocityVariance;
-    object.state = ObstacleState::Unknown;
-    object.confidence = 0.f;
-    return;
-  }
-
-  // Velocity over the window. The covariance of the summed displacement follows from the
-  // residuals e_i of the samples about it, with their lag-1 autocovariance: when the same points
-  // are matched scan after scan the displacements are differences of positions and their noise
-  // cancels in the sum (C1 = -C0 / 2 gives Cov = C0), when the matched points change it does not
-  // (C1 = 0 gives n C0). Never below the noise of the window's two end positions, 2 sigma^2.
-  const Eigen::Vector2d velocity = sum / duration;
-  Eigen::Matrix2d lag0 = Eigen::Matrix2d::Zero(), lag1 = Eigen::Matrix2d::Zero();
-  Eigen::Vector2d previous_residual = Eigen::Vector2d::Zero();
-  for (std::size_t i = 0; i < count; ++i) {
-    const DisplacementSample& sample = track.samples[i];
-    const Eigen::Vector2d residual = sample.displacement - velocity * sample.duration;
-    lag0 += residual * residual.transpose();
-    if (i > 0) lag1 += 0.5 * (residual * previous_residual.transpose() + previous_residual * residual.transpose());
-    previous_residual = residual;
-  }
-  const double position_variance = params_.position_sigma * params_.position_sigma;
-  const Eigen::Matrix2d floor = 2.0 * position_variance * Eigen::Matrix2d::Identity();
-  Eigen::Matrix2d sum_covariance = lag0 + 2.0 * lag1;
-  // Keep it positive: no less than the floor along either principal direction.
-  const double a = sum_covariance(0, 0), b = sum_covariance(0, 1), c = sum_covariance(1, 1);
-  const double smallest = 0.5 * (a + c) - std::hypot(0.5 * (a - c), b);
-  if (smallest < 0.0) sum_covariance -= smallest * Eigen::Matrix2d::Identity();
-  sum_covariance += floor;
-  object.velocity = velocity;
-  object.velocity_covariance = sum_covariance / (duration * duration);
-
-  // Standard deviation of the summed displacement along its own direction.
-  const Eigen::Vector2d direction =
-      object.displacement > 0.0 ? Eigen::Vector2d(sum / object.displacement) : Eigen::Vector2d(1.0, 0.0);
-  const double sum_sigma = std::sqrt(std::max(direction.dot(sum_covariance * direction), 1e-12));
-
-  if (params_.mode == ClassificationMode::PaperFaithful) {  // eq. 16
-    if (object.observations < static_cast<std::uint32_t>(params_.paper_min_observations)) {
-      object.state = ObstacleState::Unknown;
-      object.confidence = 0.f;
-      return;
-    }
-    const double threshold = params_.paper_displacement_threshold;
-    const double moving_probability = normalCdf((object.displacement - threshold) / sum_sigma);
-    const bool moving = object.displacement > threshold;
-    object.state = moving ? ObstacleState::Moving : ObstacleState::Static;
-    object.confidence = static_cast<float>(moving ? moving_probability : 1.0 - moving_probability);
-    return;
-  }
-
-  if (stamp - object.first_seen < params_.min_observation_time) {
-    object.state = ObstacleState::Unknown;
-    object.confidence = 0.f;
-    return;
-  }
-  const double speed = object.displacement / duration;
-  const double speed_sigma = sum_sigma / duration;
-  const bool was_moving = object.state == ObstacleState::Moving;
-  const double threshold =
-      was_moving ? params_.moving_speed * params_.static_speed_ratio : params_.moving_speed;
-  const double real_fraction = static_cast<double>(real_samples) / static_cast<double>(count);
-  // Significant points of a static object can slide along its outline (the ends of a wall seen
-  // between table legs, the eccentric point of a pillar) while its centroid stays: the centroid
-  // must move too.
-  const bool moving = speed > threshold && real_fraction >= params_.min_real_fraction &&
-                      centroidSpeed(track, duration) > threshold &&
-                      (was_moving || speed > params_.min_speed_significance * speed_sigma);
-  const double moving_probability = normalCdf((speed - threshold) / speed_sigma);
-  object.state = moving ? ObstacleState::Moving : ObstacleState::Static;
-  object.confidence = static_cast<float>(moving ? moving_probability : 1.0 - moving_probability);
+  track.history.expire(stamp, params_);
+  const MotionEstimate estimate = track.history.classify(
+      params_, stamp, object.position, object.first_seen, object.observations, object.state);
+  object.state = estimate.state;
+  object.confidence = estimate.confidence;
+  object.velocity = estimate.velocity;
+  object.velocity_covariance = estimate.velocity_covariance;
+  object.displacement = estimate.displacement;
+  const WindowMotion gait = track.history.window(stamp - params_.gait_cycle_duration, object.position);
+  object.gait_speed = gait.speed();
+  object.gait_duration = gait.duration;
 }
 
 }  // namespace laser_moving_obstacles

@@ -56,12 +56,20 @@ void forEachParameter(DetectorParams& params, Visitor&& visit) {
   visit("paper_window_scans", t.paper_window_scans);
   visit("paper_displacement_threshold", t.paper_displacement_threshold);
   visit("window_duration", t.window_duration);
+  visit("gait_cycle_duration", t.gait_cycle_duration);
   visit("min_observation_time", t.min_observation_time);
   visit("moving_speed", t.moving_speed);
   visit("static_speed_ratio", t.static_speed_ratio);
   visit("min_speed_significance", t.min_speed_significance);
   visit("min_real_fraction", t.min_real_fraction);
   visit("position_sigma", t.position_sigma);
+
+  GroupTrackerParams& g = d.groups;
+  visit("group_objects", g.enabled);
+  visit("group_member_max_extent", g.member_max_extent);
+  visit("group_link_distance", g.link_distance);
+  visit("group_max_span", g.max_span);
+  visit("group_association_distance", g.association_distance);
 
   LaserOdometryParams& o = d.odometry;
   visit("icp_max_iterations", o.max_iterations);

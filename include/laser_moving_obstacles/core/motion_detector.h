@@ -6,6 +6,7 @@
 
 #include "laser_moving_obstacles/core/correspondence.h"
 #include "laser_moving_obstacles/core/displacement.h"
+#include "laser_moving_obstacles/core/group_tracker.h"
 #include "laser_moving_obstacles/core/laser_odometry.h"
 #include "laser_moving_obstacles/core/object_tracker.h"
 #include "laser_moving_obstacles/core/pose2.h"
@@ -18,6 +19,7 @@ namespace laser_moving_obstacles {
 struct MotionDetectorParams {
   LaserOdometryParams odometry;
   ObjectTrackerParams tracker;
+  GroupTrackerParams groups;
   /// m, significant points farther apart than this (plus the motion allowed below) are not paired.
   double match_distance = 0.15;
   /// m/s, fastest object to follow: the pairing gate grows by this speed times the scan interval.
@@ -92,6 +94,7 @@ class MotionDetector {
   SignificantPointMatcher matcher_;
   DisplacementEstimator displacement_;
   ObjectTracker tracker_;
+  GroupTracker groups_;
   StaticSurfaceCheck static_surfaces_;
   DetectionResult result_;
   std::vector<SignificantPoint> previous_points_;

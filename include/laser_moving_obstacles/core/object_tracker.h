@@ -6,44 +6,14 @@
 
 #include "laser_moving_obstacles/core/correspondence.h"
 #include "laser_moving_obstacles/core/displacement.h"
+#include "laser_moving_obstacles/core/motion_classification.h"
 #include "laser_moving_obstacles/core/pose2.h"
 #include "laser_moving_obstacles/core/scan_features.h"
 
 namespace laser_moving_obstacles {
 
-/// As laser_moving_obstacles/MovingObstacle: UNKNOWN = 0, STATIC = 1, MOVING = 2.
-enum class ObstacleState : std::uint8_t { Unknown = 0, Static = 1, Moving = 2 };
-
-/// How an object is declared moving.
-enum class ClassificationMode : std::uint8_t {
-  /// Windows in seconds, thresholds in m/s: the same parameters at any scan rate. Motion must be
-  /// supported by real significant points, so the shadow an occluder casts is never MOVING.
-  RateIndependent,
-  /// Eq. 16 as printed: at least `paper_min_observations` observations and a displacement summed
-  /// over the last `paper_window_scans` scans above `paper_displacement_threshold`.
-  PaperFaithful,
-};
-
-struct ObjectTrackerParams {
-  ClassificationMode mode = ClassificationMode::RateIndependent;
-
-  // Eq. 16 (paper-faithful mode).
-  int paper_min_observations = 5;             ///< dim(O) >= 5
-  int paper_window_scans = 10;                ///< at most 10 consecutive measurements
-  double paper_displacement_threshold = 0.2;  ///< m, t
-
-  // Rate-independent mode.
-  double window_duration = 0.5;        ///< s, displacements older than this are forgotten
-  double min_observation_time = 0.2;   ///< s, an object tracked for less is UNKNOWN
-  double moving_speed = 0.3;           ///< m/s, an object faster than this becomes MOVING
-  double static_speed_ratio = 0.6;     ///< a MOVING object becomes STATIC below ratio * moving_speed
-  double min_speed_significance = 3.0; ///< speed / its standard deviation needed to become MOVING
-  /// Fraction of the window's displacements that must come from real-real pairs for MOVING.
-  double min_real_fraction = 0.5;
-  /// m, standard deviation of an object's position from one scan (floor of the velocity
-  /// covariance; displacements are differences of positions).
-  double position_sigma = 0.02;
-};
+/// The tracker classifies each object's motion with the shared rules.
+using ObjectTrackerParams = MotionClassificationParams;
 
 /// An object of the current scan with its track.
 struct TrackedObject {
@@ -57,6 +27,15 @@ struct TrackedObject {
   double displacement = 0.0;             ///< m, norm of the displacement summed over the window
   double first_seen = 0.0;               ///< s, stamp of its first scan (or of the track it split from)
   std::uint32_t object = 0;              ///< index into the current ScanFeatures::objects
+  /// Its latest displacement: measured in this scan when latest_sample.stamp is the scan's.
+  DisplacementSample latest_sample;
+  /// m/s, speed of its displacements summed over the last gait_cycle_duration (a window that may
+  /// be shorter for a young track).
+  double gait_speed = 0.0;
+  /// s, covered by the displacements of gait_speed.
+  double gait_duration = 0.0;
+  /// MOVING as a member of a MOVING group (GroupTracker), not by its own displacements.
+  bool moving_with_group = false;
 };
 
 /// Keeps object identities across scans through matched significant points and classifies each
@@ -89,18 +68,10 @@ class ObjectTracker {
   void reset();
 
  private:
-  struct DisplacementSample {
-    double stamp = 0.0;
-    double duration = 0.0;  ///< s since the previous scan of the track
-    Eigen::Vector2d displacement = Eigen::Vector2d::Zero();  ///< m, fixed frame
-    bool real = false;      ///< from real-real pairs
-    /// m, fixed frame: the object's centroid in the track's previous scan.
-    Eigen::Vector2d start_position = Eigen::Vector2d::Zero();
-  };
   struct Track {
     TrackedObject object;
     double last_stamp = 0.0;
-    std::vector<DisplacementSample> samples;  ///< oldest first
+    MotionHistory history;
   };
   struct Vote {
     std::uint32_t object = 0;  ///< current object
@@ -110,11 +81,6 @@ class ObjectTracker {
 
   void countVotes(const ScanFeatures& current, const std::vector<SignificantPoint>& previous_points,
                   const std::vector<SignificantPointPair>& pairs);
-  void addSample(Track& track, double stamp, const Eigen::Vector2d& displacement, bool real) const;
-  /// m/s, speed of the object's centroid over the samples of the window.
-  static double centroidSpeed(const Track& track, double duration);
-  /// Drops the samples that have left the window (time or scan count, by mode).
-  void expireSamples(Track& track, double stamp) const;
   void classify(Track& track, double stamp) const;
 
   ObjectTrackerParams params_;

@@ -1,0 +1,96 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "laser_moving_obstacles/core/motion_classification.h"
+#include "laser_moving_obstacles/core/object_tracker.h"
+#include "laser_moving_obstacles/core/scan_features.h"
+
+namespace laser_moving_obstacles {
+
+struct GroupTrackerParams {
+  bool enabled = true;
+  /// m, objects larger than this (bounding box diagonal of their beams) are never grouped: a leg,
+  /// or two legs seen as one object, is smaller.
+  double member_max_extent = 0.45;
+  /// m, small objects whose centroids are nearer than this belong to one group.
+  double link_distance = 0.5;
+  /// m, a group whose members' centroids spread wider than this is not one person: its members
+  /// are left to their own tracks.
+  double max_span = 0.8;
+  /// m, a group continues the previous group whose predicted position is nearest, within this.
+  double association_distance = 0.4;
+};
+
+/// A group of the current scan.
+struct ObjectGroup {
+  std::uint32_t id = 0;
+  std::vector<std::uint32_t> members;  ///< indices into the scan's TrackedObjects
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< m, fixed frame: mean of the members
+  MotionEstimate motion;
+};
+
+/// Small objects close together move as one: the two legs of a walking person. Tracked leg by
+/// leg, the leg that stands while the other swings is rightly static, a leg hidden behind the
+/// other ends its track and starts a new one when it reappears, so a person would be MOVING only
+/// part of the time. A group track follows the person through those changes: each scan its
+/// displacement is the mean of its members' displacements (the midpoint of the legs), its
+/// motion is classified by the same rules as an object's, and while it is MOVING every member
+/// that has itself moved over the last gait cycle is MOVING too, with the group's velocity.
+///
+/// A group only becomes MOVING while one of its members is MOVING by its own track, so grouping
+/// never makes anything move that its own points do not show moving; an object that stood still
+/// over the whole gait cycle (a chair leg the person passes) is never carried along.
+class GroupTracker {
+ public:
+  explicit GroupTracker(const GroupTrackerParams& params = GroupTrackerParams()) : params_(params) {}
+
+  const GroupTrackerParams& params() const { return params_; }
+  void setParams(const GroupTrackerParams& params) { params_ = params; }
+
+  /// One scan: groups the small objects of `objects` (the ObjectTracker's result for `features`,
+  /// in object order) and raises members of MOVING groups to MOVING. `motion` holds the
+  /// classification rules. Does nothing in the paper-faithful mode or when disabled.
+  void update(double stamp, const ScanFeatures& features, const MotionClassificationParams& motion,
+              std::vector<TrackedObject>& objects);
+
+  const std::vector<ObjectGroup>& groups() const { return groups_; }
+  /// Forgets every group (ids keep increasing).
+  void reset();
+
+ private:
+  struct GroupTrack {
+    ObjectGroup group;
+    std::vector<std::uint32_t> member_ids;  ///< object ids, ascending
+    double first_seen = 0.0;
+    double last_stamp = 0.0;
+    std::uint32_t observations = 0;
+    MotionHistory history;
+  };
+  struct Candidate {
+    std::uint32_t group = 0;  ///< current group
+    std::uint32_t track = 0;  ///< index into tracks_
+    double distance = 0.0;    ///< m
+  };
+
+  void formGroups(const ScanFeatures& features, const std::vector<TrackedObject>& objects);
+  void associate(double stamp);
+  /// Adds the scan to a continued or new track whose group now stands at group.position and
+  /// stood at `previous_position`, classifies it and raises its members.
+  void advance(GroupTrack& track, const Eigen::Vector2d& previous_position, double stamp,
+               const MotionClassificationParams& motion, std::vector<TrackedObject>& objects) const;
+
+  GroupTrackerParams params_;
+  std::uint32_t next_id_ = 1;
+  std::vector<GroupTrack> tracks_;       ///< one per group of the previous scan
+  std::vector<GroupTrack> next_tracks_;
+  std::vector<ObjectGroup> groups_;
+  std::vector<std::int32_t> group_track_;  ///< per current group: continued track, or -1
+  std::vector<std::uint32_t> parent_;      ///< union-find over objects
+  std::vector<std::uint32_t> small_objects_;
+  std::vector<Candidate> candidates_;
+};
+
+}  // namespace laser_moving_obstacles

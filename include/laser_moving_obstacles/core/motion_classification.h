@@ -1,0 +1,105 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+namespace laser_moving_obstacles {
+
+/// As laser_moving_obstacles/MovingObstacle: UNKNOWN = 0, STATIC = 1, MOVING = 2.
+enum class ObstacleState : std::uint8_t { Unknown = 0, Static = 1, Moving = 2 };
+
+/// How an object is declared moving.
+enum class ClassificationMode : std::uint8_t {
+  /// Windows in seconds, thresholds in m/s: the same parameters at any scan rate. Motion must be
+  /// supported by real significant points, so the shadow an occluder casts is never MOVING.
+  RateIndependent,
+  /// Eq. 16 as printed: at least `paper_min_observations` observations and a displacement summed
+  /// over the last `paper_window_scans` scans above `paper_displacement_threshold`.
+  PaperFaithful,
+};
+
+struct MotionClassificationParams {
+  ClassificationMode mode = ClassificationMode::RateIndependent;
+
+  // Eq. 16 (paper-faithful mode).
+  int paper_min_observations = 5;             ///< dim(O) >= 5
+  int paper_window_scans = 10;                ///< at most 10 consecutive measurements
+  double paper_displacement_threshold = 0.2;  ///< m, t
+
+  // Rate-independent mode.
+  double window_duration = 0.5;        ///< s, displacements older than this are forgotten
+  double min_observation_time = 0.2;   ///< s, an object tracked for less is UNKNOWN
+  double moving_speed = 0.3;           ///< m/s, an object faster than this becomes MOVING
+  double static_speed_ratio = 0.6;     ///< a MOVING object becomes STATIC below ratio * moving_speed
+  double min_speed_significance = 3.0; ///< speed / its standard deviation needed to become MOVING
+  /// Fraction of the window's displacements that must come from real-real pairs for MOVING.
+  double min_real_fraction = 0.5;
+  /// m, standard deviation of an object's position from one scan (floor of the velocity
+  /// covariance; displacements are differences of positions).
+  double position_sigma = 0.02;
+  /// s, a walking person's gait cycle: the speed over this longer window tells a leg that stands
+  /// between two steps from an object that stands still (see GroupTracker).
+  double gait_cycle_duration = 1.2;
+};
+
+/// One displacement of a tracked object (or group) between two of its scans.
+struct DisplacementSample {
+  double stamp = 0.0;     ///< s, of the later scan
+  double duration = 0.0;  ///< s since the previous scan of the track
+  Eigen::Vector2d displacement = Eigen::Vector2d::Zero();  ///< m, fixed frame
+  bool real = false;      ///< from real-real pairs
+  /// m, fixed frame: the track's position in its previous scan.
+  Eigen::Vector2d start_position = Eigen::Vector2d::Zero();
+};
+
+/// What the samples of a window say.
+struct WindowMotion {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();  ///< m, summed displacement
+  double duration = 0.0;                           ///< s, covered by the samples
+  std::size_t first = 0;                           ///< index of the window's oldest sample
+  std::size_t count = 0;
+  std::size_t real_samples = 0;
+  double centroid_speed = 0.0;  ///< m/s, of the position, from the window's first start
+  double speed() const { return duration > 0.0 ? sum.norm() / duration : 0.0; }
+};
+
+/// The state of a track and its velocity over the window.
+struct MotionEstimate {
+  ObstacleState state = ObstacleState::Unknown;
+  float confidence = 0.f;                  ///< 0..1, that the state is right
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();             ///< m/s, fixed frame
+  Eigen::Matrix2d velocity_covariance = Eigen::Matrix2d::Zero();  ///< (m/s)^2
+  double displacement = 0.0;  ///< m, norm of the displacement summed over the window
+};
+
+/// The displacements of one track, oldest first, and the classification of its motion (eq. 16
+/// or the rate-independent rule) from them. Shared by object and group tracks.
+class MotionHistory {
+ public:
+  void add(const DisplacementSample& sample) { samples_.push_back(sample); }
+  void clear() { samples_.clear(); }
+  bool empty() const { return samples_.empty(); }
+  const std::vector<DisplacementSample>& samples() const { return samples_; }
+  /// m, moves every start position: the track's position was re-referenced (a split or merge).
+  void shiftStartPositions(const Eigen::Vector2d& jump);
+
+  /// Drops the samples no rule of `params` needs any more.
+  void expire(double stamp, const MotionClassificationParams& params);
+  /// The samples newer than `since` (s); `position` the track's current position.
+  WindowMotion window(double since, const Eigen::Vector2d& position) const;
+
+  /// Classifies the track now at `position` (fixed frame, m), first seen at `first_seen` (s),
+  /// observed `observations` times, whose state was `previous` (MOVING holds down to the lower
+  /// threshold). `hold_needs_real`: a MOVING track stays MOVING only while min_real_fraction of
+  /// its displacements are real (becoming MOVING always needs them).
+  MotionEstimate classify(const MotionClassificationParams& params, double stamp,
+                          const Eigen::Vector2d& position, double first_seen,
+                          std::uint32_t observations, ObstacleState previous,
+                          bool hold_needs_real = true) const;
+
+ private:
+  std::vector<DisplacementSample> samples_;
+};
+
+}  // namespace laser_moving_obstacles

@@ -1,0 +1,219 @@
+#include "laser_moving_obstacles/core/group_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace laser_moving_obstacles {
+
+namespace {
+
+/// m, diagonal of the bounding box of an object's valid beam points (its significant points for
+/// hand-made features without beams).
+double objectExtent(const ScanFeatures& features, const ScanObject& object) {
+  Eigen::Vector2f low = Eigen::Vector2f::Constant(std::numeric_limits<float>::infinity());
+  Eigen::Vector2f high = -low;
+  bool any = false;
+  for (std::uint32_t k = object.beams.begin; k < object.beams.end; ++k) {
+    const std::uint32_t beam = features.segment_beams[k];
+    if (beam >= features.points.size() || !features.points[beam].allFinite()) continue;
+    low = low.cwiseMin(features.points[beam]);
+    high = high.cwiseMax(features.points[beam]);
+    any = true;
+  }
+  if (!any) {
+    for (std::uint32_t k = object.significant_points.begin; k < object.significant_points.end; ++k) {
+      low = low.cwiseMin(features.significant_points[k].position);
+      high = high.cwiseMax(features.significant_points[k].position);
+      any = true;
+    }
+  }
+  return any ? static_cast<double>((high - low).norm()) : 0.0;
+}
+
+std::uint32_t findRoot(std::vector<std::uint32_t>& parent, std::uint32_t i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+}  // namespace
+
+void GroupTracker::reset() {
+  tracks_.clear();
+  next_tracks_.clear();
+  groups_.clear();
+}
+
+void GroupTracker::formGroups(const ScanFeatures& features, const std::vector<TrackedObject>& objects) {
+  groups_.clear();
+  small_objects_.clear();
+  for (std::uint32_t i = 0; i < objects.size(); ++i) {
+    const std::uint32_t object = objects[i].object;
+    if (object < features.objects.size() &&
+        objectExtent(features, features.objects[object]) <= params_.member_max_extent)
+      small_objects_.push_back(i);
+  }
+  // Single-link clusters of the small objects' centroids.
+  parent_.resize(objects.size());
+  for (std::uint32_t i = 0; i < parent_.size(); ++i) parent_[i] = i;
+  const double link_squared = params_.link_distance * params_.link_distance;
+  for (std::size_t a = 0; a < small_objects_.size(); ++a) {
+    for (std::size_t b = a + 1; b < small_objects_.size(); ++b) {
+      const std::uint32_t i = small_objects_[a], j = small_objects_[b];
+      if ((objects[i].position - objects[j].position).squaredNorm() <= link_squared)
+        parent_[findRoot(parent_, i)] = findRoot(parent_, j);
+    }
+  }
+  // small_objects_ is ascending, so each group's members are too.
+  std::vector<std::int32_t> root_group(objects.size(), -1);
+  for (const std::uint32_t i : small_objects_) {
+    const std::uint32_t root = findRoot(parent_, i);
+    if (root_group[root] < 0) {
+      root_group[root] = static_cast<std::int32_t>(groups_.size());
+      groups_.emplace_back();
+    }
+    groups_[static_cast<std::size_t>(root_group[root])].members.push_back(i);
+  }
+  // Too wide to be one person: leave its members alone.
+  const double span_squared = params_.max_span * params_.max_span;
+  groups_.erase(std::remove_if(groups_.begin(), groups_.end(),
+                               [&](const ObjectGroup& group) {
+                                 for (const std::uint32_t i : group.members)
+                                   for (const std::uint32_t j : group.members)
+                                     if ((objects[i].position - objects[j].position).squaredNorm() > span_squared)
+                                       return true;
+                                 return false;
+                               }),
+                groups_.end());
+  for (ObjectGroup& group : groups_) {
+    group.position.setZero();
+    for (const std::uint32_t i : group.members) group.position += objects[i].position;
+    group.position /= static_cast<double>(group.members.size());
+  }
+}
+
+void GroupTracker::associate(double stamp) {
+  // Each previous group, moved on by its velocity, continues in the nearest current group.
+  candidates_.clear();
+  const double gate_squared = params_.association_distance * params_.association_distance;
+  for (std::uint32_t g = 0; g < groups_.size(); ++g) {
+    for (std::uint32_t t = 0; t < tracks_.size(); ++t) {
+      const GroupTrack& track = tracks_[t];
+      const Eigen::Vector2d predicted =
+          track.group.position + track.group.motion.velocity * (stamp - track.last_stamp);
+      const double distance_squared = (groups_[g].position - predicted).squaredNorm();
+      if (distance_squared <= gate_squared) candidates_.push_back(Candidate{g, t, distance_squared});
+    }
+  }
+  std::sort(candidates_.begin(), candidates_.end(),
+            [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
+  group_track_.assign(groups_.size(), -1);
+  std::vector<std::uint8_t> taken(tracks_.size(), 0);
+  for (const Candidate& candidate : candidates_) {
+    if (group_track_[candidate.group] >= 0 || taken[candidate.track]) continue;
+    group_track_[candidate.group] = static_cast<std::int32_t>(candidate.track);
+    taken[candidate.track] = 1;
+  }
+}
+
+void GroupTracker::update(double stamp, const ScanFeatures& features,
+                          const MotionClassificationParams& motion, std::vector<TrackedObject>& objects) {
+  if (!params_.enabled || motion.mode != ClassificationMode::RateIndependent) {
+    reset();
+    return;
+  }
+  formGroups(features, objects);
+  associate(stamp);
+  next_tracks_.resize(groups_.size());
+  for (std::uint32_t g = 0; g < groups_.size(); ++g) {
+    GroupTrack& track = next_tracks_[g];
+    if (group_track_[g] >= 0) {
+      track = std::move(tracks_[static_cast<std::size_t>(group_track_[g])]);
+    } else {
+      track = GroupTrack();
+      track.group.id = next_id_++;
+      track.first_seen = stamp;
+      for (const std::uint32_t i : groups_[g].members)
+        track.first_seen = std::min(track.first_seen, objects[i].first_seen);
+      track.group.position = groups_[g].position;
+      track.last_stamp = stamp;
+    }
+    track.group.members.swap(groups_[g].members);
+    const Eigen::Vector2d previous_position = track.group.position;
+    track.group.position = groups_[g].position;
+    advance(track, previous_position, stamp, motion, objects);
+    groups_[g] = track.group;
+  }
+  tracks_.swap(next_tracks_);
+}
+
+void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_position, double stamp,
+                           const MotionClassificationParams& motion,
+                           std::vector<TrackedObject>& objects) const {
+  ObjectGroup& group = track.group;
+
+  // The midpoint of the members moves by the mean of their displacements.
+  Eigen::Vector2d step = Eigen::Vector2d::Zero();
+  double duration = 0.0;
+  std::size_t measured = 0, real = 0;
+  std::vector<std::uint32_t> member_ids;
+  member_ids.reserve(group.members.size());
+  bool any_moving = false;
+  for (const std::uint32_t i : group.members) {
+    const TrackedObject& object = objects[i];
+    member_ids.push_back(object.id);
+    any_moving |= object.state == ObstacleState::Moving;
+    if (object.latest_sample.stamp != stamp) continue;
+    step += object.latest_sample.displacement;
+    duration += object.latest_sample.duration;
+    real += object.latest_sample.real;
+    ++measured;
+  }
+  std::sort(member_ids.begin(), member_ids.end());
+  const bool first_scan = track.observations == 0;
+  if (!first_scan && measured > 0) {
+    DisplacementSample sample;
+    sample.stamp = stamp;
+    sample.duration = duration / static_cast<double>(measured);
+    sample.displacement = step / static_cast<double>(measured);
+    sample.real = 2 * real > measured;
+    sample.start_position = previous_position;
+    track.history.add(sample);
+  }
+  if (!first_scan && member_ids != track.member_ids) {
+    // Members came or went: the mean position jumps without anyone moving.
+    const Eigen::Vector2d moved =
+        measured > 0 ? Eigen::Vector2d(step / static_cast<double>(measured)) : Eigen::Vector2d::Zero();
+    track.history.shiftStartPositions(group.position - (previous_position + moved));
+  }
+  track.member_ids.swap(member_ids);
+  track.last_stamp = stamp;
+  ++track.observations;
+  track.history.expire(stamp, motion);
+
+  const ObstacleState previous = group.motion.state;
+  // Legs hide each other's ends, so a walking person's displacements are often apparent: once a
+  // member's own real points have shown the group moving, apparent ones keep it so.
+  group.motion = track.history.classify(motion, stamp, group.position, track.first_seen,
+                                        track.observations, previous, false);
+  // Grouping only carries motion that a member's own points show.
+  if (group.motion.state == ObstacleState::Moving && previous != ObstacleState::Moving && !any_moving)
+    group.motion.state = ObstacleState::Static;
+  if (group.motion.state != ObstacleState::Moving) return;
+
+  const double static_speed = motion.moving_speed * motion.static_speed_ratio;
+  for (const std::uint32_t i : group.members) {
+    TrackedObject& object = objects[i];
+    if (object.state == ObstacleState::Moving) continue;
+    // The stance leg has moved over the gait cycle, a leg seen again after it was hidden is too
+    // young to tell; a chair leg the person passes has stood still.
+    if (object.gait_duration >= motion.min_observation_time && object.gait_speed <= static_speed) continue;
+    object.state = ObstacleState::Moving;
+    object.moving_with_group = true;
+    object.confidence = group.motion.confidence;
+    object.velocity = group.motion.velocity;
+    object.velocity_covariance = group.motion.velocity_covariance;
+  }
+}
+
+}  // namespace laser_moving_obstacles

@@ -1,0 +1,132 @@
+#include "laser_moving_obstacles/core/motion_classification.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace laser_moving_obstacles {
+
+namespace {
+
+/// (m/s)^2 reported for a track whose velocity has not been observed yet.
+constexpr double kUnobservedVelocityVariance = 1e4;
+
+/// Standard normal cumulative distribution.
+double normalCdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
+
+MotionEstimate unobserved() {
+  MotionEstimate estimate;
+  estimate.velocity_covariance = Eigen::Matrix2d::Identity() * kUnobservedVelocityVariance;
+  return estimate;
+}
+
+}  // namespace
+
+void MotionHistory::shiftStartPositions(const Eigen::Vector2d& jump) {
+  for (DisplacementSample& sample : samples_) sample.start_position += jump;
+}
+
+void MotionHistory::expire(double stamp, const MotionClassificationParams& params) {
+  std::size_t expired = 0;
+  if (params.mode == ClassificationMode::PaperFaithful) {
+    const std::size_t window = static_cast<std::size_t>(std::max(1, params.paper_window_scans));
+    if (samples_.size() > window) expired = samples_.size() - window;
+  } else {
+    const double kept = std::max(params.window_duration, params.gait_cycle_duration);
+    while (expired < samples_.size() && samples_[expired].stamp <= stamp - kept) ++expired;
+  }
+  samples_.erase(samples_.begin(), samples_.begin() + static_cast<long>(expired));
+}
+
+WindowMotion MotionHistory::window(double since, const Eigen::Vector2d& position) const {
+  WindowMotion motion;
+  motion.first = samples_.size();
+  while (motion.first > 0 && samples_[motion.first - 1].stamp > since) --motion.first;
+  for (std::size_t i = motion.first; i < samples_.size(); ++i) {
+    motion.sum += samples_[i].displacement;
+    motion.duration += samples_[i].duration;
+    if (samples_[i].real) ++motion.real_samples;
+  }
+  motion.count = samples_.size() - motion.first;
+  if (motion.count > 0 && motion.duration > 0.0)
+    motion.centroid_speed = (position - samples_[motion.first].start_position).norm() / motion.duration;
+  return motion;
+}
+
+MotionEstimate MotionHistory::classify(const MotionClassificationParams& params, double stamp,
+                                       const Eigen::Vector2d& position, double first_seen,
+                                       std::uint32_t observations, ObstacleState previous,
+                                       bool hold_needs_real) const {
+  const bool paper_mode = params.mode == ClassificationMode::PaperFaithful;
+  // The paper's window is a count of scans, which expire() keeps.
+  const WindowMotion window =
+      this->window(paper_mode ? -INFINITY : stamp - params.window_duration, position);
+  if (window.count == 0 || window.duration <= 0.0) return unobserved();
+
+  MotionEstimate estimate;
+  const Eigen::Vector2d& sum = window.sum;
+  const double duration = window.duration;
+  estimate.displacement = sum.norm();
+
+  // Velocity over the window. The covariance of the summed displacement follows from the
+  // residuals e_i of the samples about it, with their lag-1 autocovariance: when the same points
+  // are matched scan after scan the displacements are differences of positions and their noise
+  // cancels in the sum (C1 = -C0 / 2 gives Cov = C0), when the matched points change it does not
+  // (C1 = 0 gives n C0). Never below the noise of the window's two end positions, 2 sigma^2.
+  const Eigen::Vector2d velocity = sum / duration;
+  Eigen::Matrix2d lag0 = Eigen::Matrix2d::Zero(), lag1 = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d previous_residual = Eigen::Vector2d::Zero();
+  for (std::size_t i = window.first; i < samples_.size(); ++i) {
+    const DisplacementSample& sample = samples_[i];
+    const Eigen::Vector2d residual = sample.displacement - velocity * sample.duration;
+    lag0 += residual * residual.transpose();
+    if (i > window.first)
+      lag1 += 0.5 * (residual * previous_residual.transpose() + previous_residual * residual.transpose());
+    previous_residual = residual;
+  }
+  const double position_variance = params.position_sigma * params.position_sigma;
+  Eigen::Matrix2d sum_covariance = lag0 + 2.0 * lag1;
+  // Keep it positive: no less than the floor along either principal direction.
+  const double a = sum_covariance(0, 0), b = sum_covariance(0, 1), c = sum_covariance(1, 1);
+  const double smallest = 0.5 * (a + c) - std::hypot(0.5 * (a - c), b);
+  if (smallest < 0.0) sum_covariance -= smallest * Eigen::Matrix2d::Identity();
+  sum_covariance += 2.0 * position_variance * Eigen::Matrix2d::Identity();
+  estimate.velocity = velocity;
+  estimate.velocity_covariance = sum_covariance / (duration * duration);
+
+  // Standard deviation of the summed displacement along its own direction.
+  const Eigen::Vector2d direction = estimate.displacement > 0.0
+                                        ? Eigen::Vector2d(sum / estimate.displacement)
+                                        : Eigen::Vector2d(1.0, 0.0);
+  const double sum_sigma = std::sqrt(std::max(direction.dot(sum_covariance * direction), 1e-12));
+
+  if (paper_mode) {  // eq. 16
+    if (observations < static_cast<std::uint32_t>(params.paper_min_observations)) return estimate;
+    const double threshold = params.paper_displacement_threshold;
+    const double moving_probability = normalCdf((estimate.displacement - threshold) / sum_sigma);
+    const bool moving = estimate.displacement > threshold;
+    estimate.state = moving ? ObstacleState::Moving : ObstacleState::Static;
+    estimate.confidence = static_cast<float>(moving ? moving_probability : 1.0 - moving_probability);
+    return estimate;
+  }
+
+  if (stamp - first_seen < params.min_observation_time) return estimate;
+  const double speed = estimate.displacement / duration;
+  const double speed_sigma = sum_sigma / duration;
+  const bool was_moving = previous == ObstacleState::Moving;
+  const double threshold =
+      was_moving ? params.moving_speed * params.static_speed_ratio : params.moving_speed;
+  const double real_fraction = static_cast<double>(window.real_samples) / static_cast<double>(window.count);
+  // Significant points of a static object can slide along its outline (the ends of a wall seen
+  // between table legs, the eccentric point of a pillar) while its centroid stays: the centroid
+  // must move too.
+  const bool real_support = real_fraction >= params.min_real_fraction || (was_moving && !hold_needs_real);
+  const bool moving = speed > threshold && real_support &&
+                      window.centroid_speed > threshold &&
+                      (was_moving || speed > params.min_speed_significance * speed_sigma);
+  const double moving_probability = normalCdf((speed - threshold) / speed_sigma);
+  estimate.state = moving ? ObstacleState::Moving : ObstacleState::Static;
+  estimate.confidence = static_cast<float>(moving ? moving_probability : 1.0 - moving_probability);
+  return estimate;
+}
+
+}  // namespace laser_moving_obstacles
