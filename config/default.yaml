@@ -52,12 +52,20 @@ paper_min_observations: 5      # dim(O) >= 5
 paper_window_scans: 10         # at most 10 scans
 paper_displacement_threshold: 0.2  # m, t
 window_duration: 0.5           # s, velocity window
+gait_cycle_duration: 1.2       # s, a leg that moved over this long is still walking while it stands
 min_observation_time: 0.2      # s, UNKNOWN before
 moving_speed: 0.3              # m/s, MOVING above
 static_speed_ratio: 0.6        # back to STATIC below this fraction of moving_speed
 min_speed_significance: 3.0    # speed / its sigma to become MOVING
 min_real_fraction: 0.5         # share of displacements from real (not apparent) points
 position_sigma: 0.02           # m, per-scan position noise of an object
+
+# Groups: the legs of a person move as one (default rule only)
+group_objects: true
+group_member_max_extent: 0.45  # m, larger objects are never grouped
+group_link_distance: 0.5       # m, small objects with nearer centroids form a group
+group_max_span: 0.8            # m, a wider group is not one person
+group_association_distance: 0.4  # m, a group continues the previous one predicted this near
 
 # Laser odometry (MRPT CICP against a key scan)
 icp_max_iterations: 100

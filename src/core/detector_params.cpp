@@ -91,6 +91,7 @@ std::string describeDetectorParamsProblem(const DetectorParams& params) {
   check.require(positive(t.paper_displacement_threshold), "paper_displacement_threshold",
                 t.paper_displacement_threshold, "must be > 0 m");
   check.require(positive(t.window_duration), "window_duration", t.window_duration, "must be > 0 s");
+  check.require(positive(t.gait_cycle_duration), "gait_cycle_duration", t.gait_cycle_duration, "must be > 0 s");
   check.require(nonNegative(t.min_observation_time), "min_observation_time",
                 t.min_observation_time, "must be >= 0 s");
   check.require(positive(t.moving_speed), "moving_speed", t.moving_speed, "must be > 0 m/s");
@@ -98,6 +99,12 @@ std::string describeDetectorParamsProblem(const DetectorParams& params) {
   check.require(nonNegative(t.min_speed_significance),
                 "min_speed_significance", t.min_speed_significance, "must be >= 0");
   check.require(fraction(t.min_real_fraction), "min_real_fraction", t.min_real_fraction, "must be in [0, 1]");
+  const GroupTrackerParams& g = d.groups;
+  check.require(positive(g.member_max_extent), "group_member_max_extent", g.member_max_extent, "must be > 0 m");
+  check.require(positive(g.link_distance), "group_link_distance", g.link_distance, "must be > 0 m");
+  check.require(g.max_span >= g.link_distance, "group_max_span", g.max_span, "must be >= group_link_distance");
+  check.require(positive(g.association_distance), "group_association_distance", g.association_distance,
+                "must be > 0 m");
   check.require(positive(t.position_sigma), "position_sigma", t.position_sigma, "must be > 0 m");
 
   const LaserOdometryParams& o = d.odometry;

@@ -191,13 +191,15 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
   ++track.observations;
   track.history.expire(stamp, motion);
 
+  // A member MOVING by its own points has shown the motion significant and real: the group then
+  // only has to move at all (the lower, holding threshold). Legs hide each other's ends, so a
+  // walking person's displacements are often apparent: once shown moving, apparent ones keep it so.
   const ObstacleState previous = group.motion.state;
-  // Legs hide each other's ends, so a walking person's displacements are often apparent: once a
-  // member's own real points have shown the group moving, apparent ones keep it so.
+  const ObstacleState evidence = any_moving ? ObstacleState::Moving : previous;
   group.motion = track.history.classify(motion, stamp, group.position, track.first_seen,
-                                        track.observations, previous, false);
+                                        track.observations, evidence, false);
   // Grouping only carries motion that a member's own points show.
-  if (group.motion.state == ObstacleState::Moving && previous != ObstacleState::Moving && !any_moving)
+  if (evidence != ObstacleState::Moving && group.motion.state == ObstacleState::Moving)
     group.motion.state = ObstacleState::Static;
   if (group.motion.state != ObstacleState::Moving) return;
 

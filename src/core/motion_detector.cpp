@@ -38,6 +38,41 @@ void MotionDetector::reset() {
   has_previous_ = false;
 }
 
+// Points that drift along a surface which stays put do not make it move: an object is only
+// reported MOVING when most of it is where an earlier scan saw no surface. The earlier scan is the
+// one the object, at its estimated speed, has moved twice the tolerance away from (within the
+// tracker's window): a walking leg is compared with a scan too recent for the other leg to have
+// stood where it is now. A leg that stands between two steps is where that scan saw it, but not
+// where the scan of one gait cycle earlier did: a surface seen then too stays put.
+void MotionDetector::checkStaticSurfaces(const ScanFeatures& features, double stamp, bool group_members) {
+  const ObjectTrackerParams& rules = params_.tracker;
+  const Pose2 sensor_from_fixed = result_.odometry.pose.inverse();
+  for (TrackedObject& object : result_.objects) {
+    if (object.state != ObstacleState::Moving || object.moving_with_group != group_members) continue;
+    const ScanObject& scan_object = features.objects[object.object];
+    const double range = sensor_from_fixed.transform(object.position).norm();
+    const double tolerance =
+        params_.static_surface_tolerance + 3.0 * std::sqrt(2.0) * params_.range_noise.sigma(range);
+    const double speed = object.velocity.norm();
+    const double window = rules.window_duration;
+    const double age = std::min(window, std::max(kMinStaticSurfaceAge, speed > 0.0 ? 2.0 * tolerance / speed : window));
+    // Negative: unknown (hidden then, no return, out of view).
+    const auto seen_before = [&](double seconds) {
+      return static_surfaces_.seenBeforeFraction(features, scan_object, result_.odometry.pose, stamp, seconds,
+                                                 params_.static_surface_tolerance, params_.range_noise);
+    };
+    const double recently = seen_before(age);
+    if (!group_members && recently < params_.static_surface_fraction) continue;
+    const double gait_cycle_before = seen_before(rules.gait_cycle_duration);
+    const bool free_recently = recently >= 0.0 && recently < params_.static_surface_fraction;
+    const bool free_before = gait_cycle_before >= 0.0 && gait_cycle_before < params_.static_surface_fraction;
+    // An object MOVING by its own points needs a surface seen recently and, unless unknown then,
+    // one gait cycle earlier; one MOVING with its group needs its place seen free at either time.
+    const bool stays_moving = group_members ? (free_recently || free_before) : free_before;
+    if (!stays_moving) object.state = ObstacleState::Static;
+  }
+}
+
 const DetectionResult& MotionDetector::process(const ScanFeatures& features, double stamp,
                                                const std::optional<Pose2>& prior_motion) {
   result_.reset = DetectorReset::None;
@@ -78,43 +113,14 @@ const DetectionResult& MotionDetector::process(const ScanFeatures& features, dou
 
   result_.objects = tracker_.update(stamp, result_.odometry.pose, features, previous_points_, pairs,
                                     displacements);
-  groups_.update(stamp, features, params_.tracker, result_.objects);
-  // Points that drift along a surface which stays put do not make it move: an object is only
-  // reported MOVING when most of it is where an earlier scan saw no surface. The earlier scan is
-  // the one the object, at its estimated speed, has moved twice the tolerance away from (within
-  // the tracker's window): a walking leg is compared with a scan too recent for the other leg to
-  // have stood where it is now. A leg that stands between two steps is where that scan saw it,
-  // but not where the scan of one gait cycle earlier did: a surface seen then too stays put.
-  const ObjectTrackerParams& rules = params_.tracker;
-  const double window = rules.window_duration;
-  const double memory = std::max(window, rules.gait_cycle_duration);
-  if (rules.mode == ClassificationMode::RateIndependent) {
-    const Pose2 sensor_from_fixed = result_.odometry.pose.inverse();
-    for (TrackedObject& object : result_.objects) {
-      if (object.state != ObstacleState::Moving) continue;
-      const ScanObject& scan_object = features.objects[object.object];
-      const double range = sensor_from_fixed.transform(object.position).norm();
-      const double tolerance =
-          params_.static_surface_tolerance + 3.0 * std::sqrt(2.0) * params_.range_noise.sigma(range);
-      const double speed = object.velocity.norm();
-      const double age = std::min(window, std::max(kMinStaticSurfaceAge, speed > 0.0 ? 2.0 * tolerance / speed : window));
-      const auto seen_before = [&](double seconds) {
-        return static_surfaces_.seenBeforeFraction(features, scan_object, result_.odometry.pose, stamp, seconds,
-                                                   params_.static_surface_tolerance, params_.range_noise);
-      };
-      // Negative: unknown (hidden then, no return, out of view).
-      const double recently = seen_before(age);
-      if (!object.moving_with_group && recently < params_.static_surface_fraction) continue;
-      const double gait_cycle_before = seen_before(rules.gait_cycle_duration);
-      const bool free_recently = recently >= 0.0 && recently < params_.static_surface_fraction;
-      const bool free_before = gait_cycle_before >= 0.0 && gait_cycle_before < params_.static_surface_fraction;
-      // An object MOVING by its own points needs a surface seen recently and, unless unknown then,
-      // one gait cycle earlier; one MOVING with its group needs a place seen free at either time.
-      const bool stays_moving =
-          object.moving_with_group ? (free_recently || free_before) : free_before;
-      if (!stays_moving) object.state = ObstacleState::Static;
-    }
+  if (params_.tracker.mode == ClassificationMode::RateIndependent) {
+    checkStaticSurfaces(features, stamp, false);
+    groups_.update(stamp, features, params_.tracker, result_.objects);
+    checkStaticSurfaces(features, stamp, true);
+  } else {
+    groups_.reset();  // eq. 16 classifies objects alone
   }
+  const double memory = std::max(params_.tracker.window_duration, params_.tracker.gait_cycle_duration);
   static_surfaces_.remember(stamp, result_.odometry.pose, features, memory);
   result_.moving_beams.clear();
   for (const TrackedObject& object : result_.objects) {

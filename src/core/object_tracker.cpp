@@ -188,7 +188,8 @@ void ObjectTracker::classify(Track& track, double stamp) const {
   object.velocity_covariance = estimate.velocity_covariance;
   object.displacement = estimate.displacement;
   const WindowMotion gait = track.history.window(stamp - params_.gait_cycle_duration, object.position);
-  object.gait_speed = gait.speed();
+  // Sliding significant points make displacements without the centroid moving: the smaller.
+  object.gait_speed = std::min(gait.speed(), gait.centroid_speed);
   object.gait_duration = gait.duration;
 }
 

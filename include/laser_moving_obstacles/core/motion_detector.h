@@ -89,6 +89,10 @@ class MotionDetector {
   void reset();
 
  private:
+  /// Reports STATIC the MOVING objects (those MOVING by their own displacements, or the members
+  /// raised by their group) that lie where earlier scans saw a surface.
+  void checkStaticSurfaces(const ScanFeatures& features, double stamp, bool group_members);
+
   MotionDetectorParams params_;
   LaserOdometry odometry_;
   SignificantPointMatcher matcher_;

@@ -29,8 +29,8 @@ struct TrackedObject {
   std::uint32_t object = 0;              ///< index into the current ScanFeatures::objects
   /// Its latest displacement: measured in this scan when latest_sample.stamp is the scan's.
   DisplacementSample latest_sample;
-  /// m/s, speed of its displacements summed over the last gait_cycle_duration (a window that may
-  /// be shorter for a young track).
+  /// m/s, speed over the last gait_cycle_duration (a window that may be shorter for a young
+  /// track): of its summed displacements or of its centroid, whichever is smaller.
   double gait_speed = 0.0;
   /// s, covered by the displacements of gait_speed.
   double gait_duration = 0.0;

@@ -1,10 +1,11 @@
 """Paper experiments 3 and 4 (Figs. 27-33) in the simulator: a person walks through the laboratory,
 seen from a standing and from a driving robot. Issue 4: the person is MOVING within 0.5 s of
-starting to move and stays so while moving; walls and furniture are never MOVING."""
+starting to move and stays so while moving; walls and furniture are never MOVING, and neither is
+the person once they have stood still for as long."""
 import pytest
 
-from detection_runs import (MAX_TIME_DIFFERENCE, detections_of, moving_coverage, moving_far_from_movers,
-                            run_detector, simulate, truth_of)
+from detection_runs import (MAX_TIME_DIFFERENCE, detections_of, moving_coverage,
+                            moving_reports_on_static_things, run_detector, simulate, truth_of)
 
 MAX_ONSET_LATENCY = 0.5   # s
 MIN_COVERAGE = 0.9        # of the scans the person is visible and has moved for MAX_ONSET_LATENCY
@@ -17,15 +18,17 @@ WORLDS = {'static_robot': ('lab_static_robot_moving_obstacle', 30.0),
           'moving_robot': ('lab_moving_robot_moving_obstacle', 40.0)}
 
 # What the detector reaches today, as regression bounds that a broken detector fails (measured:
-# latency 0.40 s standing / 1.35 s driving, coverage 0.61 / 0.54, structure MOVING in 2 / 7 scans).
+# latency 0.40 s standing / 1.40 s driving, coverage 0.73 / 0.76).
 REGRESSION_MAX_LATENCY = {'static_robot': 0.5, 'moving_robot': 1.6}  # s
-REGRESSION_MIN_COVERAGE = 0.45
-REGRESSION_MAX_STRUCTURE_SCANS = 0.01  # fraction of the scans
+REGRESSION_MIN_COVERAGE = 0.65
 
-# Why issue 4's targets are not met yet: a person is tracked as two legs, and the leg that stands
-# while the other swings is (rightly) static, so a person is MOVING only while a leg swings or
-# while both legs form one object; a track per person (legs paired) is missing.
-LEG_LEVEL_TRACKING = 'legs are tracked one by one; a track per person is missing (issue 4)'
+# Why issue 4's targets are not met yet. A person's legs are grouped into one track that carries
+# the standing leg along, but a leg hidden behind the other, or merged with a chair leg, comes
+# back as a new track, and a group whose legs are all new has to show its motion again.
+NEW_TRACKS = 'legs seen again start new tracks, UNKNOWN for min_observation_time (issue 4)'
+# The slowest start: the person sets off 7 m away between chairs, where a leg is 4 beams wide
+# and often merged with a chair leg.
+FAR_START = 'the person starts 7 m away between chairs (issue 4)'
 
 
 @pytest.fixture(scope='module')
@@ -52,8 +55,6 @@ def test_every_start_of_motion_is_reported_moving(evaluations, scene):
     assert latency['detected_onsets'] == latency['onsets'], latency['events']
     assert latency['max_s'] <= REGRESSION_MAX_LATENCY[scene], latency['events']
     assert moving_coverage(pairs, GATE, MAX_ONSET_LATENCY) >= REGRESSION_MIN_COVERAGE
-    structure = moving_far_from_movers(pairs, STRUCTURE_CLEARANCE)
-    assert (structure > 0).sum() <= REGRESSION_MAX_STRUCTURE_SCANS * len(pairs)
 
 
 def test_person_moving_within_half_a_second_seen_from_a_standing_robot(evaluations):
@@ -61,22 +62,29 @@ def test_person_moving_within_half_a_second_seen_from_a_standing_robot(evaluatio
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-@pytest.mark.xfail(strict=True, reason='measured 1.35 s from a driving robot: ' + LEG_LEVEL_TRACKING)
+@pytest.mark.xfail(strict=True, reason='measured 1.40 s from a driving robot: ' + FAR_START)
 def test_person_moving_within_half_a_second_seen_from_a_driving_robot(evaluations):
     _, latency = evaluations['moving_robot']
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-@pytest.mark.xfail(strict=True, reason='measured coverage 0.61 / 0.54: ' + LEG_LEVEL_TRACKING)
+@pytest.mark.xfail(strict=True, reason='measured coverage 0.73 / 0.76: ' + NEW_TRACKS)
 @pytest.mark.parametrize('scene', sorted(WORLDS))
 def test_person_stays_moving_while_walking(evaluations, scene):
     pairs, _ = evaluations[scene]
     assert moving_coverage(pairs, GATE, MAX_ONSET_LATENCY) >= MIN_COVERAGE
 
 
-@pytest.mark.xfail(strict=True, reason='small objects near the walking person, 2 / 7 scans (issue 4)')
 @pytest.mark.parametrize('scene', sorted(WORLDS))
 def test_structure_is_never_moving(evaluations, scene):
     pairs, _ = evaluations[scene]
-    structure = moving_far_from_movers(pairs, STRUCTURE_CLEARANCE)
+    structure, _ = moving_reports_on_static_things(pairs, STRUCTURE_CLEARANCE, MAX_ONSET_LATENCY)
     assert structure.sum() == 0, 'static structure MOVING in %d scans' % (structure > 0).sum()
+
+
+@pytest.mark.parametrize('scene', sorted(WORLDS))
+def test_a_person_who_stopped_is_not_moving_half_a_second_later(evaluations, scene):
+    pairs, _ = evaluations[scene]
+    _, standing = moving_reports_on_static_things(pairs, STRUCTURE_CLEARANCE, MAX_ONSET_LATENCY)
+    stamps = [detected.stamp for (detected, _), n in zip(pairs, standing) if n]
+    assert standing.sum() == 0, 'standing person MOVING in %d scans, first at %s s' % (len(stamps), stamps[:5])

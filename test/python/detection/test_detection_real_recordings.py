@@ -92,11 +92,11 @@ def walking_tracks(arrays):
 def test_walking_people_are_reported_moving(people_run):
     walkers = walking_tracks(people_run[1])
     assert len(walkers) >= 2, 'fewer than two small objects walked %.1f m' % PERSON_MIN_TRAVEL
-    # Regression bound: 40 of the 58 walking tracks (69 %) are MOVING at some point today.
-    assert sum(walkers.values()) >= 0.6 * len(walkers), walkers
+    # Regression bound: 46 of the 58 walking tracks (79 %) are MOVING at some point today.
+    assert sum(walkers.values()) >= 0.7 * len(walkers), walkers
 
 
-@pytest.mark.xfail(strict=True, reason='69 % of the walking tracks: legs are tracked one by one (issue 4)')
+@pytest.mark.xfail(strict=True, reason='79 % of the walking tracks: a leg seen again starts a new track (issue 4)')
 def test_most_walking_people_are_reported_moving(people_run):
     walkers = walking_tracks(people_run[1])
     assert sum(walkers.values()) >= 0.8 * len(walkers), walkers

@@ -1,0 +1,197 @@
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "feature_builder.h"
+#include "laser_moving_obstacles/core/group_tracker.h"
+
+namespace laser_moving_obstacles {
+namespace {
+
+using testing_support::makeFeatures;
+using testing_support::realObject;
+using testing_support::WorldObject;
+
+constexpr double kScanPeriod = 0.025;  // s, 40 Hz
+
+/// A small object (0.1 m across, as a leg) centred at `centre`, fixed frame = sensor frame.
+WorldObject leg(const Eigen::Vector2d& centre) {
+  return realObject({centre + Eigen::Vector2d(0.0, -0.05), centre + Eigen::Vector2d(0.0, 0.05)});
+}
+
+/// What the ObjectTracker says of one object this scan.
+struct ObjectSays {
+  std::uint32_t id;
+  Eigen::Vector2d position;
+  Eigen::Vector2d step;      ///< m, displacement since the previous scan
+  ObstacleState state;       ///< by its own displacements
+  double gait_speed;         ///< m/s over the gait cycle
+  double gait_duration = 1.2;
+  std::vector<Eigen::Vector2d> outline;  ///< empty: a leg at `position`
+};
+
+class GroupTrackerTest : public ::testing::Test {
+ protected:
+  /// One scan at `stamp`; returns the objects as the GroupTracker leaves them.
+  std::vector<TrackedObject> scan(double stamp, const std::vector<ObjectSays>& says) {
+    std::vector<WorldObject> world;
+    std::vector<TrackedObject> objects;
+    for (std::size_t k = 0; k < says.size(); ++k) {
+      world.push_back(says[k].outline.empty() ? leg(says[k].position) : realObject(says[k].outline));
+      TrackedObject object;
+      object.id = says[k].id;
+      object.object = static_cast<std::uint32_t>(k);
+      object.position = says[k].position;
+      object.state = says[k].state;
+      object.first_seen = 0.0;
+      object.gait_speed = says[k].gait_speed;
+      object.gait_duration = says[k].gait_duration;
+      object.latest_sample.stamp = stamp;
+      object.latest_sample.duration = kScanPeriod;
+      object.latest_sample.displacement = says[k].step;
+      object.latest_sample.real = true;
+      objects.push_back(object);
+    }
+    features_ = makeFeatures(world);
+    groups_.update(stamp, features_, rules_, objects);
+    return objects;
+  }
+
+  MotionClassificationParams rules_;
+  GroupTracker groups_;
+  ScanFeatures features_;
+};
+
+// A person walks along x at 1 m/s: legs 0.2 m apart across, one swinging at 2 m/s from 0.3 m
+// behind the other to 0.3 m ahead while the other stands, swapping every 0.3 s.
+struct Walker {
+  double speed = 1.0;
+  Eigen::Vector2d left{-0.3, 0.1}, right{0.0, -0.1};
+  bool left_swings = true;
+  double swing_time = 0.0;
+
+  void advance(double dt) {
+    Eigen::Vector2d& swinging = left_swings ? left : right;
+    swinging.x() += 2.0 * speed * dt;
+    swing_time += dt;
+    if (swing_time >= 0.3 - 1e-9) {
+      swing_time = 0.0;
+      left_swings = !left_swings;
+    }
+  }
+};
+
+TEST_F(GroupTrackerTest, StandingLegOfAWalkingPersonIsMovingWithItsGroup) {
+  Walker walker;
+  std::vector<TrackedObject> objects;
+  for (int k = 0; k < 60; ++k) {
+    const Eigen::Vector2d left = walker.left, right = walker.right;
+    walker.advance(kScanPeriod);
+    // By their own tracks the swinging leg is MOVING and the standing one STATIC, but both moved
+    // over the last gait cycle.
+    objects = scan((k + 1) * kScanPeriod,
+                   {{1, walker.left, walker.left - left, walker.left_swings ? ObstacleState::Moving : ObstacleState::Static, 1.0},
+                    {2, walker.right, walker.right - right, walker.left_swings ? ObstacleState::Static : ObstacleState::Moving, 1.0}});
+  }
+  ASSERT_EQ(groups_.groups().size(), 1u);
+  const ObjectGroup& person = groups_.groups()[0];
+  EXPECT_EQ(person.motion.state, ObstacleState::Moving);
+  EXPECT_NEAR(person.motion.velocity.x(), 1.0, 0.05);
+  EXPECT_NEAR(person.motion.velocity.y(), 0.0, 0.05);
+  for (const TrackedObject& object : objects) EXPECT_EQ(object.state, ObstacleState::Moving) << "leg " << object.id;
+  // The swinging leg is MOVING by itself, the standing one with the group, at the person's speed.
+  const TrackedObject& standing = walker.left_swings ? objects[1] : objects[0];
+  const TrackedObject& swinging = walker.left_swings ? objects[0] : objects[1];
+  EXPECT_FALSE(swinging.moving_with_group);
+  EXPECT_TRUE(standing.moving_with_group);
+  EXPECT_NEAR(standing.velocity.x(), 1.0, 0.05);
+}
+
+TEST_F(GroupTrackerTest, AnObjectThatStoodStillOverTheGaitCycleIsNotCarriedAlong) {
+  Walker walker;
+  const Eigen::Vector2d chair_leg(0.2, -0.4);
+  std::vector<TrackedObject> objects;
+  for (int k = 0; k < 11; ++k) {
+    const Eigen::Vector2d left = walker.left, right = walker.right;
+    walker.advance(kScanPeriod);
+    objects = scan((k + 1) * kScanPeriod,
+                   {{1, walker.left, walker.left - left, ObstacleState::Moving, 1.0},
+                    {2, walker.right, walker.right - right, ObstacleState::Static, 1.0},
+                    {3, chair_leg, Eigen::Vector2d::Zero(), ObstacleState::Static, 0.0}});
+  }
+  ASSERT_EQ(groups_.groups().size(), 1u);
+  EXPECT_EQ(groups_.groups()[0].members.size(), 3u);
+  EXPECT_EQ(groups_.groups()[0].motion.state, ObstacleState::Moving);
+  EXPECT_EQ(objects[1].state, ObstacleState::Moving);
+  EXPECT_EQ(objects[2].state, ObstacleState::Static);
+  EXPECT_FALSE(objects[2].moving_with_group);
+}
+
+TEST_F(GroupTrackerTest, AGroupWithoutAMovingMemberNeverMoves) {
+  // Both objects' displacements say 1 m/s, but neither is MOVING by its own track (its centroid
+  // stays, its points are apparent...): grouping adds no motion.
+  std::vector<TrackedObject> objects;
+  for (int k = 0; k < 40; ++k) {
+    const double x = (k + 1) * kScanPeriod * 1.0;
+    objects = scan((k + 1) * kScanPeriod,
+                   {{1, Eigen::Vector2d(x, 0.1), Eigen::Vector2d(0.025, 0.0), ObstacleState::Static, 1.0},
+                    {2, Eigen::Vector2d(x, -0.1), Eigen::Vector2d(0.025, 0.0), ObstacleState::Static, 1.0}});
+    ASSERT_EQ(groups_.groups().size(), 1u);
+    EXPECT_NE(groups_.groups()[0].motion.state, ObstacleState::Moving) << "scan " << k;
+  }
+  for (const TrackedObject& object : objects) EXPECT_EQ(object.state, ObstacleState::Static);
+}
+
+TEST_F(GroupTrackerTest, TheGroupKeepsItsIdWhenLegTracksRestart) {
+  Walker walker;
+  std::uint32_t next_leg_id = 1;
+  std::uint32_t left_id = next_leg_id++, right_id = next_leg_id++;
+  std::uint32_t group_id = 0;
+  for (int k = 0; k < 80; ++k) {
+    const Eigen::Vector2d left = walker.left, right = walker.right;
+    walker.advance(kScanPeriod);
+    // A leg hidden behind the other comes back with a new track every 0.25 s.
+    if (k % 10 == 9) left_id = next_leg_id++;
+    const std::vector<TrackedObject> objects =
+        scan((k + 1) * kScanPeriod, {{left_id, walker.left, walker.left - left, ObstacleState::Moving, 1.0},
+                                     {right_id, walker.right, walker.right - right, ObstacleState::Static, 1.0}});
+    ASSERT_EQ(groups_.groups().size(), 1u);
+    if (k == 0) group_id = groups_.groups()[0].id;
+    EXPECT_EQ(groups_.groups()[0].id, group_id) << "scan " << k;
+  }
+  EXPECT_EQ(groups_.groups()[0].motion.state, ObstacleState::Moving);
+}
+
+TEST_F(GroupTrackerTest, LargeObjectsAndFarApartObjectsAreNotGrouped) {
+  const std::vector<Eigen::Vector2d> wall = {Eigen::Vector2d(0.3, -1.0), Eigen::Vector2d(0.3, 1.0)};
+  scan(kScanPeriod, {{1, Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d::Zero(), ObstacleState::Static, 0.0},
+                     {2, Eigen::Vector2d(0.3, 0.0), Eigen::Vector2d::Zero(), ObstacleState::Static, 0.0, 1.2, wall},
+                     {3, Eigen::Vector2d(2.0, 0.0), Eigen::Vector2d::Zero(), ObstacleState::Static, 0.0}});
+  ASSERT_EQ(groups_.groups().size(), 2u);  // the two legs, each alone; the wall in none
+  for (const ObjectGroup& group : groups_.groups()) {
+    ASSERT_EQ(group.members.size(), 1u);
+    EXPECT_NE(group.members[0], 1u);
+  }
+}
+
+TEST_F(GroupTrackerTest, PaperModeAndDisabledGroupingLeaveObjectsAlone) {
+  for (const bool paper_mode : {true, false}) {
+    rules_.mode = paper_mode ? ClassificationMode::PaperFaithful : ClassificationMode::RateIndependent;
+    GroupTrackerParams params;
+    params.enabled = paper_mode;  // the paper's eq. 16 alone, or grouping switched off
+    groups_ = GroupTracker(params);
+    Walker walker;
+    std::vector<TrackedObject> objects;
+    for (int k = 0; k < 30; ++k) {
+      const Eigen::Vector2d left = walker.left, right = walker.right;
+      walker.advance(kScanPeriod);
+      objects = scan((k + 1) * kScanPeriod, {{1, walker.left, walker.left - left, ObstacleState::Moving, 1.0},
+                                             {2, walker.right, walker.right - right, ObstacleState::Static, 1.0}});
+    }
+    EXPECT_TRUE(groups_.groups().empty());
+    EXPECT_EQ(objects[1].state, ObstacleState::Static);
+  }
+}
+
+}  // namespace
+}  // namespace laser_moving_obstacles
