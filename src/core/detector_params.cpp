@@ -105,6 +105,7 @@ std::string describeDetectorParamsProblem(const DetectorParams& params) {
   check.require(g.max_span >= g.link_distance, "group_max_span", g.max_span, "must be >= group_link_distance");
   check.require(positive(g.association_distance), "group_association_distance", g.association_distance,
                 "must be > 0 m");
+  check.require(nonNegative(g.memory), "group_memory", g.memory, "must be >= 0 s");
   check.require(positive(t.position_sigma), "position_sigma", t.position_sigma, "must be > 0 m");
 
   const LaserOdometryParams& o = d.odometry;

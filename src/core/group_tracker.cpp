@@ -93,7 +93,8 @@ void GroupTracker::formGroups(const ScanFeatures& features, const std::vector<Tr
 }
 
 void GroupTracker::associate(double stamp) {
-  // Each previous group, moved on by its velocity, continues in the nearest current group.
+  // Each previous group (or one lost within the memory), moved on by its velocity, continues in
+  // the nearest current group.
   candidates_.clear();
   const double gate_squared = params_.association_distance * params_.association_distance;
   for (std::uint32_t g = 0; g < groups_.size(); ++g) {
@@ -108,11 +109,11 @@ void GroupTracker::associate(double stamp) {
   std::sort(candidates_.begin(), candidates_.end(),
             [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
   group_track_.assign(groups_.size(), -1);
-  std::vector<std::uint8_t> taken(tracks_.size(), 0);
+  track_continued_.assign(tracks_.size(), 0);
   for (const Candidate& candidate : candidates_) {
-    if (group_track_[candidate.group] >= 0 || taken[candidate.track]) continue;
+    if (group_track_[candidate.group] >= 0 || track_continued_[candidate.track]) continue;
     group_track_[candidate.group] = static_cast<std::int32_t>(candidate.track);
-    taken[candidate.track] = 1;
+    track_continued_[candidate.track] = 1;
   }
 }
 
@@ -137,12 +138,19 @@ void GroupTracker::update(double stamp, const ScanFeatures& features,
         track.first_seen = std::min(track.first_seen, objects[i].first_seen);
       track.group.position = groups_[g].position;
       track.last_stamp = stamp;
+      track.last_supported = stamp;
     }
     track.group.members.swap(groups_[g].members);
     const Eigen::Vector2d previous_position = track.group.position;
     track.group.position = groups_[g].position;
     advance(track, previous_position, stamp, motion, objects);
     groups_[g] = track.group;
+  }
+  // A person whose legs are hidden for a moment, or merged with something larger, is expected
+  // back near where they were heading.
+  for (std::size_t t = 0; t < tracks_.size(); ++t) {
+    if (!track_continued_[t] && stamp - tracks_[t].last_stamp <= params_.memory)
+      next_tracks_.push_back(std::move(tracks_[t]));
   }
   tracks_.swap(next_tracks_);
 }
@@ -158,11 +166,14 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
   std::size_t measured = 0, real = 0;
   std::vector<std::uint32_t> member_ids;
   member_ids.reserve(group.members.size());
-  bool any_moving = false;
+  const double static_speed = motion.moving_speed * motion.static_speed_ratio;
+  bool any_moving = false, supported = false;
   for (const std::uint32_t i : group.members) {
     const TrackedObject& object = objects[i];
     member_ids.push_back(object.id);
     any_moving |= object.state == ObstacleState::Moving;
+    supported |= object.state == ObstacleState::Moving ||
+                 (object.gait_duration >= motion.min_observation_time && object.gait_speed > static_speed);
     if (object.latest_sample.stamp != stamp) continue;
     step += object.latest_sample.displacement;
     duration += object.latest_sample.duration;
@@ -198,18 +209,21 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
   const ObstacleState evidence = any_moving ? ObstacleState::Moving : previous;
   group.motion = track.history.classify(motion, stamp, group.position, track.first_seen,
                                         track.observations, evidence, false);
-  // Grouping only carries motion that a member's own points show.
-  if (evidence != ObstacleState::Moving && group.motion.state == ObstacleState::Moving)
+  // Grouping only carries motion that a member's own points show, now or, through members too
+  // young to tell (legs seen again), within the memory.
+  if (supported) track.last_supported = stamp;
+  if (group.motion.state == ObstacleState::Moving &&
+      (evidence != ObstacleState::Moving || stamp - track.last_supported > params_.memory))
     group.motion.state = ObstacleState::Static;
   if (group.motion.state != ObstacleState::Moving) return;
 
-  const double static_speed = motion.moving_speed * motion.static_speed_ratio;
   for (const std::uint32_t i : group.members) {
     TrackedObject& object = objects[i];
     if (object.state == ObstacleState::Moving) continue;
-    // The stance leg has moved over the gait cycle, a leg seen again after it was hidden is too
-    // young to tell; a chair leg the person passes has stood still.
-    if (object.gait_duration >= motion.min_observation_time && object.gait_speed <= static_speed) continue;
+    // The stance leg has moved over the gait cycle, and so has, as far as its short track tells,
+    // a leg seen again after it was hidden; a chair leg the person passes has stood still, and an
+    // object first seen in this scan tells nothing yet.
+    if (object.gait_duration <= 0.0 || object.gait_speed <= static_speed) continue;
     object.state = ObstacleState::Moving;
     object.moving_with_group = true;
     object.confidence = group.motion.confidence;

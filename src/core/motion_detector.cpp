@@ -56,20 +56,18 @@ void MotionDetector::checkStaticSurfaces(const ScanFeatures& features, double st
     const double speed = object.velocity.norm();
     const double window = rules.window_duration;
     const double age = std::min(window, std::max(kMinStaticSurfaceAge, speed > 0.0 ? 2.0 * tolerance / speed : window));
-    // Negative: unknown (hidden then, no return, out of view).
+    // Negative: unknown then (hidden, no return, out of view).
     const auto seen_before = [&](double seconds) {
       return static_surfaces_.seenBeforeFraction(features, scan_object, result_.odometry.pose, stamp, seconds,
                                                  params_.static_surface_tolerance, params_.range_noise);
     };
-    const double recently = seen_before(age);
-    if (!group_members && recently < params_.static_surface_fraction) continue;
+    // An object MOVING by its own points is STATIC where a surface was seen recently, unless its
+    // place was seen free one gait cycle earlier (a leg standing between two steps). A member
+    // MOVING with its group needs its place seen free one gait cycle earlier.
+    if (!group_members && seen_before(age) < params_.static_surface_fraction) continue;
     const double gait_cycle_before = seen_before(rules.gait_cycle_duration);
-    const bool free_recently = recently >= 0.0 && recently < params_.static_surface_fraction;
-    const bool free_before = gait_cycle_before >= 0.0 && gait_cycle_before < params_.static_surface_fraction;
-    // An object MOVING by its own points needs a surface seen recently and, unless unknown then,
-    // one gait cycle earlier; one MOVING with its group needs its place seen free at either time.
-    const bool stays_moving = group_members ? (free_recently || free_before) : free_before;
-    if (!stays_moving) object.state = ObstacleState::Static;
+    if (gait_cycle_before < 0.0 || gait_cycle_before >= params_.static_surface_fraction)
+      object.state = ObstacleState::Static;
   }
 }
 

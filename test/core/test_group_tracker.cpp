@@ -162,6 +162,51 @@ TEST_F(GroupTrackerTest, TheGroupKeepsItsIdWhenLegTracksRestart) {
   EXPECT_EQ(groups_.groups()[0].motion.state, ObstacleState::Moving);
 }
 
+TEST_F(GroupTrackerTest, AGroupLostForAMomentContinuesWhereItWasHeading) {
+  // The person walks at 1 m/s; for 0.2 s nothing of them is seen, then they are seen again
+  // 0.2 m further on, as two new leg tracks.
+  const GroupTrackerParams params;
+  ASSERT_GT(params.memory, 0.2);
+  Walker walker;
+  std::uint32_t group_id = 0;
+  std::vector<TrackedObject> objects;
+  int k = 0;
+  for (; k < 40; ++k) {
+    const Eigen::Vector2d left = walker.left, right = walker.right;
+    walker.advance(kScanPeriod);
+    scan((k + 1) * kScanPeriod, {{1, walker.left, walker.left - left, ObstacleState::Moving, 1.0},
+                                 {2, walker.right, walker.right - right, ObstacleState::Static, 1.0}});
+  }
+  ASSERT_EQ(groups_.groups().size(), 1u);
+  group_id = groups_.groups()[0].id;
+  for (; k < 48; ++k) {
+    walker.advance(kScanPeriod);
+    scan((k + 1) * kScanPeriod, {});
+  }
+  EXPECT_TRUE(groups_.groups().empty());
+  // Seen again: two tracks with one displacement each, neither MOVING by itself yet.
+  for (int again = 0; again < 2; ++again, ++k) {
+    const Eigen::Vector2d left = walker.left, right = walker.right;
+    walker.advance(kScanPeriod);
+    objects = scan((k + 1) * kScanPeriod,
+                   {{3, walker.left, walker.left - left, ObstacleState::Unknown, again ? 1.0 : 0.0, again ? 0.025 : 0.0},
+                    {4, walker.right, walker.right - right, ObstacleState::Unknown, again ? 1.0 : 0.0, again ? 0.025 : 0.0}});
+    ASSERT_EQ(groups_.groups().size(), 1u);
+    EXPECT_EQ(groups_.groups()[0].id, group_id);
+    EXPECT_EQ(groups_.groups()[0].motion.state, ObstacleState::Moving);
+  }
+  // First seen in the scan before, each has moved since: MOVING with the person.
+  for (const TrackedObject& object : objects) EXPECT_EQ(object.state, ObstacleState::Moving);
+  // But no member moves by itself any more: after the memory the group is no longer MOVING.
+  for (int still = 0; still < 20; ++still, ++k) {
+    const Eigen::Vector2d left = walker.left, right = walker.right;
+    walker.advance(kScanPeriod);
+    scan((k + 1) * kScanPeriod, {{3, walker.left, walker.left - left, ObstacleState::Unknown, 1.0, 0.05},
+                                 {4, walker.right, walker.right - right, ObstacleState::Unknown, 1.0, 0.05}});
+  }
+  EXPECT_NE(groups_.groups()[0].motion.state, ObstacleState::Moving);
+}
+
 TEST_F(GroupTrackerTest, LargeObjectsAndFarApartObjectsAreNotGrouped) {
   const std::vector<Eigen::Vector2d> wall = {Eigen::Vector2d(0.3, -1.0), Eigen::Vector2d(0.3, 1.0)};
   scan(kScanPeriod, {{1, Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d::Zero(), ObstacleState::Static, 0.0},

@@ -70,6 +70,7 @@ void forEachParameter(DetectorParams& params, Visitor&& visit) {
   visit("group_link_distance", g.link_distance);
   visit("group_max_span", g.max_span);
   visit("group_association_distance", g.association_distance);
+  visit("group_memory", g.memory);
 
   LaserOdometryParams& o = d.odometry;
   visit("icp_max_iterations", o.max_iterations);

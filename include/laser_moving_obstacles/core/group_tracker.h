@@ -22,6 +22,10 @@ struct GroupTrackerParams {
   double max_span = 0.8;
   /// m, a group continues the previous group whose predicted position is nearest, within this.
   double association_distance = 0.4;
+  /// s, a group seen no more is kept this long, moving on at its velocity, for a group that
+  /// appears where it is expected to continue it; and a MOVING group stays so this long on
+  /// members too young to tell whether they move.
+  double memory = 0.3;
 };
 
 /// A group of the current scan.
@@ -66,6 +70,8 @@ class GroupTracker {
     std::vector<std::uint32_t> member_ids;  ///< object ids, ascending
     double first_seen = 0.0;
     double last_stamp = 0.0;
+    /// s, when a member last moved by its own track (MOVING, or over the gait cycle).
+    double last_supported = 0.0;
     std::uint32_t observations = 0;
     MotionHistory history;
   };
@@ -84,10 +90,11 @@ class GroupTracker {
 
   GroupTrackerParams params_;
   std::uint32_t next_id_ = 1;
-  std::vector<GroupTrack> tracks_;       ///< one per group of the previous scan
+  std::vector<GroupTrack> tracks_;       ///< the previous scan's groups, then those lost lately
   std::vector<GroupTrack> next_tracks_;
   std::vector<ObjectGroup> groups_;
   std::vector<std::int32_t> group_track_;  ///< per current group: continued track, or -1
+  std::vector<std::uint8_t> track_continued_;  ///< per track
   std::vector<std::uint32_t> parent_;      ///< union-find over objects
   std::vector<std::uint32_t> small_objects_;
   std::vector<Candidate> candidates_;

@@ -18,14 +18,14 @@ WORLDS = {'static_robot': ('lab_static_robot_moving_obstacle', 30.0),
           'moving_robot': ('lab_moving_robot_moving_obstacle', 40.0)}
 
 # What the detector reaches today, as regression bounds that a broken detector fails (measured:
-# latency 0.40 s standing / 1.40 s driving, coverage 0.73 / 0.76).
+# latency 0.40 s standing / 1.40 s driving, coverage 0.76 / 0.79).
 REGRESSION_MAX_LATENCY = {'static_robot': 0.5, 'moving_robot': 1.6}  # s
-REGRESSION_MIN_COVERAGE = 0.65
+REGRESSION_MIN_COVERAGE = 0.7
 
 # Why issue 4's targets are not met yet. A person's legs are grouped into one track that carries
 # the standing leg along, but a leg hidden behind the other, or merged with a chair leg, comes
 # back as a new track, and a group whose legs are all new has to show its motion again.
-NEW_TRACKS = 'legs seen again start new tracks, UNKNOWN for min_observation_time (issue 4)'
+NEW_TRACKS = 'a leg hidden or merged with furniture comes back as a new track (issue 4)'
 # The slowest start: the person sets off 7 m away between chairs, where a leg is 4 beams wide
 # and often merged with a chair leg.
 FAR_START = 'the person starts 7 m away between chairs (issue 4)'
@@ -68,7 +68,7 @@ def test_person_moving_within_half_a_second_seen_from_a_driving_robot(evaluation
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-@pytest.mark.xfail(strict=True, reason='measured coverage 0.73 / 0.76: ' + NEW_TRACKS)
+@pytest.mark.xfail(strict=True, reason='measured coverage 0.76 / 0.79: ' + NEW_TRACKS)
 @pytest.mark.parametrize('scene', sorted(WORLDS))
 def test_person_stays_moving_while_walking(evaluations, scene):
     pairs, _ = evaluations[scene]
