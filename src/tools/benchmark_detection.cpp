@@ -1,15 +1,17 @@
-// Google Benchmark of the detection pipeline on a 1081-beam UTM-30LX-like scan at 40 Hz: laser
-// odometry (MRPT ICP) alone, and everything else (perception, correspondence, displacement,
-// tracking) alone. Run with --benchmark_repetitions=N --benchmark_report_aggregates_only=true for
-// medians.
+// Google Benchmark of the detection pipeline on a 1081-beam UTM-30LX-like scan at 40 Hz: the
+// whole pipeline (with the time of everything but ICP as a counter), laser odometry (MRPT ICP)
+// alone, and the stages after perception alone. Run with --benchmark_repetitions=N
+// --benchmark_report_aggregates_only=true for medians.
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cmath>
 #include <vector>
 
 #include "laser_moving_obstacles/core/correspondence.h"
 #include "laser_moving_obstacles/core/displacement.h"
+#include "laser_moving_obstacles/core/group_tracker.h"
 #include "laser_moving_obstacles/core/laser_odometry.h"
 #include "laser_moving_obstacles/core/motion_detector.h"
 #include "laser_moving_obstacles/core/object_tracker.h"
@@ -58,15 +60,23 @@ void BM_FullPipeline(benchmark::State& state) {
   const auto& scans = sequence();
   std::size_t k = 0;
   double loop_offset = 0.0;
+  double all_but_icp = 0.0;  // s
   for (auto _ : state) {
     if (k == scans.size()) {  // keep stamps increasing over repetitions of the sequence
       k = 0;
       loop_offset += scans.size() / kRate;
     }
+    const auto start = std::chrono::steady_clock::now();
     const auto& features = perception.process(lmo::ScanView(scans[k], geometry()));
-    benchmark::DoNotOptimize(detector.process(features, loop_offset + k / kRate));
+    const double perception_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const lmo::DetectionResult& result = detector.process(features, loop_offset + k / kRate);
+    benchmark::DoNotOptimize(result);
+    all_but_icp += perception_time + result.timings.total() - result.timings.odometry;
     ++k;
   }
+  // Everything the nodelet does per scan except ICP (perception, matching, displacement,
+  // tracking, grouping, static-surface check), as measured inside the same runs.
+  state.counters["all_but_icp_us"] = benchmark::Counter(all_but_icp * 1e6, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_FullPipeline)->Unit(benchmark::kMicrosecond);
 
@@ -87,47 +97,15 @@ void BM_LaserOdometry(benchmark::State& state) {
 }
 BENCHMARK(BM_LaserOdometry)->Unit(benchmark::kMicrosecond);
 
-/// Everything but ICP: perception, correspondence, displacement and tracking, with the sensor
-/// poses from a first odometry pass.
-void BM_PipelineWithoutIcp(benchmark::State& state) {
-  static const std::vector<lmo::Pose2> poses = [] {
-    std::vector<lmo::Pose2> all;
-    lmo::LaserOdometry odometry;
-    for (std::size_t k = 0; k < perceived().size(); ++k) all.push_back(odometry.update(perceived()[k].points, k / kRate).pose);
-    return all;
-  }();
-  const auto& scans = sequence();
-  lmo::ScanPerception perception;
-  lmo::SignificantPointMatcher matcher;
-  lmo::DisplacementEstimator estimator;
-  lmo::ObjectTracker tracker;
-  std::vector<lmo::SignificantPoint> previous;
-  std::size_t k = 0;
-  double loop_offset = 0.0;
-  for (auto _ : state) {
-    if (k == scans.size()) {
-      k = 0;
-      loop_offset += scans.size() / kRate;
-      previous.clear();
-      tracker.reset();
-    }
-    const auto& features = perception.process(lmo::ScanView(scans[k], geometry()));
-    const lmo::Pose2 motion = k > 0 ? poses[k - 1].inverse() * poses[k] : lmo::Pose2();
-    const auto& pairs = matcher.match(previous, motion, features.significant_points, 0.21);
-    const auto& displacements = estimator.estimate(previous, matcher.movedPrevious(), features, pairs);
-    benchmark::DoNotOptimize(tracker.update(loop_offset + k / kRate, poses[k], features, previous, pairs, displacements));
-    previous = features.significant_points;
-    ++k;
-  }
-}
-BENCHMARK(BM_PipelineWithoutIcp)->Unit(benchmark::kMicrosecond);
-
-/// Correspondence, displacement and tracking alone (the second half of the paper without ICP).
+/// Correspondence, displacement, tracking and grouping alone (the second half of the paper without
+/// ICP).
 void BM_MatchingAndTracking(benchmark::State& state) {
   const auto& features = perceived();
   lmo::SignificantPointMatcher matcher;
   lmo::DisplacementEstimator estimator;
   lmo::ObjectTracker tracker;
+  lmo::GroupTracker groups;
+  std::vector<lmo::TrackedObject> objects;
   std::size_t k = 1;
   double loop_offset = 0.0;
   for (auto _ : state) {
@@ -135,11 +113,15 @@ void BM_MatchingAndTracking(benchmark::State& state) {
       k = 1;
       loop_offset += features.size() / kRate;
       tracker.reset();
+      groups.reset();
     }
+    const double stamp = loop_offset + k / kRate;
     const auto& previous = features[k - 1].significant_points;
     const auto& pairs = matcher.match(previous, lmo::Pose2(), features[k].significant_points, 0.21);
     const auto& displacements = estimator.estimate(previous, matcher.movedPrevious(), features[k], pairs);
-    benchmark::DoNotOptimize(tracker.update(loop_offset + k / kRate, lmo::Pose2(), features[k], previous, pairs, displacements));
+    objects = tracker.update(stamp, lmo::Pose2(), features[k], previous, pairs, displacements);
+    groups.update(stamp, features[k], tracker.params(), objects);
+    benchmark::DoNotOptimize(objects.data());
     ++k;
   }
 }
