@@ -146,6 +146,12 @@ if(CATKIN_ENABLE_TESTING)
                 ${PROJECT_NAME}_generate_messages_py)
   endforeach()
 
+  # ScanPipeline (LaserScan and TF in, detection out) without a ROS master.
+  catkin_add_gtest(scan_pipeline_tests test/ros/scan_pipeline_test.cpp)
+  target_include_directories(scan_pipeline_tests PRIVATE ${PROJECT_SOURCE_DIR}/test/support)
+  target_link_libraries(scan_pipeline_tests laser_moving_obstacles_nodelet ${catkin_LIBRARIES})
+  add_dependencies(scan_pipeline_tests ${PROJECT_NAME}_generate_messages_cpp)
+
   # Zero-copy check: a gtest that loads the detector nodelet into its own process;
   # test/ros/zero_copy.test (found by the rostest glob above) runs it.
   catkin_add_executable_with_gtest(zero_copy_test test/ros/zero_copy_test.cpp EXCLUDE_FROM_ALL)

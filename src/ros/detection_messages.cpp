@@ -43,6 +43,11 @@ Pose2 toPose2(const geometry_msgs::Transform& transform) {
   return Pose2(transform.translation.x, transform.translation.y, yaw);
 }
 
+bool isUpsideDown(const geometry_msgs::Transform& transform) {
+  const geometry_msgs::Quaternion& q = transform.rotation;
+  return 1.0 - 2.0 * (q.x * q.x + q.y * q.y) < 0.0;  // z component of the rotated z axis
+}
+
 MovingObstacleArrayPtr makeObstacleArray(const ScanFeatures& features, const DetectionResult& result,
                                          const DetectorFrames& frames, const ros::Time& stamp) {
   MovingObstacleArrayPtr array(new MovingObstacleArray);
@@ -50,6 +55,13 @@ MovingObstacleArrayPtr makeObstacleArray(const ScanFeatures& features, const Det
   array->header.frame_id = frames.fixed_frame;
   const Pose2 sensor_pose = frames.sensorPose(result);
   array->sensor_pose = toPoseMessage(sensor_pose);
+  if (frames.sensor_upside_down) {
+    // The scanner's own frame is the upright one rolled by pi: q_yaw * q_roll(pi).
+    array->sensor_pose.orientation.x = std::cos(0.5 * sensor_pose.yaw);
+    array->sensor_pose.orientation.y = std::sin(0.5 * sensor_pose.yaw);
+    array->sensor_pose.orientation.z = 0.0;
+    array->sensor_pose.orientation.w = 0.0;
+  }
   const Eigen::Matrix2d rotation = Eigen::Rotation2Dd(frames.fixed_from_origin.yaw).toRotationMatrix();
 
   array->obstacles.resize(result.objects.size());

@@ -197,12 +197,13 @@ void Detector::publish(const sensor_msgs::LaserScan& scan) {
     tf_broadcaster_.sendTransform(transform);
   }
   if (static_scan_publisher_.getNumSubscribers() > 0) {
-    static_scan_publisher_.publish(makeStaticScan(scan, pipeline_->result().moving_beams));
+    static_scan_publisher_.publish(makeStaticScan(scan, pipeline_->movingBeams()));
   }
   if (markers_publisher_.getNumSubscribers() > 0) {
     std_msgs::Header header = scan.header;
     header.frame_id = pipeline_->frames().sensor_frame;
-    visualization_msgs::MarkerArrayPtr markers = makeScanMarkers(pipeline_->features(), header, marker_lifetime_);
+    visualization_msgs::MarkerArrayPtr markers = makeScanMarkers(pipeline_->features(), header, marker_lifetime_,
+                                                                   pipeline_->frames().sensor_upside_down);
     appendObstacleMarkers(*obstacles, marker_lifetime_, *markers);
     markers_publisher_.publish(markers);
   }

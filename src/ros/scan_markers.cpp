@@ -35,7 +35,7 @@ visualization_msgs::Marker makeMarker(const std_msgs::Header& header, const char
 
 visualization_msgs::MarkerArrayPtr makeScanMarkers(const ScanFeatures& features,
                                                    const std_msgs::Header& header,
-                                                   double lifetime_seconds) {
+                                                   double lifetime_seconds, bool upside_down) {
   static const std::array<std_msgs::ColorRGBA, 6> kObjectColours = {
       colourRGBA(0.12f, 0.47f, 0.71f), colourRGBA(0.58f, 0.40f, 0.74f), colourRGBA(0.09f, 0.75f, 0.81f),
       colourRGBA(0.55f, 0.34f, 0.29f), colourRGBA(0.89f, 0.47f, 0.76f), colourRGBA(0.50f, 0.50f, 0.50f)};
@@ -78,6 +78,12 @@ visualization_msgs::MarkerArrayPtr makeScanMarkers(const ScanFeatures& features,
   markers->markers.push_back(std::move(polylines));
   markers->markers.push_back(std::move(real));
   markers->markers.push_back(std::move(apparent));
+  if (upside_down) {
+    for (visualization_msgs::Marker& marker : markers->markers) {
+      marker.pose.orientation.w = 0.0;  // roll pi: the upright frame's (x, y) is the scan's (x, -y)
+      marker.pose.orientation.x = 1.0;
+    }
+  }
   return markers;
 }
 

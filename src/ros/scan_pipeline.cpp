@@ -2,6 +2,8 @@
 
 #include <tf2/exceptions.h>
 
+#include <algorithm>
+
 #include "laser_moving_obstacles/ros/scan_conversion.h"
 
 namespace laser_moving_obstacles {
@@ -45,10 +47,10 @@ void ScanPipeline::restartFromCurrentBasePose() {
   start_base_pose_ = base_pose;
 }
 
-std::optional<Pose2> ScanPipeline::lookup(const tf2::BufferCore& tf, const std::string& target,
-                                          const std::string& source, const ros::Time& stamp) const {
+std::optional<geometry_msgs::Transform> ScanPipeline::lookup(const tf2::BufferCore& tf, const std::string& target,
+                                                            const std::string& source, const ros::Time& stamp) const {
   try {
-    return toPose2(tf.lookupTransform(target, source, stamp).transform);
+    return tf.lookupTransform(target, source, stamp).transform;
   } catch (const tf2::TransformException&) {
     return std::nullopt;
   }
@@ -75,7 +77,7 @@ bool ScanPipeline::process(const sensor_msgs::LaserScan& scan, const tf2::Buffer
   // The mounting: static in practice, looked up at the latest time, and again on every scan while
   // TF lacks it (a static transform may arrive after the first scans).
   if (!started_ || notes_.frame_changed || !mounting_known_) {
-    const std::optional<Pose2> mounting = lookup(tf, settings_.base_frame, frame, ros::Time(0));
+    const std::optional<geometry_msgs::Transform> mounting = lookup(tf, settings_.base_frame, frame, ros::Time(0));
     notes_.no_mounting = !mounting;
     if (started_ && (notes_.frame_changed || mounting)) {
       // Another sensor frame, or the mounting just found: the key scan and the tracks belong to
@@ -85,15 +87,19 @@ bool ScanPipeline::process(const sensor_msgs::LaserScan& scan, const tf2::Buffer
       restartFromCurrentBasePose();
     }
     frames_.sensor_frame = frame;
-    frames_.base_from_sensor = mounting.value_or(Pose2());
+    // Upside down, the planar mounting is that of the frame turned upright, whose x axis (and so
+    // yaw) is the scanner's.
+    frames_.base_from_sensor = mounting ? toPose2(*mounting) : Pose2();
+    frames_.sensor_upside_down = mounting && isUpsideDown(*mounting);
     mounting_known_ = mounting.has_value();
   }
 
   // Wheel odometry of the sensor at this scan's stamp, when wanted and in TF.
   std::optional<Pose2> wheel_sensor_pose;
   if (settings_.use_wheel_odometry && wheel_odometry_allowed) {
-    const std::optional<Pose2> base = lookup(tf, settings_.odom_frame, settings_.base_frame, scan.header.stamp);
-    if (base) wheel_sensor_pose = *base * frames_.base_from_sensor;
+    const std::optional<geometry_msgs::Transform> base =
+        lookup(tf, settings_.odom_frame, settings_.base_frame, scan.header.stamp);
+    if (base) wheel_sensor_pose = toPose2(*base) * frames_.base_from_sensor;
     notes_.no_wheel_prior = !base;
   }
   std::optional<Pose2> prior;
@@ -109,12 +115,18 @@ bool ScanPipeline::process(const sensor_msgs::LaserScan& scan, const tf2::Buffer
     frames_.fixed_from_origin = wheel_sensor_pose.value_or(start_base_pose_ * frames_.base_from_sensor);
   }
 
-  perception_.process(viewOf(scan));
+  // The core reads the beams counter-clockwise about an upward axis.
+  orientation_ = orientationOf(scan, frames_.sensor_upside_down);
+  perception_.process(viewOf(scan, orientation_, reversed_ranges_));
   const DetectionResult& result = detector_.process(perception_.features(), scan.header.stamp.toSec(), prior);
   if (result.skipped) {
     notes_.skipped = "same stamp as the previous scan";
     return false;
   }
+  moving_beams_.clear();
+  for (const std::uint32_t beam : result.moving_beams)
+    moving_beams_.push_back(orientation_.messageBeam(beam, scan.ranges.size()));
+  if (orientation_.reversed) std::reverse(moving_beams_.begin(), moving_beams_.end());
   interval_ = started_ ? (scan.header.stamp - previous_stamp_).toSec() : 0.0;
   started_ = true;
   previous_stamp_ = scan.header.stamp;

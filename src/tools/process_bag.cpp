@@ -195,12 +195,12 @@ int main(int argc, char** argv) {
         output.write("/moving_obstacles", message.getTime(), obstacles);
         output.write("/laser_odom", message.getTime(), pipeline.makeOdometry(stamp));
         if (options.scan_static) {
-          output.write("/scan_static", message.getTime(), makeStaticScan(*scan, result.moving_beams));
+          output.write("/scan_static", message.getTime(), makeStaticScan(*scan, pipeline.movingBeams()));
         }
         if (options.markers) {
           std_msgs::Header header = scan->header;
           header.frame_id = pipeline.frames().sensor_frame;
-          visualization_msgs::MarkerArrayPtr markers = makeScanMarkers(pipeline.features(), header, 0.0);
+          visualization_msgs::MarkerArrayPtr markers = makeScanMarkers(pipeline.features(), header, 0.0, pipeline.frames().sensor_upside_down);
           appendObstacleMarkers(*obstacles, 0.0, *markers);
           output.write("/markers", message.getTime(), markers);
         }

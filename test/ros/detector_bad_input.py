@@ -202,18 +202,26 @@ class DetectorBadInput(unittest.TestCase):
         self.assert_no_jump(before, self.publish_good(5)[-1])
         self.assert_no_errors()
 
-    def test_03_angle_increment_zero_or_negative(self):
+    def test_03_angle_increment_zero_nan_or_negative(self):
         before = self.publish_good(3)[-1]
+        # Beams listed clockwise (negative angle_increment, as some drivers do): the same room,
+        # processed like any scan.
+        for _ in range(3):
+            clockwise = make_scan(self.stamp(), self.robot_x)
+            clockwise.angle_min, clockwise.angle_max = clockwise.angle_max, clockwise.angle_min
+            clockwise.angle_increment = -clockwise.angle_increment
+            clockwise.ranges = list(reversed(clockwise.ranges))
+            self.assert_no_jump(before, self.publish(clockwise))
         skipped_before = self.outputs.log_count(Log.WARN, 'skipped')
-        for increment in (0.0, -math.radians(0.25), float('nan')):
+        for increment in (0.0, float('nan')):
             for _ in range(3):
                 scan = make_scan(self.stamp(), self.robot_x)
                 scan.angle_increment = increment
                 self.publish(scan, expect_answer=False)
-        self.assertEqual(self.outputs.log_count(Log.WARN, 'must be positive'), 2)
+        self.assertEqual(self.outputs.log_count(Log.WARN, 'angle_increment is 0'), 1)
         self.assertEqual(self.outputs.log_count(Log.WARN, 'not finite'), 1)
         # One warning per reason, not one per scan.
-        self.assertEqual(self.outputs.log_count(Log.WARN, 'skipped') - skipped_before, 3)
+        self.assertEqual(self.outputs.log_count(Log.WARN, 'skipped') - skipped_before, 2)
         self.assert_no_jump(before, self.publish_good(5)[-1])
         self.assert_no_errors()
 

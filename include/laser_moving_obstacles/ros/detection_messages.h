@@ -19,8 +19,11 @@ namespace laser_moving_obstacles {
 
 geometry_msgs::Pose toPoseMessage(const Pose2& pose);
 geometry_msgs::Transform toTransformMessage(const Pose2& pose);
-/// The planar part of a transform (its yaw about z).
+/// The planar part of a transform (its yaw about z: the direction of the child frame's x axis).
 Pose2 toPose2(const geometry_msgs::Transform& transform);
+/// Whether the child frame's z axis points down in the parent frame (a scanner mounted upside
+/// down, roll pi).
+bool isUpsideDown(const geometry_msgs::Transform& transform);
 
 /// Where the detector's estimate sits in the fixed frame. The detection core starts its odometry
 /// at the origin on its first scan; `fixed_from_origin` places that origin in the odometry frame,
@@ -31,6 +34,8 @@ struct DetectorFrames {
   std::string fixed_frame;  ///< odom_frame
   std::string base_frame;
   std::string sensor_frame;
+  /// The scanner is upside down: the core's sensor frame is sensor_frame turned upright (roll pi).
+  bool sensor_upside_down = false;
 
   Pose2 sensorPose(const DetectionResult& result) const { return fixed_from_origin * result.odometry.pose; }
   Pose2 basePose(const DetectionResult& result) const { return sensorPose(result) * base_from_sensor.inverse(); }

@@ -30,9 +30,11 @@ geometry_msgs::Point toPointMessage(const Vector2& p) {
 
 /// Markers in the scan's frame: segment points coloured per object, simplified polylines as line
 /// lists, real significant points in green and apparent ones in orange. Always the same four
-/// markers (ids 0-3), so each message replaces the previous one in RViz.
+/// markers (ids 0-3), so each message replaces the previous one in RViz. `upside_down`: the
+/// features are in the scan's frame turned upright (ScanOrientation), which the markers' pose
+/// turns back.
 visualization_msgs::MarkerArrayPtr makeScanMarkers(const ScanFeatures& features,
                                                    const std_msgs::Header& header,
-                                                   double lifetime_seconds);
+                                                   double lifetime_seconds, bool upside_down = false);
 
 }  // namespace laser_moving_obstacles

@@ -4,14 +4,17 @@
 #include <sensor_msgs/LaserScan.h>
 #include <tf2/buffer_core.h>
 
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "laser_moving_obstacles/MovingObstacleArray.h"
 #include "laser_moving_obstacles/core/detector_params.h"
 #include "laser_moving_obstacles/core/motion_detector.h"
 #include "laser_moving_obstacles/core/scan_perception.h"
 #include "laser_moving_obstacles/ros/detection_messages.h"
+#include "laser_moving_obstacles/ros/scan_conversion.h"
 
 namespace laser_moving_obstacles {
 
@@ -62,6 +65,11 @@ class ScanPipeline {
   /// Whether the fixed frame's origin was taken from wheel odometry (else: base_frame at the first scan).
   bool anchoredToWheelOdometry() const { return anchored_to_wheel_odometry_; }
 
+  /// How the last scan's beams were read (upside-down scanner, negative angle_increment).
+  const ScanOrientation& orientation() const { return orientation_; }
+  /// Beams of the last scan on MOVING objects, as indices into its ranges, ascending.
+  const std::vector<std::uint32_t>& movingBeams() const { return moving_beams_; }
+
   MovingObstacleArrayPtr makeObstacles(const ros::Time& stamp) const;
   nav_msgs::OdometryPtr makeOdometry(const ros::Time& stamp) const;
 
@@ -71,8 +79,8 @@ class ScanPipeline {
  private:
   /// Forgets odometry and tracks, but the next scan starts where base_frame is now.
   void restartFromCurrentBasePose();
-  std::optional<Pose2> lookup(const tf2::BufferCore& tf, const std::string& target, const std::string& source,
-                              const ros::Time& stamp) const;
+  std::optional<geometry_msgs::Transform> lookup(const tf2::BufferCore& tf, const std::string& target,
+                                                const std::string& source, const ros::Time& stamp) const;
 
   DetectorParams params_;
   PipelineSettings settings_;
@@ -80,6 +88,9 @@ class ScanPipeline {
   MotionDetector detector_;
   DetectorFrames frames_;
   PipelineNotes notes_;
+  ScanOrientation orientation_;
+  std::vector<float> reversed_ranges_;      ///< the scan's ranges when read last to first
+  std::vector<std::uint32_t> moving_beams_;
 
   bool started_ = false;
   bool anchored_to_wheel_odometry_ = false;
