@@ -13,6 +13,13 @@ constexpr double kUnobservedVelocityVariance = 1e4;
 /// Standard normal cumulative distribution.
 double normalCdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
+double medianOfThree(double a, double b, double c) { return std::max(std::min(a, b), std::min(std::max(a, b), c)); }
+
+/// Component-wise median of three positions.
+Eigen::Vector2d medianOfThree(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+  return Eigen::Vector2d(medianOfThree(a.x(), b.x(), c.x()), medianOfThree(a.y(), b.y(), c.y()));
+}
+
 MotionEstimate unobserved() {
   MotionEstimate estimate;
   estimate.velocity_covariance = Eigen::Matrix2d::Identity() * kUnobservedVelocityVariance;
@@ -47,8 +54,25 @@ WindowMotion MotionHistory::window(double since, const Eigen::Vector2d& position
     if (samples_[i].real) ++motion.real_samples;
   }
   motion.count = samples_.size() - motion.first;
-  if (motion.count > 0 && motion.duration > 0.0)
-    motion.centroid_speed = (position - samples_[motion.first].start_position).norm() / motion.duration;
+  if (motion.count > 0 && motion.duration > 0.0) {
+    // The positions of the window's scans are the samples' start positions, then `position`. Each
+    // end is the median of its three nearest positions where there are that many, so that one
+    // outlying centroid (an object first seen half hidden) does not make it move.
+    const std::size_t positions = motion.count + 1;
+    const auto at = [&](std::size_t i) -> Eigen::Vector2d {
+      return i < motion.count ? samples_[motion.first + i].start_position : position;
+    };
+    Eigen::Vector2d start = at(0), end = position;
+    double duration = motion.duration;
+    if (positions >= 6) {
+      // The medians stand for the second and the last but one position.
+      start = medianOfThree(at(0), at(1), at(2));
+      end = medianOfThree(at(positions - 3), at(positions - 2), at(positions - 1));
+      duration = 0.0;
+      for (std::size_t i = motion.first + 1; i + 1 < samples_.size(); ++i) duration += samples_[i].duration;
+    }
+    motion.centroid_speed = duration > 0.0 ? (end - start).norm() / duration : 0.0;
+  }
   return motion;
 }
 

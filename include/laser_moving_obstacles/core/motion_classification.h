@@ -60,7 +60,9 @@ struct WindowMotion {
   std::size_t first = 0;                           ///< index of the window's oldest sample
   std::size_t count = 0;
   std::size_t real_samples = 0;
-  double centroid_speed = 0.0;  ///< m/s, of the position, from the window's first start
+  /// m/s, of the position from the window's start to now (each end a median of three positions
+  /// once the window holds six).
+  double centroid_speed = 0.0;
   double speed() const { return duration > 0.0 ? sum.norm() / duration : 0.0; }
 };
 

@@ -18,7 +18,7 @@ WORLDS = {'static_robot': ('lab_static_robot_moving_obstacle', 30.0),
           'moving_robot': ('lab_moving_robot_moving_obstacle', 40.0)}
 
 # What the detector reaches today, as regression bounds that a broken detector fails (measured:
-# latency 0.40 s standing / 1.40 s driving, coverage 0.76 / 0.79).
+# latency 0.40 s standing / 1.40 s driving, coverage 0.74 / 0.79).
 REGRESSION_MAX_LATENCY = {'static_robot': 0.5, 'moving_robot': 1.6}  # s
 REGRESSION_MIN_COVERAGE = 0.7
 
@@ -68,7 +68,7 @@ def test_person_moving_within_half_a_second_seen_from_a_driving_robot(evaluation
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-@pytest.mark.xfail(strict=True, reason='measured coverage 0.76 / 0.79: ' + NEW_TRACKS)
+@pytest.mark.xfail(strict=True, reason='measured coverage 0.74 / 0.79: ' + NEW_TRACKS)
 @pytest.mark.parametrize('scene', sorted(WORLDS))
 def test_person_stays_moving_while_walking(evaluations, scene):
     pairs, _ = evaluations[scene]
