@@ -7,16 +7,17 @@ namespace {
 
 constexpr double kScanPeriod = 0.025;  // s
 
-/// A history of `scans` displacements of `step` (m, per scan, all real), the track standing at
-/// `positions[k]` before sample k.
-MotionHistory historyOf(const std::vector<Eigen::Vector2d>& positions, const Eigen::Vector2d& step) {
+/// A history of one displacement of `step` (m) per scan, from real pairs or not, the track
+/// standing at `positions[k]` before sample k.
+MotionHistory historyOf(const std::vector<Eigen::Vector2d>& positions, const Eigen::Vector2d& step,
+                        bool real = true) {
   MotionHistory history;
   for (std::size_t k = 0; k < positions.size(); ++k) {
     DisplacementSample sample;
     sample.stamp = (k + 1) * kScanPeriod;
     sample.duration = kScanPeriod;
     sample.displacement = step;
-    sample.real = true;
+    sample.real = real;
     sample.start_position = positions[k];
     history.add(sample);
   }
@@ -63,16 +64,7 @@ TEST(MotionHistory, OneOutlyingFirstCentroidDoesNotMakeAnObjectMove) {
 TEST(MotionHistory, ApparentDisplacementsHoldAMovingTrackOnlyWhenAllowed) {
   std::vector<Eigen::Vector2d> positions;
   for (int k = 0; k < 20; ++k) positions.emplace_back(0.025 * k, 0.0);
-  MotionHistory history;
-  for (std::size_t k = 0; k < positions.size(); ++k) {
-    DisplacementSample sample;
-    sample.stamp = (k + 1) * kScanPeriod;
-    sample.duration = kScanPeriod;
-    sample.displacement = Eigen::Vector2d(0.025, 0.0);
-    sample.real = false;
-    sample.start_position = positions[k];
-    history.add(sample);
-  }
+  const MotionHistory history = historyOf(positions, Eigen::Vector2d(0.025, 0.0), false);
   const MotionClassificationParams params;
   const Eigen::Vector2d now(0.5, 0.0);
   EXPECT_EQ(history.classify(params, 0.5, now, 0.0, 20, ObstacleState::Static).state, ObstacleState::Static);
