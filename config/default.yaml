@@ -56,7 +56,7 @@ gait_cycle_duration: 1.2       # s, a leg that moved over this long is still wal
 min_observation_time: 0.2      # s, UNKNOWN before
 moving_speed: 0.3              # m/s, MOVING above
 static_speed_ratio: 0.6        # back to STATIC below this fraction of moving_speed
-min_speed_significance: 2.5    # speed / its sigma to become MOVING
+min_speed_significance: 3.0    # speed / its sigma to become MOVING
 min_real_fraction: 0.5         # share of displacements from real (not apparent) points
 position_sigma: 0.02           # m, per-scan position noise of an object
 

@@ -32,7 +32,7 @@ struct MotionClassificationParams {
   double min_observation_time = 0.2;   ///< s, an object tracked for less is UNKNOWN
   double moving_speed = 0.3;           ///< m/s, an object faster than this becomes MOVING
   double static_speed_ratio = 0.6;     ///< a MOVING object becomes STATIC below ratio * moving_speed
-  double min_speed_significance = 2.5; ///< speed / its standard deviation needed to become MOVING
+  double min_speed_significance = 3.0; ///< speed / its standard deviation needed to become MOVING
   /// Fraction of the window's displacements that must come from real-real pairs for MOVING.
   double min_real_fraction = 0.5;
   /// m, standard deviation of an object's position from one scan (floor of the velocity

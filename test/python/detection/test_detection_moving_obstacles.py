@@ -18,7 +18,7 @@ WORLDS = {'static_robot': ('lab_static_robot_moving_obstacle', 30.0),
           'moving_robot': ('lab_moving_robot_moving_obstacle', 40.0)}
 
 # What the detector reaches today, as regression bounds that a broken detector fails (measured:
-# latency 0.35 s standing / 1.35 s driving, coverage 0.75 / 0.83).
+# latency 0.40 s standing / 1.40 s driving, coverage 0.74 / 0.79).
 REGRESSION_MAX_LATENCY = {'static_robot': 0.5, 'moving_robot': 1.6}  # s
 REGRESSION_MIN_COVERAGE = 0.7
 
@@ -62,13 +62,13 @@ def test_person_moving_within_half_a_second_seen_from_a_standing_robot(evaluatio
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-@pytest.mark.xfail(strict=True, reason='measured 1.35 s from a driving robot: ' + FAR_START)
+@pytest.mark.xfail(strict=True, reason='measured 1.40 s from a driving robot: ' + FAR_START)
 def test_person_moving_within_half_a_second_seen_from_a_driving_robot(evaluations):
     _, latency = evaluations['moving_robot']
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-@pytest.mark.xfail(strict=True, reason='measured coverage 0.75 / 0.83: ' + NEW_TRACKS)
+@pytest.mark.xfail(strict=True, reason='measured coverage 0.74 / 0.79: ' + NEW_TRACKS)
 @pytest.mark.parametrize('scene', sorted(WORLDS))
 def test_person_stays_moving_while_walking(evaluations, scene):
     pairs, _ = evaluations[scene]
