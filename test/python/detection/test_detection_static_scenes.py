@@ -7,12 +7,14 @@ from detection_runs import MAX_TIME_DIFFERENCE, detections_of, run_detector, sim
 
 MAX_FALSE_MOVING_PER_1000_SCANS = 1.0
 SEED = 11
+# The driving robot is the harder case: also the seed of the paper reproduction (docs/results.md).
+DRIVING_SEEDS = (SEED, 2)
 
 
-def false_moving(tmp_path, world, duration):
+def false_moving(tmp_path, world, duration, seed=SEED):
     from laser_moving_obstacles.evaluation.detection import false_moving_in_static_scenes
     from laser_moving_obstacles.evaluation.objects import pair_scans
-    simulated = simulate(world, tmp_path / 'sim.bag', duration, SEED)
+    simulated = simulate(world, tmp_path / 'sim.bag', duration, seed)
     run_detector(simulated, tmp_path / 'run.bag')
     _, detections = detections_of(tmp_path / 'run.bag')
     pairs = pair_scans(detections, truth_of(simulated), MAX_TIME_DIFFERENCE)
@@ -26,7 +28,8 @@ def test_static_robot_in_a_static_scene_reports_nothing_moving(tmp_path):
     assert result['per_1000_scans'] <= MAX_FALSE_MOVING_PER_1000_SCANS, result
 
 
-def test_robot_driving_through_a_static_scene_reports_at_most_one_false_moving_per_1000_scans(tmp_path):
-    result = false_moving(tmp_path, 'lab_moving_robot_static_scene', 40.0)
+@pytest.mark.parametrize('seed', DRIVING_SEEDS)
+def test_robot_driving_through_a_static_scene_reports_at_most_one_false_moving_per_1000_scans(tmp_path, seed):
+    result = false_moving(tmp_path, 'lab_moving_robot_static_scene', 40.0, seed)
     assert result['static_scans'] >= 1590
     assert result['per_1000_scans'] <= MAX_FALSE_MOVING_PER_1000_SCANS, result
