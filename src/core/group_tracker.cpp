@@ -65,14 +65,14 @@ void GroupTracker::formGroups(const ScanFeatures& features, const std::vector<Tr
     }
   }
   // small_objects_ is ascending, so each group's members are too.
-  std::vector<std::int32_t> root_group(objects.size(), -1);
+  root_group_.assign(objects.size(), -1);
   for (const std::uint32_t i : small_objects_) {
     const std::uint32_t root = findRoot(parent_, i);
-    if (root_group[root] < 0) {
-      root_group[root] = static_cast<std::int32_t>(groups_.size());
+    if (root_group_[root] < 0) {
+      root_group_[root] = static_cast<std::int32_t>(groups_.size());
       groups_.emplace_back();
     }
-    groups_[static_cast<std::size_t>(root_group[root])].members.push_back(i);
+    groups_[static_cast<std::size_t>(root_group_[root])].members.push_back(i);
   }
   // Too wide to be one person: leave its members alone.
   const double span_squared = params_.max_span * params_.max_span;
@@ -136,8 +136,6 @@ void GroupTracker::update(double stamp, const ScanFeatures& features,
       track.first_seen = stamp;
       for (const std::uint32_t i : groups_[g].members)
         track.first_seen = std::min(track.first_seen, objects[i].first_seen);
-      track.group.position = groups_[g].position;
-      track.last_stamp = stamp;
       track.last_supported = stamp;
     }
     track.group.members.swap(groups_[g].members);
@@ -157,20 +155,19 @@ void GroupTracker::update(double stamp, const ScanFeatures& features,
 
 void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_position, double stamp,
                            const MotionClassificationParams& motion,
-                           std::vector<TrackedObject>& objects) const {
+                           std::vector<TrackedObject>& objects) {
   ObjectGroup& group = track.group;
 
   // The midpoint of the members moves by the mean of their displacements.
   Eigen::Vector2d step = Eigen::Vector2d::Zero();
   double duration = 0.0;
   std::size_t measured = 0, real = 0;
-  std::vector<std::uint32_t> member_ids;
-  member_ids.reserve(group.members.size());
+  member_ids_.clear();
   const double static_speed = motion.moving_speed * motion.static_speed_ratio;
   bool any_moving = false, supported = false;
   for (const std::uint32_t i : group.members) {
     const TrackedObject& object = objects[i];
-    member_ids.push_back(object.id);
+    member_ids_.push_back(object.id);
     any_moving |= object.state == ObstacleState::Moving;
     supported |= object.state == ObstacleState::Moving ||
                  (object.gait_duration >= motion.min_observation_time && object.gait_speed > static_speed);
@@ -180,7 +177,7 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
     real += object.latest_sample.real;
     ++measured;
   }
-  std::sort(member_ids.begin(), member_ids.end());
+  std::sort(member_ids_.begin(), member_ids_.end());
   const bool first_scan = track.observations == 0;
   if (!first_scan && measured > 0) {
     DisplacementSample sample;
@@ -191,13 +188,13 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
     sample.start_position = previous_position;
     track.history.add(sample);
   }
-  if (!first_scan && member_ids != track.member_ids) {
+  if (!first_scan && member_ids_ != track.member_ids) {
     // Members came or went: the mean position jumps without anyone moving.
     const Eigen::Vector2d moved =
         measured > 0 ? Eigen::Vector2d(step / static_cast<double>(measured)) : Eigen::Vector2d::Zero();
     track.history.shiftStartPositions(group.position - (previous_position + moved));
   }
-  track.member_ids.swap(member_ids);
+  track.member_ids.swap(member_ids_);
   track.last_stamp = stamp;
   ++track.observations;
   track.history.expire(stamp, motion);

@@ -164,11 +164,9 @@ const std::vector<TrackedObject>& ObjectTracker::update(
     track.object.object = object;
     track.object.position = sensor_pose.transform(objectCentroid(current, current.objects[object]));
     if (reshaped_objects_[object] && has_history) {
-      // Re-reference the centroid history to the new shape, moved by this scan's displacement.
-      const Eigen::Vector2d moved = track.object.latest_sample.stamp == stamp
-                                        ? track.object.latest_sample.displacement
-                                        : Eigen::Vector2d::Zero();
-      track.history.shiftStartPositions(track.object.position - (previous_position + moved));
+      // Re-reference the centroid history to the new shape (a reshaped object adds no
+      // displacement, so all of the centroid's jump is the change of shape).
+      track.history.shiftStartPositions(track.object.position - previous_position);
     }
     classify(track, stamp);
     objects_[object] = track.object;

@@ -2,8 +2,6 @@
 
 #include <tf2/exceptions.h>
 
-#include <algorithm>
-
 #include "laser_moving_obstacles/ros/scan_conversion.h"
 
 namespace laser_moving_obstacles {
@@ -123,10 +121,14 @@ bool ScanPipeline::process(const sensor_msgs::LaserScan& scan, const tf2::Buffer
     notes_.skipped = "same stamp as the previous scan";
     return false;
   }
+  // In the message's beam order, still ascending.
   moving_beams_.clear();
-  for (const std::uint32_t beam : result.moving_beams)
-    moving_beams_.push_back(orientation_.messageBeam(beam, scan.ranges.size()));
-  if (orientation_.reversed) std::reverse(moving_beams_.begin(), moving_beams_.end());
+  if (orientation_.reversed) {
+    for (auto beam = result.moving_beams.rbegin(); beam != result.moving_beams.rend(); ++beam)
+      moving_beams_.push_back(orientation_.messageBeam(*beam, scan.ranges.size()));
+  } else {
+    moving_beams_ = result.moving_beams;
+  }
   interval_ = started_ ? (scan.header.stamp - previous_stamp_).toSec() : 0.0;
   started_ = true;
   previous_stamp_ = scan.header.stamp;

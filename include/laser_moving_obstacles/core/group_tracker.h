@@ -84,9 +84,9 @@ class GroupTracker {
   void formGroups(const ScanFeatures& features, const std::vector<TrackedObject>& objects);
   void associate(double stamp);
   /// Adds the scan to a continued or new track whose group now stands at group.position and
-  /// stood at `previous_position`, classifies it and raises its members.
+  /// stood at `previous_position` (unused for a new track), classifies it and raises its members.
   void advance(GroupTrack& track, const Eigen::Vector2d& previous_position, double stamp,
-               const MotionClassificationParams& motion, std::vector<TrackedObject>& objects) const;
+               const MotionClassificationParams& motion, std::vector<TrackedObject>& objects);
 
   GroupTrackerParams params_;
   std::uint32_t next_id_ = 1;
@@ -96,6 +96,8 @@ class GroupTracker {
   std::vector<std::int32_t> group_track_;  ///< per current group: continued track, or -1
   std::vector<std::uint8_t> track_continued_;  ///< per track
   std::vector<std::uint32_t> parent_;      ///< union-find over objects
+  std::vector<std::int32_t> root_group_;   ///< per object: the group of its root, or -1
+  std::vector<std::uint32_t> member_ids_;  ///< the current group's object ids, being sorted
   std::vector<std::uint32_t> small_objects_;
   std::vector<Candidate> candidates_;
 };
