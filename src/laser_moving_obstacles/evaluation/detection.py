@@ -1,6 +1,7 @@
 """Detection statistics of MOVING objects against truly moving objects, per scan pair
-(``objects.pair_scans``): precision/recall/F1, CLEAR-MOT, motion-onset latency, false MOVING
-objects in static scenes, velocity RMSE and the precision-recall curve over the moving threshold.
+(``objects.pair_scans``): precision/recall/F1, CLEAR-MOT, motion-onset latency, coverage (how
+much of a motion stays reported once seen), false MOVING objects in static scenes, velocity RMSE
+and the precision-recall curve over the moving threshold.
 
 A true object counts when it moves and beams hit it (``visible``). A MOVING detection near a moving
 object that no beam hits is neither a hit nor a false alarm: the detector may still carry it.
@@ -111,21 +112,52 @@ def clear_mot(pairs, gate=DEFAULT_MOT_GATE):
             'matches': matches_count, 'true_objects': objects}
 
 
-def onset_latencies(pairs, gate=DEFAULT_GATES[0]):
-    """For every start of a motion (a true object moving and visible after being static or unseen),
-    the scans and seconds until a MOVING detection first matches it. Motions that end before one
-    does are listed as missed."""
-    was_moving, pending, events = {}, {}, []
-    for index, (detected, truth) in enumerate(pairs):
-        matched_truth = {t for _, t in match_moving(detected, truth, gate)[0]}
-        present = set()
+class MotionStarts:
+    """When each true object's current motion started, as far as beams could tell: a start is a
+    scan in which the object moves, is visible, and was static (or not in the scene) when last
+    seen. An object that starts moving while hidden starts when it is seen again; one that keeps
+    moving while hidden does not start again."""
+
+    def __init__(self):
+        self._was_moving = {}
+        self._since = {}
+
+    def update(self, truth):
+        """Reads one scan of ground truth. Returns the ids whose motion starts in it."""
+        started, present = set(), set()
         for t, true_id in enumerate(truth.ids):
             true_id = int(true_id)
             present.add(true_id)
             moving_now = bool(truth.moving[t])
-            if moving_now and truth.visible[t] and not was_moving.get(true_id, False) and true_id not in pending:
+            if not moving_now:
+                self._since.pop(true_id, None)
+            elif truth.visible[t] and not self._was_moving.get(true_id, False):
+                self._since[true_id] = truth.stamp
+                started.add(true_id)
+            if truth.visible[t] or not moving_now:
+                self._was_moving[true_id] = moving_now
+        for true_id in list(self._was_moving):
+            if true_id not in present:
+                self._was_moving[true_id] = False
+        return started
+
+    def since(self, true_id):
+        """s, stamp of the start of the object's current motion, or None."""
+        return self._since.get(int(true_id))
+
+
+def onset_latencies(pairs, gate=DEFAULT_GATES[0]):
+    """For every start of a motion (``MotionStarts``), the scans and seconds until a MOVING
+    detection first matches it. Motions that end before one does are listed as missed."""
+    starts, pending, events = MotionStarts(), {}, []
+    for index, (detected, truth) in enumerate(pairs):
+        matched_truth = {t for _, t in match_moving(detected, truth, gate)[0]}
+        started = starts.update(truth)
+        for t, true_id in enumerate(truth.ids):
+            true_id = int(true_id)
+            if true_id in started and true_id not in pending:
                 pending[true_id] = (index, truth.stamp)
-            if not moving_now and true_id in pending:
+            if not truth.moving[t] and true_id in pending:
                 _, onset_stamp = pending.pop(true_id)
                 events.append({'id': true_id, 'onset_stamp': onset_stamp, 'detected': False})
             if true_id in pending and t in matched_truth:
@@ -133,11 +165,6 @@ def onset_latencies(pairs, gate=DEFAULT_GATES[0]):
                 events.append({'id': true_id, 'onset_stamp': onset_stamp, 'detected': True,
                                'latency_scans': index - onset_index,
                                'latency_s': float(truth.stamp - onset_stamp)})
-            if truth.visible[t] or not moving_now:
-                was_moving[true_id] = moving_now
-        for true_id in list(was_moving):
-            if true_id not in present:
-                was_moving[true_id] = False
     for true_id, (_, onset_stamp) in pending.items():
         events.append({'id': true_id, 'onset_stamp': onset_stamp, 'detected': False})
     detected_events = [event for event in events if event['detected']]
@@ -153,6 +180,24 @@ def onset_latencies(pairs, gate=DEFAULT_GATES[0]):
         'max_s': float(max(seconds)) if seconds else None,
         'events': events,
     }
+
+
+def moving_coverage(pairs, gate=DEFAULT_GATES[0], settle=0.5):
+    """How well a motion stays reported once the detector had `settle` s to see it: over the scans
+    in which a true object moves, is visible, and its motion started (``MotionStarts``) at least
+    `settle` s ago, the fraction in which a MOVING detection matches it."""
+    starts = MotionStarts()
+    covered = total = 0
+    for detected, truth in pairs:
+        matched = {t for _, t in match_moving(detected, truth, gate)[0]}
+        starts.update(truth)
+        for t, true_id in enumerate(truth.ids):
+            since = starts.since(true_id)
+            if truth.moving[t] and truth.visible[t] and since is not None and truth.stamp - since >= settle:
+                total += 1
+                covered += t in matched
+    return {'gate_m': gate, 'settle_s': settle, 'scans': total, 'covered_scans': covered,
+            'coverage': _ratio(covered, total)}
 
 
 def false_moving_in_static_scenes(pairs):
@@ -188,6 +233,7 @@ def evaluate_detection(pairs, gates=DEFAULT_GATES, mot_gate=DEFAULT_MOT_GATE, th
         'precision_recall': [precision_recall(pairs, gate) for gate in gates],
         'clear_mot': clear_mot(pairs, mot_gate),
         'latency': onset_latencies(pairs, gates[0]),
+        'coverage': moving_coverage(pairs, gates[0]),
         'static_scenes': false_moving_in_static_scenes(pairs),
         'velocity': velocity_rmse(pairs, gates[0]),
     }

@@ -60,6 +60,7 @@ def _detection_lines(detection):
             _number(result['f1'])))
     mot, latency = detection['clear_mot'], detection['latency']
     static, velocity = detection['static_scenes'], detection['velocity']
+    coverage = detection['coverage']
     lines += ['', '| statistic | value |', '|---|---|',
               '| MOTA (gate %.2f m) | %s |' % (mot['gate_m'], _number(mot['mota'])),
               '| MOTP (m) | %s |' % _number(mot['motp_m']),
@@ -67,6 +68,7 @@ def _detection_lines(detection):
               '| motion onsets detected | %d of %d |' % (latency['detected_onsets'], latency['onsets']),
               '| latency, mean (scans / s) | %s / %s |' % (_number(latency['mean_scans'], 1), _number(latency['mean_s'])),
               '| latency, max (scans / s) | %s / %s |' % (_number(latency['max_scans']), _number(latency['max_s'])),
+              '| coverage, %.1f s after onset | %s (%d scans) |' % (coverage['settle_s'], _number(coverage['coverage']), coverage['scans']),
               '| false MOVING per 1000 static scans | %s (%d static scans) |'
               % (_number(static['per_1000_scans'], 1), static['static_scans']),
               '| velocity RMSE (m/s) | %s (%d matches) |' % (_number(velocity['rmse_m_per_s']), velocity['matches']),

@@ -106,22 +106,3 @@ def moving_reports_on_static_things(pairs, clearance, settle):
         near_stood = (distances[:, stood] <= clearance).any(axis=1)
         standing.append(int((near_stood & ~near_moving_now).sum()))
     return np.array(structure), np.array(standing)
-
-
-def moving_coverage(pairs, gate, settle):
-    """Fraction of the scans in which a true object moves, is visible and has been moving for at
-    least `settle` s, in which a MOVING detection matches it within `gate` m."""
-    from laser_moving_obstacles.evaluation.detection import match_moving
-    onset = {}
-    covered = total = 0
-    for detected, truth in pairs:
-        matched = {t for _, t in match_moving(detected, truth, gate)[0]}
-        for t, true_id in enumerate(truth.ids):
-            if not truth.moving[t]:
-                onset.pop(int(true_id), None)
-                continue
-            started = onset.setdefault(int(true_id), truth.stamp)
-            if truth.visible[t] and truth.stamp - started >= settle:
-                total += 1
-                covered += t in matched
-    return covered / total if total else None

@@ -4,11 +4,11 @@ starting to move and stays so while moving; walls and furniture are never MOVING
 the person once they have stood still for as long."""
 import pytest
 
-from detection_runs import (MAX_TIME_DIFFERENCE, detections_of, moving_coverage,
-                            moving_reports_on_static_things, run_detector, simulate, truth_of)
+from detection_runs import (MAX_TIME_DIFFERENCE, detections_of, moving_reports_on_static_things,
+                            run_detector, simulate, truth_of)
 
 MAX_ONSET_LATENCY = 0.5   # s
-MIN_COVERAGE = 0.9        # of the scans the person is visible and has moved for MAX_ONSET_LATENCY
+MIN_COVERAGE = 0.9        # of the scans the person is visible and was seen moving MAX_ONSET_LATENCY ago
 GATE = 0.5                # m, detection to true person (the evaluation's default gate)
 STRUCTURE_CLEARANCE = 0.75  # m, a MOVING report farther than this from the person is structure
 SEED = 5
@@ -18,7 +18,7 @@ WORLDS = {'static_robot': ('lab_static_robot_moving_obstacle', 30.0),
           'moving_robot': ('lab_moving_robot_moving_obstacle', 40.0)}
 
 # What the detector reaches today, as regression bounds that a broken detector fails (measured:
-# latency 0.40 s standing / 1.40 s driving, coverage 0.74 / 0.79).
+# latency 0.40 s standing / 1.40 s driving, coverage 0.75 / 0.82).
 REGRESSION_MAX_LATENCY = {'static_robot': 0.5, 'moving_robot': 1.6}  # s
 REGRESSION_MIN_COVERAGE = 0.7
 
@@ -33,8 +33,8 @@ FAR_START = 'the person starts 7 m away between chairs (issue 4)'
 
 @pytest.fixture(scope='module')
 def evaluations(tmp_path_factory):
-    """(pairs, onset latencies) per scene, computed once for the module."""
-    from laser_moving_obstacles.evaluation.detection import onset_latencies
+    """(pairs, onset latencies, coverage) per scene, computed once for the module."""
+    from laser_moving_obstacles.evaluation.detection import moving_coverage, onset_latencies
     from laser_moving_obstacles.evaluation.objects import pair_scans
     results = {}
     for scene, (world, duration) in WORLDS.items():
@@ -44,47 +44,48 @@ def evaluations(tmp_path_factory):
         _, detections = detections_of(folder / 'run.bag')
         pairs = pair_scans(detections, truth_of(simulated), MAX_TIME_DIFFERENCE)
         assert len(pairs) == pytest.approx(duration * 40, abs=2)
-        results[scene] = (pairs, onset_latencies(pairs, GATE))
+        coverage = moving_coverage(pairs, GATE, MAX_ONSET_LATENCY)['coverage']
+        results[scene] = (pairs, onset_latencies(pairs, GATE), coverage)
     return results
 
 
 @pytest.mark.parametrize('scene', sorted(WORLDS))
 def test_every_start_of_motion_is_reported_moving(evaluations, scene):
-    pairs, latency = evaluations[scene]
+    _, latency, coverage = evaluations[scene]
     assert latency['onsets'] >= 2, latency
     assert latency['detected_onsets'] == latency['onsets'], latency['events']
     assert latency['max_s'] <= REGRESSION_MAX_LATENCY[scene], latency['events']
-    assert moving_coverage(pairs, GATE, MAX_ONSET_LATENCY) >= REGRESSION_MIN_COVERAGE
+    assert coverage >= REGRESSION_MIN_COVERAGE
 
 
 def test_person_moving_within_half_a_second_seen_from_a_standing_robot(evaluations):
-    _, latency = evaluations['static_robot']
+    _, latency, _ = evaluations['static_robot']
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
 @pytest.mark.xfail(strict=True, reason='measured 1.40 s from a driving robot: ' + FAR_START)
 def test_person_moving_within_half_a_second_seen_from_a_driving_robot(evaluations):
-    _, latency = evaluations['moving_robot']
+    _, latency, _ = evaluations['moving_robot']
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-@pytest.mark.xfail(strict=True, reason='measured coverage 0.74 / 0.79: ' + NEW_TRACKS)
+@pytest.mark.xfail(strict=True, reason='measured coverage 0.75 / 0.82: ' + NEW_TRACKS)
 @pytest.mark.parametrize('scene', sorted(WORLDS))
 def test_person_stays_moving_while_walking(evaluations, scene):
-    pairs, _ = evaluations[scene]
-    assert moving_coverage(pairs, GATE, MAX_ONSET_LATENCY) >= MIN_COVERAGE
+    _, _, coverage = evaluations[scene]
+    assert coverage >= MIN_COVERAGE
 
 
 @pytest.mark.parametrize('scene', sorted(WORLDS))
 def test_structure_is_never_moving(evaluations, scene):
-    pairs, _ = evaluations[scene]
+    pairs, _, _ = evaluations[scene]
     structure, _ = moving_reports_on_static_things(pairs, STRUCTURE_CLEARANCE, MAX_ONSET_LATENCY)
     assert structure.sum() == 0, 'static structure MOVING in %d scans' % (structure > 0).sum()
 
 
 @pytest.mark.parametrize('scene', sorted(WORLDS))
 def test_a_person_who_stopped_is_not_moving_half_a_second_later(evaluations, scene):
-    pairs, _ = evaluations[scene]
+    pairs, _, _ = evaluations[scene]
     _, standing = moving_reports_on_static_things(pairs, STRUCTURE_CLEARANCE, MAX_ONSET_LATENCY)
     stamps = [detected.stamp for (detected, _), n in zip(pairs, standing) if n]
     assert standing.sum() == 0, 'standing person MOVING in %d scans, first at %s s' % (len(stamps), stamps[:5])

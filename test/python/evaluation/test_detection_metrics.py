@@ -3,7 +3,8 @@ import numpy as np
 import pytest
 
 from laser_moving_obstacles.evaluation.detection import (
-    clear_mot, evaluate_detection, false_moving_in_static_scenes, onset_latencies, precision_recall,
+    MotionStarts, clear_mot, evaluate_detection, false_moving_in_static_scenes, moving_coverage,
+    onset_latencies, precision_recall,
     precision_recall_curve, velocity_rmse)
 from laser_moving_obstacles.evaluation.matching import gated_assignment
 from laser_moving_obstacles.evaluation.objects import ScanObjects, pair_scans
@@ -87,6 +88,40 @@ def test_a_motion_never_reported_is_a_missed_onset():
     pairs = [(scan(t, [], [], []), scan(t, [1], [[1.0, 1.0]], [2 <= t < 6])) for t in range(8)]
     result = onset_latencies(pairs)
     assert (result['onsets'], result['detected_onsets'], result['mean_s']) == (1, 0, None)
+
+
+def walk(period, moving, visible, reported):
+    """Scan pairs of one object at 2 m, moving/visible/reported MOVING per scan as given."""
+    pairs = []
+    for index, (is_moving, is_visible, is_reported) in enumerate(zip(moving, visible, reported)):
+        stamp = 10.0 + period * index
+        truth = scan(stamp, [1], [[2.0, 0.0]], [is_moving], visible=[is_visible])
+        pairs.append((scan(stamp, [7], [[2.05, 0.0]], [is_reported]), truth))
+    return pairs
+
+
+def test_a_motion_that_starts_while_hidden_starts_when_it_is_seen():
+    #          scan: 0  1  2  3  4  5  6  7  8  9
+    moving = [False, False, True, True, True, True, True, True, True, True]
+    visible = [True, False, False, False, True, True, False, True, True, True]
+    starts = MotionStarts()
+    started = [starts.update(truth) for _, truth in walk(0.1, moving, visible, [False] * 10)]
+    # Starts at scan 4, when first seen moving; hidden again at 6 while moving: no new start.
+    assert [sorted(s) for s in started] == [[], [], [], [], [1], [], [], [], [], []]
+    assert starts.since(1) == pytest.approx(10.4)
+    assert onset_latencies(walk(0.1, moving, visible, [False] * 8 + [True] * 2))['events'][0]['latency_s'] \
+        == pytest.approx(0.4)
+
+
+def test_coverage_counts_the_scans_after_the_settling_time_since_the_motion_was_seen():
+    moving = [False] * 2 + [True] * 18
+    visible = [True] * 2 + [False] * 4 + [True] * 14   # seen moving from scan 6 (10.6 s)
+    reported = [False] * 10 + [True, False] * 5         # MOVING on every other scan from 10
+    result = moving_coverage(walk(0.1, moving, visible, reported), settle=0.5)
+    # Counted: visible, moving, 0.5 s or more after 10.6 s: scans 11-19; reported at 12, 14, 16, 18.
+    assert (result['scans'], result['covered_scans']) == (9, 4)
+    assert result['coverage'] == pytest.approx(4 / 9)
+    assert moving_coverage(walk(0.1, moving, [True] * 20, [False] * 20))['scans'] == 13
 
 
 def test_false_moving_per_1000_scans_counts_only_static_scenes():
