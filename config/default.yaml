@@ -65,7 +65,7 @@ group_objects: true
 group_member_max_extent: 0.45  # m, larger objects are never grouped
 group_link_distance: 0.5       # m, small objects with nearer centroids form a group
 group_max_span: 0.8            # m, a wider group is not one person
-group_association_distance: 0.4  # m, a group continues the previous one predicted this near
+group_association_distance: 0.6  # m, a group continues the previous one predicted this near
 group_memory: 0.3              # s, a lost group waits this long to be continued; young members hold it MOVING as long
 
 # Laser odometry (MRPT CICP against a key scan)

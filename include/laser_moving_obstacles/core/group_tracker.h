@@ -20,8 +20,10 @@ struct GroupTrackerParams {
   /// m, a group whose members' centroids spread wider than this is not one person: its members
   /// are left to their own tracks.
   double max_span = 0.8;
-  /// m, a group continues the previous group whose predicted position is nearest, within this.
-  double association_distance = 0.4;
+  /// m, a group continues the previous group whose predicted position is nearest, within this. A
+  /// group's mean position jumps by up to a stride when one leg hides behind the other and comes
+  /// back: two legs a stride apart, then one of them.
+  double association_distance = 0.6;
   /// s, a group seen no more is kept this long, moving on at its velocity, for a group that
   /// appears where it is expected to continue it; and a MOVING group stays so this long on
   /// members too young to tell whether they move.
