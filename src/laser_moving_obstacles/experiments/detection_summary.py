@@ -4,7 +4,7 @@ metrics dict (evaluation.detection.evaluate_detection)."""
 
 def detection_summary(metrics):
     """{'precision', 'recall', 'f1', 'gate_m', 'mota', 'id_switches', 'latency_mean_s',
-    'onsets_detected', 'onsets', 'false_moving_per_1000_static_scans', 'static_scans',
+    'onsets_detected', 'onsets', 'coverage', 'false_moving_per_1000_static_scans', 'static_scans',
     'velocity_rmse_m_per_s'}; values are None where the run does not define them."""
     detection = metrics.get('detection')
     if not detection:
@@ -15,7 +15,8 @@ def detection_summary(metrics):
             'f1': first['f1'], 'mota': detection['clear_mot']['mota'],
             'id_switches': detection['clear_mot']['id_switches'],
             'latency_mean_s': latency['mean_s'], 'onsets_detected': latency['detected_onsets'],
-            'onsets': latency['onsets'], 'false_moving_per_1000_static_scans': static['per_1000_scans'],
+            'onsets': latency['onsets'], 'coverage': detection['coverage']['coverage'],
+            'false_moving_per_1000_static_scans': static['per_1000_scans'],
             'static_scans': static['static_scans'],
             'velocity_rmse_m_per_s': detection['velocity']['rmse_m_per_s']}
 

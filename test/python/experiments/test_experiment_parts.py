@@ -108,6 +108,7 @@ def test_detection_summary_of_a_known_run():
     assert summary['precision'] == pytest.approx(0.75)   # 3 hits, the false report of scan 0
     assert summary['recall'] == pytest.approx(0.75)
     assert summary['latency_mean_s'] == pytest.approx(1.0)
+    assert summary['coverage'] == pytest.approx(1.0)     # scans 3-5: 0.5 s or more after the onset
     assert summary['false_moving_per_1000_static_scans'] == pytest.approx(500.0)
     assert detection_summary({}) is None
     assert number(None) == 'n/a' and number(3) == '3' and number(0.12345, 2) == '0.12'
