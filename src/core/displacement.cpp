@@ -63,10 +63,16 @@ std::optional<Eigen::Vector2d> pairDisplacement(const PairEnd& v1, const PairEnd
 
 const std::vector<ObjectDisplacement>& DisplacementEstimator::estimate(
     const std::vector<SignificantPoint>& previous_points, const std::vector<Point2>& moved_previous,
-    const ScanFeatures& current, const std::vector<SignificantPointPair>& pairs) {
+    const ScanFeatures& current, const std::vector<SignificantPointPair>& pairs,
+    const std::vector<std::uint8_t>* previous_support, const std::vector<std::uint8_t>* current_support) {
   displacements_.assign(current.objects.size(), ObjectDisplacement());
   samples_.clear();
   const std::vector<SignificantPoint>& current_points = current.significant_points;
+  if (previous_support && previous_support->size() != previous_points.size()) previous_support = nullptr;
+  if (current_support && current_support->size() != current_points.size()) current_support = nullptr;
+  const auto supports = [](const std::vector<std::uint8_t>* support, std::uint32_t k, const SignificantPoint& point) {
+    return support ? (*support)[k] != 0 : !point.apparent;
+  };
   for (const SignificantPointPair& pair : pairs) {
     const SignificantPoint& previous_point = previous_points[pair.previous];
     const SignificantPoint& current_point = current_points[pair.current];
@@ -94,6 +100,9 @@ const std::vector<ObjectDisplacement>& DisplacementEstimator::estimate(
       object.real_mean += *displacement;
       ++object.real_pairs;
     }
+    if (supports(previous_support, pair.previous, previous_point) &&
+        supports(current_support, pair.current, current_point))
+      ++object.supported_pairs;
   }
   for (ObjectDisplacement& object : displacements_) {  // eq. 15
     if (object.pairs > 0) object.mean /= static_cast<double>(object.pairs);

@@ -34,6 +34,7 @@ void MotionDetector::reset() {
   tracker_.reset();
   groups_.reset();
   static_surfaces_.reset();
+  motion_support_.reset();
   previous_points_.clear();
   has_previous_ = false;
 }
@@ -88,6 +89,7 @@ const DetectionResult& MotionDetector::process(const ScanFeatures& features, dou
     tracker_.reset();
     groups_.reset();
     static_surfaces_.reset();
+    motion_support_.reset();
     previous_points_.clear();
     result_.reset = DetectorReset::LongGap;
   }
@@ -105,8 +107,16 @@ const DetectionResult& MotionDetector::process(const ScanFeatures& features, dou
       matcher_.match(previous_points_, motion, features.significant_points, gate);
   const Clock::time_point correspondence_done = Clock::now();
 
+  // A shadow edge that the sensor's own motion moves at under a quarter of the speed that keeps
+  // an object MOVING cannot make anything MOVING.
+  const MotionClassificationParams& classification = params_.tracker;
+  const double max_shadow_speed = 0.25 * classification.moving_speed * classification.static_speed_ratio;
+  const std::vector<std::uint8_t>& current_support =
+      motion_support_.update(features, stamp, result_.odometry.pose, classification.window_duration,
+                             max_shadow_speed, params_.range_noise);
   const std::vector<ObjectDisplacement>& displacements =
-      displacement_.estimate(previous_points_, matcher_.movedPrevious(), features, pairs);
+      displacement_.estimate(previous_points_, matcher_.movedPrevious(), features, pairs,
+                             &motion_support_.previous(), &current_support);
   const Clock::time_point displacement_done = Clock::now();
 
   result_.objects = tracker_.update(stamp, result_.odometry.pose, features, previous_points_, pairs,

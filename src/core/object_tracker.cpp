@@ -148,13 +148,14 @@ const std::vector<TrackedObject>& ObjectTracker::update(
       // pairs, so that apparent points and points wandering along curved outlines do not count.
       const Eigen::Vector2d in_sensor_frame =
           params_.mode == ClassificationMode::PaperFaithful ? displacement.mean : displacement.robust;
-      // A sample is real when most of its pairs are: an object seen between two occluders has
-      // one misjudged real end at most, and that end slides with the shadows.
+      // A sample is real when most of its pairs support motion (MotionSupport): an object seen
+      // between two occluders has one misjudged real end at most, and that end slides with the
+      // shadows.
       DisplacementSample sample;
       sample.stamp = stamp;
       sample.duration = stamp - track.last_stamp;
       sample.displacement = sensor_pose.rotate(in_sensor_frame);
-      sample.real = 2 * displacement.real_pairs > displacement.pairs;
+      sample.real = 2 * displacement.supported_pairs > displacement.pairs;
       sample.start_position = previous_position;
       track.history.add(sample);
       track.object.latest_sample = sample;

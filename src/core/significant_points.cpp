@@ -111,9 +111,10 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
     object.significant_points.begin = static_cast<std::uint32_t>(features.significant_points.size());
     const std::uint32_t* vertices = features.polyline_beams.data() + object.polyline.begin;
     const std::size_t count = object.polyline.size();
-    auto add = [&](std::uint32_t beam, SignificantPointKind kind, bool apparent) {
+    auto add = [&](std::uint32_t beam, SignificantPointKind kind, bool apparent,
+                   std::uint32_t occluder_beam = kNoBeam) {
       features.significant_points.push_back(
-          SignificantPoint{features.point(beam), beam, object_index, kind, apparent});
+          SignificantPoint{features.point(beam), beam, object_index, kind, apparent, occluder_beam});
     };
     if (count == 0) {
       object.significant_points.end = object.significant_points.begin;
@@ -125,8 +126,7 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
     const std::size_t object_size = object.beams.size();
     // Eqs. 6-8, and an end where the surface only leaves the segment at a grazing angle is not
     // where the object ends either: apparent.
-    auto outlineIsApparent = [&](std::uint32_t end_beam, int direction) {
-      const OutlineNeighbour neighbour = findOutlineNeighbour(scan, end_beam, direction, params);
+    auto outlineIsApparent = [&](std::uint32_t end_beam, int direction, const OutlineNeighbour& neighbour) {
       if (neighbour.kind != OutlineNeighbour::Farther || scan.status(neighbour.beam) != BeamStatus::Valid) {
         return neighbour.kind != OutlineNeighbour::Farther;
       }
@@ -140,7 +140,15 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
       const Point2& next = features.point(neighbour.beam);
       return surfaceContinues(inner, end, next, continuation_sigmas * noise.sigma(scan.range(neighbour.beam)));
     };
-    add(first, SignificantPointKind::FirstOutline, outlineIsApparent(first, -1));
+    // A nearer valid beam that hides the end is its occluder.
+    auto addOutlineEnd = [&](std::uint32_t end_beam, int direction, SignificantPointKind kind) {
+      const OutlineNeighbour neighbour = findOutlineNeighbour(scan, end_beam, direction, params);
+      if (neighbour.kind == OutlineNeighbour::Nearer && scan.status(neighbour.beam) == BeamStatus::Valid) {
+        add(end_beam, kind, true, neighbour.beam);
+      } else {
+        add(end_beam, kind, outlineIsApparent(end_beam, direction, neighbour));
+      }
+    };    addOutlineEnd(first, -1, SignificantPointKind::FirstOutline);
 
     // Running sums of x, y, xx, xy, yy over the object's beams, and where each vertex lies among
     // them, for the line fits of the legs.
@@ -205,7 +213,7 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
       }
       if (!suppressed) {
         features.significant_points.push_back(SignificantPoint{
-            candidate.position, candidate.beam, object_index, SignificantPointKind::InnerCorner, false});
+            candidate.position, candidate.beam, object_index, SignificantPointKind::InnerCorner, false, kNoBeam});
       }
     }
     std::sort(features.significant_points.begin() + static_cast<long>(inner_begin),
@@ -230,7 +238,7 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
       }
     }
     if (count > 1) {
-      add(last, SignificantPointKind::LastOutline, outlineIsApparent(last, +1));
+      addOutlineEnd(last, +1, SignificantPointKind::LastOutline);
     }
     object.significant_points.end = static_cast<std::uint32_t>(features.significant_points.size());
   }

@@ -182,6 +182,32 @@ TEST(ObjectDisplacementTest, RealPointsOfAMovingObjectKeepTheirFullDisplacement)
   EXPECT_NEAR(d[0].mean.y(), (0.1 + 0.1 + 0.1) / 3.0, kTolerance);
   EXPECT_NEAR(d[0].robust.x(), 0.1, kTolerance);  // the median of the real pairs
   EXPECT_NEAR(d[0].robust.y(), 0.1, kTolerance);
+  EXPECT_EQ(d[0].supported_pairs, d[0].real_pairs);  // without MotionSupport: the real pairs
+}
+
+TEST(ObjectDisplacementTest, ApparentPairsCountAsSupportedOnlyWhereMotionSupportSaysSo) {
+  const WorldObject before = {{{1.0, 2.0}, true}, {{3.0, 2.0}, false}, {{3.0, 4.0}, false}};
+  Scene scene;
+  scene.previous = makeFeatures({before});
+  scene.current = makeFeatures({translated(before, Eigen::Vector2d(0.1, 0.1))});
+  SignificantPointMatcher matcher;
+  DisplacementEstimator estimator;
+  const auto& pairs = matcher.match(scene.previous.significant_points, scene.motion,
+                                    scene.current.significant_points, 0.5);
+  const std::vector<std::uint8_t> all(3, 1), real_only = {0, 1, 1}, wrong_size(2, 1);
+  // The apparent end supports motion in both scans: all three pairs count.
+  EXPECT_EQ(estimator.estimate(scene.previous.significant_points, matcher.movedPrevious(), scene.current, pairs,
+                               &all, &all)[0].supported_pairs, 3u);
+  // In one scan only: that pair does not.
+  EXPECT_EQ(estimator.estimate(scene.previous.significant_points, matcher.movedPrevious(), scene.current, pairs,
+                               &all, &real_only)[0].supported_pairs, 2u);
+  // Flags of another scan's size are ignored: the real pairs.
+  const auto& d = estimator.estimate(scene.previous.significant_points, matcher.movedPrevious(), scene.current,
+                                     pairs, &wrong_size, &all);
+  EXPECT_EQ(d[0].supported_pairs, 2u);
+  // Support changes no displacement.
+  EXPECT_NEAR(d[0].robust.x(), 0.1, kTolerance);
+  EXPECT_EQ(d[0].real_pairs, 2u);
 }
 
 }  // namespace

@@ -88,6 +88,16 @@ TEST(SignificantPoints, PartlyHiddenObjectHasApparentPointOnTheHiddenSideOnly) {
   // The post stands in front of the wall: both its ends are real.
   EXPECT_FALSE(outline(post, SignificantPointKind::FirstOutline).apparent);
   EXPECT_FALSE(outline(post, SignificantPointKind::LastOutline).apparent);
+  // What hides the wall's apparent ends is the post's edge beam right beside each; real ends
+  // have no occluder.
+  const SignificantPoint lower_end = outline(lower_wall, SignificantPointKind::LastOutline);
+  const SignificantPoint upper_end = outline(upper_wall, SignificantPointKind::FirstOutline);
+  EXPECT_EQ(objectOfBeam(features, lower_end.occluder_beam), post);
+  EXPECT_EQ(objectOfBeam(features, upper_end.occluder_beam), post);
+  EXPECT_EQ(lower_end.occluder_beam, lower_end.beam + 1);
+  EXPECT_EQ(upper_end.occluder_beam, upper_end.beam - 1);
+  EXPECT_EQ(outline(lower_wall, SignificantPointKind::FirstOutline).occluder_beam, kNoBeam);
+  EXPECT_EQ(outline(post, SignificantPointKind::FirstOutline).occluder_beam, kNoBeam);
 }
 
 TEST(SignificantPoints, CircleGetsAnEccentricPointFacingTheSensor) {

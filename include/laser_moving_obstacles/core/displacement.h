@@ -45,6 +45,9 @@ struct ObjectDisplacement {
   Eigen::Vector2d robust = Eigen::Vector2d::Zero();
   std::uint32_t pairs = 0;       ///< pairs with a displacement
   std::uint32_t real_pairs = 0;  ///< of which both points are real
+  /// Of the pairs, those whose two points both support motion (MotionSupport): real, or apparent
+  /// behind an occluder that stood still while the sensor did. At least real_pairs.
+  std::uint32_t supported_pairs = 0;
 };
 
 /// Displacements of every current object from the matched significant points (eqs. 11-15).
@@ -53,11 +56,15 @@ class DisplacementEstimator {
  public:
   /// `previous_points`: the previous scan's significant points (grouped by object, as in
   /// ScanFeatures); `moved_previous`: the same in the current sensor frame; `current`: the current
-  /// scan's features; `pairs`: from SignificantPointMatcher. One result per current object.
+  /// scan's features; `pairs`: from SignificantPointMatcher; `previous_support`,
+  /// `current_support`: MotionSupport's flags of the two scans' points (when absent, or of another
+  /// size, only real points support motion). One result per current object.
   const std::vector<ObjectDisplacement>& estimate(const std::vector<SignificantPoint>& previous_points,
                                                   const std::vector<Point2>& moved_previous,
                                                   const ScanFeatures& current,
-                                                  const std::vector<SignificantPointPair>& pairs);
+                                                  const std::vector<SignificantPointPair>& pairs,
+                                                  const std::vector<std::uint8_t>* previous_support = nullptr,
+                                                  const std::vector<std::uint8_t>* current_support = nullptr);
   const std::vector<ObjectDisplacement>& displacements() const { return displacements_; }
 
  private:

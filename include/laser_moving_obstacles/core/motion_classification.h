@@ -48,7 +48,7 @@ struct DisplacementSample {
   double stamp = 0.0;     ///< s, of the later scan
   double duration = 0.0;  ///< s since the previous scan of the track
   Eigen::Vector2d displacement = Eigen::Vector2d::Zero();  ///< m, fixed frame
-  bool real = false;      ///< from real-real pairs
+  bool real = false;      ///< from pairs whose points support motion (MotionSupport)
   /// m, fixed frame: the track's position in its previous scan.
   Eigen::Vector2d start_position = Eigen::Vector2d::Zero();
 };

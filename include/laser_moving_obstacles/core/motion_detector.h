@@ -8,6 +8,7 @@
 #include "laser_moving_obstacles/core/displacement.h"
 #include "laser_moving_obstacles/core/group_tracker.h"
 #include "laser_moving_obstacles/core/laser_odometry.h"
+#include "laser_moving_obstacles/core/motion_support.h"
 #include "laser_moving_obstacles/core/object_tracker.h"
 #include "laser_moving_obstacles/core/pose2.h"
 #include "laser_moving_obstacles/core/range_noise_model.h"
@@ -96,6 +97,7 @@ class MotionDetector {
   MotionDetectorParams params_;
   LaserOdometry odometry_;
   SignificantPointMatcher matcher_;
+  MotionSupport motion_support_;
   DisplacementEstimator displacement_;
   ObjectTracker tracker_;
   GroupTracker groups_;

@@ -26,6 +26,9 @@ enum class SignificantPointKind : std::uint8_t {
   Eccentric,     ///< the farthest point from the chord of a round object (eccentricity test)
 };
 
+/// No beam (SignificantPoint::occluder_beam of a point that nothing hides).
+constexpr std::uint32_t kNoBeam = 0xffffffffu;
+
 /// A point that characterises an object and can be matched between scans.
 struct SignificantPoint {
   /// m, sensor frame: the beam's point, except for an inner corner, which is where the lines
@@ -37,6 +40,9 @@ struct SignificantPoint {
   /// True for an outline point whose neighbourhood is all nearer to the sensor: the object goes on
   /// behind an occluder (or beyond the field of view), so this is not where it really ends.
   bool apparent = false;
+  /// For an apparent point hidden by a nearer valid beam: that beam, the occluder's edge.
+  /// kNoBeam otherwise (a real point, or one apparent for another reason).
+  std::uint32_t occluder_beam = kNoBeam;
 };
 
 /// One segment of the scan: an object in the paper's partial segmentation.

@@ -12,6 +12,7 @@ MIN_COVERAGE = 0.9        # of the scans the person is visible and was seen movi
 GATE = 0.5                # m, detection to true person (the evaluation's default gate)
 STRUCTURE_CLEARANCE = 0.75  # m, a MOVING report farther than this from the person is structure
 SEED = 5
+OTHER_SEEDS = (6, 7, 8, 9)  # the standing robot's latency, on other walks of the same person
 
 
 WORLDS = {'static_robot': ('lab_static_robot_moving_obstacle', 30.0),
@@ -60,6 +61,19 @@ def test_every_start_of_motion_is_reported_moving(evaluations, scene):
 
 def test_person_moving_within_half_a_second_seen_from_a_standing_robot(evaluations):
     _, latency, _ = evaluations['static_robot']
+    assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
+
+
+@pytest.mark.parametrize('seed', OTHER_SEEDS)
+def test_person_moving_within_half_a_second_seen_from_a_standing_robot_at_other_seeds(tmp_path, seed):
+    from laser_moving_obstacles.evaluation.detection import onset_latencies
+    from laser_moving_obstacles.evaluation.objects import pair_scans
+    world, duration = WORLDS['static_robot']
+    simulated = simulate(world, tmp_path / 'sim.bag', duration, seed)
+    run_detector(simulated, tmp_path / 'run.bag')
+    _, detections = detections_of(tmp_path / 'run.bag')
+    latency = onset_latencies(pair_scans(detections, truth_of(simulated), MAX_TIME_DIFFERENCE), GATE)
+    assert latency['onsets'] >= 2 and latency['detected_onsets'] == latency['onsets'], latency['events']
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 

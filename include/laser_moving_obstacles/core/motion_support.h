@@ -1,0 +1,48 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "laser_moving_obstacles/core/pose2.h"
+#include "laser_moving_obstacles/core/range_noise_model.h"
+#include "laser_moving_obstacles/core/scan_features.h"
+
+namespace laser_moving_obstacles {
+
+/// Which significant points can show that their object moves. A real point is where its object
+/// ends. An apparent point is where an occluder's edge cuts the object off, and it slides with
+/// that edge when the occluder or the sensor moves: the shadow a passing person casts on a wall
+/// would be MOVING. When neither moves, the cut stays where it is and an apparent end moves only
+/// as its object does (a leg walking out from behind a chair leg, seen by a standing robot): it
+/// then supports motion as a real point does. Its displacement is still the projection of
+/// eqs. 12-14; only its support changes.
+class MotionSupport {
+ public:
+  /// Per significant point of `current` (scan at `stamp`, s, from the sensor at `sensor_pose` in
+  /// the fixed frame), 1 when it supports motion: real, or hidden by an occluder whose edge stood
+  /// between the same two beams, at the same range within the noise, in the previous scan, while
+  /// the sensor moved so little over the last `still_window` s that a shadow edge at the point's
+  /// range moved slower than `max_shadow_speed` (m/s) over it. (The odometry of single scans
+  /// jitters by millimetres: the sensor's motion is judged over the window.) Without a previous
+  /// scan of the same size, only real points support motion.
+  const std::vector<std::uint8_t>& update(const ScanFeatures& current, double stamp,
+                                          const Pose2& sensor_pose, double still_window,
+                                          double max_shadow_speed, const RangeNoiseModel& noise);
+  /// The same for the previous scan's significant points (as update() marked them then).
+  const std::vector<std::uint8_t>& previous() const { return previous_; }
+  const std::vector<std::uint8_t>& current() const { return current_; }
+  /// Forgets the previous scan.
+  void reset();
+
+ private:
+  struct StampedPose {
+    double stamp;
+    Pose2 pose;
+  };
+  std::vector<StampedPose> poses_;      ///< the sensor's, over the last still_window, oldest first
+  std::vector<Point2> previous_beams_;  ///< the previous scan's points, one per beam
+  std::vector<std::uint8_t> current_;
+  std::vector<std::uint8_t> previous_;
+};
+
+}  // namespace laser_moving_obstacles

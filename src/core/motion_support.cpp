@@ -1,0 +1,56 @@
+#include "laser_moving_obstacles/core/motion_support.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace laser_moving_obstacles {
+
+void MotionSupport::reset() {
+  poses_.clear();
+  previous_beams_.clear();
+  current_.clear();
+  previous_.clear();
+}
+
+const std::vector<std::uint8_t>& MotionSupport::update(const ScanFeatures& current, double stamp,
+                                                       const Pose2& sensor_pose, double still_window,
+                                                       double max_shadow_speed,
+                                                       const RangeNoiseModel& noise) {
+  previous_.swap(current_);
+  const std::vector<SignificantPoint>& points = current.significant_points;
+  current_.resize(points.size());
+  if (!poses_.empty() && stamp < poses_.back().stamp) poses_.clear();
+  std::size_t expired = 0;
+  while (expired + 1 < poses_.size() && poses_[expired + 1].stamp <= stamp - still_window) ++expired;
+  poses_.erase(poses_.begin(), poses_.begin() + static_cast<long>(expired));
+  // The sensor's motion over the last still_window at least: until the history is that long,
+  // nothing tells a still sensor from a slow one.
+  const double span = poses_.empty() ? 0.0 : stamp - poses_.front().stamp;
+  const bool comparable = span > 0.0 && span >= still_window && previous_beams_.size() == current.points.size();
+  const Pose2 motion = comparable ? poses_.front().pose.inverse() * sensor_pose : Pose2();
+  const double translation = std::hypot(motion.x, motion.y);
+  const double rotation = std::abs(motion.yaw);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const SignificantPoint& point = points[k];
+    current_[k] = !point.apparent;
+    if (!point.apparent || !comparable || point.occluder_beam >= current.points.size()) continue;
+    // The sensor's own motion moves a shadow edge at range r by up to |t| + |yaw| r.
+    const double range = point.position.norm();
+    if (translation + rotation * range > max_shadow_speed * span) continue;
+    const Point2& occluder_now = current.points[point.occluder_beam];
+    const Point2& occluder_before = previous_beams_[point.occluder_beam];
+    if (!occluder_now.allFinite() || !occluder_before.allFinite()) continue;
+    const double occluder_range = occluder_now.norm();
+    const double allowance = 3.0 * std::sqrt(2.0) * noise.sigma(occluder_range);
+    if (std::abs(occluder_before.norm() - occluder_range) > allowance) continue;
+    // The beam next to the edge, now on the object, saw past the occluder before too.
+    const Point2& end_before = previous_beams_[point.beam];
+    if (end_before.allFinite() && end_before.norm() <= occluder_before.norm() + allowance) continue;
+    current_[k] = 1;
+  }
+  previous_beams_.assign(current.points.begin(), current.points.end());
+  poses_.push_back(StampedPose{stamp, sensor_pose});
+  return current_;
+}
+
+}  // namespace laser_moving_obstacles

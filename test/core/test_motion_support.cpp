@@ -1,0 +1,120 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include "laser_moving_obstacles/core/motion_support.h"
+#include "laser_moving_obstacles/core/scan_perception.h"
+#include "synthetic_scan.h"
+
+using namespace laser_moving_obstacles;
+using namespace laser_moving_obstacles::testing_support;
+
+namespace {
+
+constexpr double kScanPeriod = 0.025;   // s, 40 Hz
+constexpr double kWindow = 0.5;         // s
+constexpr double kMaxShadowSpeed = 0.045;  // m/s
+
+/// A wall 3 m ahead, partly hidden by a post 1.5 m ahead at lateral offset `post_y`.
+ScanFeatures wallBehindPost(double post_y, unsigned seed) {
+  SyntheticScanner scanner;
+  scanner.noise_sigma = 0.005;
+  scanner.seed = seed;
+  const std::vector<float> ranges =
+      scanner.scan({Shape::segment({3.0, -1.0}, {3.0, 1.0}), Shape::circle({1.5, post_y}, 0.1)});
+  ScanPerception perception;
+  return perception.process(ScanView(ranges, scanner.geometry));
+}
+
+/// Support flags of the last of `scans` scans, the post at post_y(k) and the sensor at pose(k).
+template <typename PostY, typename SensorPose>
+std::vector<std::uint8_t> lastSupport(int scans, PostY post_y, SensorPose pose, ScanFeatures* last = nullptr) {
+  MotionSupport support;
+  RangeNoiseModel noise;
+  std::vector<std::uint8_t> flags;
+  for (int k = 0; k < scans; ++k) {
+    const ScanFeatures features = wallBehindPost(post_y(k), static_cast<unsigned>(k + 1));
+    flags = support.update(features, 100.0 + k * kScanPeriod, pose(k), kWindow, kMaxShadowSpeed, noise);
+    if (last) *last = features;
+  }
+  return flags;
+}
+
+/// Indices of the apparent and of the real significant points.
+void splitByKind(const ScanFeatures& features, std::vector<std::size_t>& apparent, std::vector<std::size_t>& real) {
+  for (std::size_t k = 0; k < features.significant_points.size(); ++k)
+    (features.significant_points[k].apparent ? apparent : real).push_back(k);
+}
+
+const auto kStill = [](int) { return Pose2(); };
+const auto kPostStill = [](int) { return 0.3; };
+
+}  // namespace
+
+TEST(MotionSupport, ApparentEndsBehindAStillOccluderSupportMotionWhenTheSensorIsStill) {
+  ScanFeatures features;
+  const std::vector<std::uint8_t> flags = lastSupport(30, kPostStill, kStill, &features);
+  std::vector<std::size_t> apparent, real;
+  splitByKind(features, apparent, real);
+  ASSERT_EQ(apparent.size(), 2u);  // the wall's ends beside the post
+  ASSERT_EQ(flags.size(), features.significant_points.size());
+  for (std::size_t k : real) EXPECT_EQ(flags[k], 1) << k;
+  for (std::size_t k : apparent) EXPECT_EQ(flags[k], 1) << k;
+}
+
+TEST(MotionSupport, ApparentEndsDoNotSupportMotionBeforeTheSensorIsKnownStillForAWindow) {
+  ScanFeatures features;
+  const int scans = static_cast<int>(kWindow / kScanPeriod) - 2;  // less than one window
+  const std::vector<std::uint8_t> flags = lastSupport(scans, kPostStill, kStill, &features);
+  std::vector<std::size_t> apparent, real;
+  splitByKind(features, apparent, real);
+  ASSERT_EQ(apparent.size(), 2u);
+  for (std::size_t k : real) EXPECT_EQ(flags[k], 1) << k;
+  for (std::size_t k : apparent) EXPECT_EQ(flags[k], 0) << k;
+}
+
+TEST(MotionSupport, AMovingOccluderCastsAShadowThatSupportsNothing) {
+  // The post walks sideways at 0.5 m/s: its edges cross beams every scan.
+  ScanFeatures features;
+  const std::vector<std::uint8_t> flags =
+      lastSupport(25, [](int k) { return 0.3 - 0.5 * kScanPeriod * k; }, kStill, &features);
+  std::vector<std::size_t> apparent, real;
+  splitByKind(features, apparent, real);
+  ASSERT_EQ(apparent.size(), 2u);
+  for (std::size_t k : apparent) EXPECT_EQ(flags[k], 0) << k;
+}
+
+TEST(MotionSupport, AMovingSensorMovesEveryShadowEdge) {
+  // The scene is the same in the sensor frame, but the odometry says the sensor drives at
+  // 0.2 m/s (or turns at 0.05 rad/s): the shadow edges on the wall move with it.
+  for (const auto& pose : {std::function<Pose2(int)>([](int k) { return Pose2(0.2 * kScanPeriod * k, 0.0, 0.0); }),
+                           std::function<Pose2(int)>([](int k) { return Pose2(0.0, 0.0, 0.05 * kScanPeriod * k); })}) {
+    ScanFeatures features;
+    const std::vector<std::uint8_t> flags = lastSupport(30, kPostStill, pose, &features);
+    std::vector<std::size_t> apparent, real;
+    splitByKind(features, apparent, real);
+    ASSERT_EQ(apparent.size(), 2u);
+    for (std::size_t k : real) EXPECT_EQ(flags[k], 1) << k;
+    for (std::size_t k : apparent) EXPECT_EQ(flags[k], 0) << k;
+  }
+}
+
+TEST(MotionSupport, PreviousFlagsAreThoseOfThePreviousScanAndResetForgetsThem) {
+  MotionSupport support;
+  RangeNoiseModel noise;
+  std::vector<std::uint8_t> before;
+  for (int k = 0; k < 30; ++k) {
+    const ScanFeatures features = wallBehindPost(0.3, static_cast<unsigned>(k + 1));
+    if (k > 0) before = support.current();
+    support.update(features, 100.0 + k * kScanPeriod, Pose2(), kWindow, kMaxShadowSpeed, noise);
+  }
+  EXPECT_EQ(support.previous(), before);
+  support.reset();
+  const ScanFeatures features = wallBehindPost(0.3, 99);
+  const std::vector<std::uint8_t>& flags =
+      support.update(features, 101.0, Pose2(), kWindow, kMaxShadowSpeed, noise);
+  for (std::size_t k = 0; k < flags.size(); ++k)
+    EXPECT_EQ(flags[k], features.significant_points[k].apparent ? 0 : 1) << k;
+}
