@@ -97,11 +97,13 @@ void BM_LaserOdometry(benchmark::State& state) {
 }
 BENCHMARK(BM_LaserOdometry)->Unit(benchmark::kMicrosecond);
 
-/// Correspondence, displacement, tracking and grouping alone (the second half of the paper without
-/// ICP).
+/// Correspondence, motion support, displacement, tracking and grouping alone (the second half of
+/// the paper without ICP).
 void BM_MatchingAndTracking(benchmark::State& state) {
   const auto& features = perceived();
   lmo::SignificantPointMatcher matcher;
+  lmo::MotionSupport support;
+  const lmo::RangeNoiseModel noise;
   lmo::DisplacementEstimator estimator;
   lmo::ObjectTracker tracker;
   lmo::GroupTracker groups;
@@ -114,11 +116,14 @@ void BM_MatchingAndTracking(benchmark::State& state) {
       loop_offset += features.size() / kRate;
       tracker.reset();
       groups.reset();
+      support.reset();
     }
     const double stamp = loop_offset + k / kRate;
     const auto& previous = features[k - 1].significant_points;
     const auto& pairs = matcher.match(previous, lmo::Pose2(), features[k].significant_points, 0.21);
-    const auto& displacements = estimator.estimate(previous, matcher.movedPrevious(), features[k], pairs);
+    const auto& current_support = support.update(features[k], stamp, lmo::Pose2(), 0.5, 0.045, noise);
+    const auto& displacements = estimator.estimate(previous, matcher.movedPrevious(), features[k], pairs,
+                                                   &support.previous(), &current_support);
     objects = tracker.update(stamp, lmo::Pose2(), features[k], previous, pairs, displacements);
     groups.update(stamp, features[k], tracker.params(), objects);
     benchmark::DoNotOptimize(objects.data());
