@@ -164,11 +164,12 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
   std::size_t measured = 0, real = 0;
   member_ids_.clear();
   const double static_speed = motion.moving_speed * motion.static_speed_ratio;
-  bool any_moving = false, supported = false;
+  bool any_moving = false, supported = false, fast_member = false;
   for (const std::uint32_t i : group.members) {
     const TrackedObject& object = objects[i];
     member_ids_.push_back(object.id);
     any_moving |= object.state == ObstacleState::Moving;
+    fast_member |= object.gait_duration >= motion.window_duration && object.gait_speed > motion.moving_speed;
     supported |= object.state == ObstacleState::Moving ||
                  (object.gait_duration >= motion.min_observation_time && object.gait_speed > static_speed);
     if (object.latest_sample.stamp != stamp) continue;
@@ -202,10 +203,15 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
   // A member MOVING by its own points has shown the motion significant and real: the group then
   // only has to move at all (the lower, holding threshold). Legs hide each other's ends, so a
   // walking person's displacements are often apparent: once shown moving, apparent ones keep it so.
+  // Without such a member the group must pass the whole test on its own displacements (the
+  // midpoint of the legs scatters less than either leg, whose swing and stance the significance
+  // test counts as noise), and a member must have travelled faster than moving_speed over at
+  // least a window by its own track.
   const ObstacleState previous = group.motion.state;
-  const ObstacleState evidence = any_moving ? ObstacleState::Moving : previous;
+  ObstacleState evidence = any_moving ? ObstacleState::Moving : previous;
   group.motion = track.history.classify(motion, stamp, group.position, track.first_seen,
                                         track.observations, evidence, false);
+  if (group.motion.state == ObstacleState::Moving && fast_member) evidence = ObstacleState::Moving;
   // Grouping only carries motion that a member's own points show, now or, through members too
   // young to tell (legs seen again), within the memory.
   if (supported) track.last_supported = stamp;

@@ -128,18 +128,43 @@ TEST_F(GroupTrackerTest, AnObjectThatStoodStillOverTheGaitCycleIsNotCarriedAlong
 }
 
 TEST_F(GroupTrackerTest, AGroupWithoutAMovingMemberNeverMoves) {
-  // Both objects' displacements say 1 m/s, but neither is MOVING by its own track (its centroid
-  // stays, its points are apparent...): grouping adds no motion.
+  // Both objects' displacements say 1 m/s, but neither is MOVING by its own track and neither
+  // has travelled faster than moving_speed over its own track (its centroid stayed while its
+  // points slid): grouping adds no motion.
   std::vector<TrackedObject> objects;
   for (int k = 0; k < 40; ++k) {
     const double x = (k + 1) * kScanPeriod * 1.0;
     objects = scan((k + 1) * kScanPeriod,
-                   {{1, Eigen::Vector2d(x, 0.1), Eigen::Vector2d(0.025, 0.0), ObstacleState::Static, 1.0},
-                    {2, Eigen::Vector2d(x, -0.1), Eigen::Vector2d(0.025, 0.0), ObstacleState::Static, 1.0}});
+                   {{1, Eigen::Vector2d(x, 0.1), Eigen::Vector2d(0.025, 0.0), ObstacleState::Static, 0.25},
+                    {2, Eigen::Vector2d(x, -0.1), Eigen::Vector2d(0.025, 0.0), ObstacleState::Static, 0.25}});
     ASSERT_EQ(groups_.groups().size(), 1u);
     EXPECT_NE(groups_.groups()[0].motion.state, ObstacleState::Moving) << "scan " << k;
   }
   for (const TrackedObject& object : objects) EXPECT_EQ(object.state, ObstacleState::Static);
+}
+
+TEST_F(GroupTrackerTest, AGroupMovesByItsOwnDisplacementsWhenAMemberTravelledFastOverAWindow) {
+  // Neither leg passes the MOVING test over its own window (a leg's swing and stance scatter its
+  // displacements), but each has travelled at 1 m/s over its track, and the midpoint of the two
+  // moves steadily: the group is MOVING, and so are its legs. A member whose track is shorter
+  // than the window does not count yet.
+  for (const double track_duration : {1.2, 0.3}) {
+    groups_.reset();
+    Walker walker;
+    std::vector<TrackedObject> objects;
+    for (int k = 0; k < 40; ++k) {
+      const Eigen::Vector2d left = walker.left, right = walker.right;
+      walker.advance(kScanPeriod);
+      objects = scan((k + 1) * kScanPeriod,
+                     {{1, walker.left, walker.left - left, ObstacleState::Static, 1.0, track_duration},
+                      {2, walker.right, walker.right - right, ObstacleState::Static, 1.0, track_duration}});
+    }
+    ASSERT_EQ(groups_.groups().size(), 1u);
+    const bool long_enough = track_duration >= rules_.window_duration;
+    EXPECT_EQ(groups_.groups()[0].motion.state == ObstacleState::Moving, long_enough) << track_duration;
+    for (const TrackedObject& object : objects)
+      EXPECT_EQ(object.state == ObstacleState::Moving, long_enough) << "leg " << object.id << ", " << track_duration;
+  }
 }
 
 TEST_F(GroupTrackerTest, TheGroupKeepsItsIdWhenLegTracksRestart) {

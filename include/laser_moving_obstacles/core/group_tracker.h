@@ -46,9 +46,11 @@ struct ObjectGroup {
 /// motion is classified by the same rules as an object's, and while it is MOVING every member
 /// that has itself moved over the last gait cycle is MOVING too, with the group's velocity.
 ///
-/// A group only becomes MOVING while one of its members is MOVING by its own track, so grouping
-/// never makes anything move that its own points do not show moving; an object that stood still
-/// over the whole gait cycle (a chair leg the person passes) is never carried along.
+/// A group only becomes MOVING while one of its members is MOVING by its own track, or passes the
+/// MOVING test on its own displacements while a member has travelled faster than moving_speed
+/// over a window by its own track, so grouping never makes anything move that its own points do
+/// not show moving; an object that stood still over the whole gait cycle (a chair leg the person
+/// passes) is never carried along.
 class GroupTracker {
  public:
   explicit GroupTracker(const GroupTrackerParams& params = GroupTrackerParams()) : params_(params) {}
