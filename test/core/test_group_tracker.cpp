@@ -79,20 +79,25 @@ struct Walker {
       left_swings = !left_swings;
     }
   }
+
+  /// Advances one scan and says what the ObjectTracker would of the legs (ids 1 and 2), each at
+  /// 1 m/s over a track of `gait_duration`: the swinging one MOVING by its own track when
+  /// `swing_is_moving`, every other STATIC.
+  std::vector<ObjectSays> step(bool swing_is_moving, double gait_duration = 1.2) {
+    const Eigen::Vector2d left_before = left, right_before = right;
+    advance(kScanPeriod);
+    const ObstacleState swinging = swing_is_moving ? ObstacleState::Moving : ObstacleState::Static;
+    return {{1, left, left - left_before, left_swings ? swinging : ObstacleState::Static, 1.0, gait_duration},
+            {2, right, right - right_before, left_swings ? ObstacleState::Static : swinging, 1.0, gait_duration}};
+  }
 };
 
 TEST_F(GroupTrackerTest, StandingLegOfAWalkingPersonIsMovingWithItsGroup) {
   Walker walker;
   std::vector<TrackedObject> objects;
-  for (int k = 0; k < 60; ++k) {
-    const Eigen::Vector2d left = walker.left, right = walker.right;
-    walker.advance(kScanPeriod);
-    // By their own tracks the swinging leg is MOVING and the standing one STATIC, but both moved
-    // over the last gait cycle.
-    objects = scan((k + 1) * kScanPeriod,
-                   {{1, walker.left, walker.left - left, walker.left_swings ? ObstacleState::Moving : ObstacleState::Static, 1.0},
-                    {2, walker.right, walker.right - right, walker.left_swings ? ObstacleState::Static : ObstacleState::Moving, 1.0}});
-  }
+  // By their own tracks the swinging leg is MOVING and the standing one STATIC, but both moved
+  // over the last gait cycle.
+  for (int k = 0; k < 60; ++k) objects = scan((k + 1) * kScanPeriod, walker.step(true));
   ASSERT_EQ(groups_.groups().size(), 1u);
   const ObjectGroup& person = groups_.groups()[0];
   EXPECT_EQ(person.motion.state, ObstacleState::Moving);
@@ -152,13 +157,7 @@ TEST_F(GroupTrackerTest, AGroupMovesByItsOwnDisplacementsWhenAMemberTravelledFas
     groups_.reset();
     Walker walker;
     std::vector<TrackedObject> objects;
-    for (int k = 0; k < 40; ++k) {
-      const Eigen::Vector2d left = walker.left, right = walker.right;
-      walker.advance(kScanPeriod);
-      objects = scan((k + 1) * kScanPeriod,
-                     {{1, walker.left, walker.left - left, ObstacleState::Static, 1.0, track_duration},
-                      {2, walker.right, walker.right - right, ObstacleState::Static, 1.0, track_duration}});
-    }
+    for (int k = 0; k < 40; ++k) objects = scan((k + 1) * kScanPeriod, walker.step(false, track_duration));
     ASSERT_EQ(groups_.groups().size(), 1u);
     const bool long_enough = track_duration >= rules_.window_duration;
     EXPECT_EQ(groups_.groups()[0].motion.state == ObstacleState::Moving, long_enough) << track_duration;

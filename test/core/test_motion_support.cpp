@@ -42,10 +42,16 @@ std::vector<std::uint8_t> lastSupport(int scans, PostY post_y, SensorPose pose, 
   return flags;
 }
 
-/// Indices of the apparent and of the real significant points.
-void splitByKind(const ScanFeatures& features, std::vector<std::size_t>& apparent, std::vector<std::size_t>& real) {
-  for (std::size_t k = 0; k < features.significant_points.size(); ++k)
-    (features.significant_points[k].apparent ? apparent : real).push_back(k);
+/// Every real point supports motion; the wall's two apparent ends beside the post do or do not.
+void expectSupport(const std::vector<std::uint8_t>& flags, const ScanFeatures& features, bool apparent_supported) {
+  ASSERT_EQ(flags.size(), features.significant_points.size());
+  std::size_t apparent = 0;
+  for (std::size_t k = 0; k < flags.size(); ++k) {
+    const bool is_apparent = features.significant_points[k].apparent;
+    apparent += is_apparent;
+    EXPECT_EQ(flags[k], !is_apparent || apparent_supported ? 1 : 0) << "point " << k;
+  }
+  EXPECT_EQ(apparent, 2u);
 }
 
 const auto kStill = [](int) { return Pose2(); };
@@ -56,23 +62,14 @@ const auto kPostStill = [](int) { return 0.3; };
 TEST(MotionSupport, ApparentEndsBehindAStillOccluderSupportMotionWhenTheSensorIsStill) {
   ScanFeatures features;
   const std::vector<std::uint8_t> flags = lastSupport(30, kPostStill, kStill, &features);
-  std::vector<std::size_t> apparent, real;
-  splitByKind(features, apparent, real);
-  ASSERT_EQ(apparent.size(), 2u);  // the wall's ends beside the post
-  ASSERT_EQ(flags.size(), features.significant_points.size());
-  for (std::size_t k : real) EXPECT_EQ(flags[k], 1) << k;
-  for (std::size_t k : apparent) EXPECT_EQ(flags[k], 1) << k;
+  expectSupport(flags, features, true);
 }
 
 TEST(MotionSupport, ApparentEndsDoNotSupportMotionBeforeTheSensorIsKnownStillForAWindow) {
   ScanFeatures features;
   const int scans = static_cast<int>(kWindow / kScanPeriod) - 2;  // less than one window
   const std::vector<std::uint8_t> flags = lastSupport(scans, kPostStill, kStill, &features);
-  std::vector<std::size_t> apparent, real;
-  splitByKind(features, apparent, real);
-  ASSERT_EQ(apparent.size(), 2u);
-  for (std::size_t k : real) EXPECT_EQ(flags[k], 1) << k;
-  for (std::size_t k : apparent) EXPECT_EQ(flags[k], 0) << k;
+  expectSupport(flags, features, false);
 }
 
 TEST(MotionSupport, AMovingOccluderCastsAShadowThatSupportsNothing) {
@@ -80,10 +77,7 @@ TEST(MotionSupport, AMovingOccluderCastsAShadowThatSupportsNothing) {
   ScanFeatures features;
   const std::vector<std::uint8_t> flags =
       lastSupport(25, [](int k) { return 0.3 - 0.5 * kScanPeriod * k; }, kStill, &features);
-  std::vector<std::size_t> apparent, real;
-  splitByKind(features, apparent, real);
-  ASSERT_EQ(apparent.size(), 2u);
-  for (std::size_t k : apparent) EXPECT_EQ(flags[k], 0) << k;
+  expectSupport(flags, features, false);
 }
 
 TEST(MotionSupport, AMovingSensorMovesEveryShadowEdge) {
@@ -93,11 +87,7 @@ TEST(MotionSupport, AMovingSensorMovesEveryShadowEdge) {
                            std::function<Pose2(int)>([](int k) { return Pose2(0.0, 0.0, 0.05 * kScanPeriod * k); })}) {
     ScanFeatures features;
     const std::vector<std::uint8_t> flags = lastSupport(30, kPostStill, pose, &features);
-    std::vector<std::size_t> apparent, real;
-    splitByKind(features, apparent, real);
-    ASSERT_EQ(apparent.size(), 2u);
-    for (std::size_t k : real) EXPECT_EQ(flags[k], 1) << k;
-    for (std::size_t k : apparent) EXPECT_EQ(flags[k], 0) << k;
+    expectSupport(flags, features, false);
   }
 }
 
@@ -113,8 +103,5 @@ TEST(MotionSupport, PreviousFlagsAreThoseOfThePreviousScanAndResetForgetsThem) {
   EXPECT_EQ(support.previous(), before);
   support.reset();
   const ScanFeatures features = wallBehindPost(0.3, 99);
-  const std::vector<std::uint8_t>& flags =
-      support.update(features, 101.0, Pose2(), kWindow, kMaxShadowSpeed, noise);
-  for (std::size_t k = 0; k < flags.size(); ++k)
-    EXPECT_EQ(flags[k], features.significant_points[k].apparent ? 0 : 1) << k;
+  expectSupport(support.update(features, 101.0, Pose2(), kWindow, kMaxShadowSpeed, noise), features, false);
 }
