@@ -31,12 +31,16 @@ void MotionDetector::setParams(const MotionDetectorParams& params) {
 
 void MotionDetector::reset() {
   odometry_.reset();
+  forgetTracks();
+  has_previous_ = false;
+}
+
+void MotionDetector::forgetTracks() {
   tracker_.reset();
   groups_.reset();
   static_surfaces_.reset();
   motion_support_.reset();
   previous_points_.clear();
-  has_previous_ = false;
 }
 
 // Points that drift along a surface which stays put do not make it move: an object is only
@@ -86,11 +90,7 @@ const DetectionResult& MotionDetector::process(const ScanFeatures& features, dou
     reset();
     result_.reset = DetectorReset::TimeWentBackwards;
   } else if (stamp - previous_stamp_ > params_.max_scan_interval) {
-    tracker_.reset();
-    groups_.reset();
-    static_surfaces_.reset();
-    motion_support_.reset();
-    previous_points_.clear();
+    forgetTracks();
     result_.reset = DetectorReset::LongGap;
   }
   const double interval = has_previous_ ? stamp - previous_stamp_ : 0.0;
@@ -107,13 +107,9 @@ const DetectionResult& MotionDetector::process(const ScanFeatures& features, dou
       matcher_.match(previous_points_, motion, features.significant_points, gate);
   const Clock::time_point correspondence_done = Clock::now();
 
-  // A shadow edge that the sensor's own motion moves at under a quarter of the speed that keeps
-  // an object MOVING cannot make anything MOVING.
-  const MotionClassificationParams& classification = params_.tracker;
-  const double max_shadow_speed = 0.25 * classification.moving_speed * classification.static_speed_ratio;
   const std::vector<std::uint8_t>& current_support =
-      motion_support_.update(features, stamp, result_.odometry.pose, classification.window_duration,
-                             max_shadow_speed, params_.range_noise);
+      motion_support_.update(features, stamp, result_.odometry.pose, params_.tracker.window_duration,
+                             maxShadowSpeed(params_.tracker), params_.range_noise);
   const std::vector<ObjectDisplacement>& displacements =
       displacement_.estimate(previous_points_, matcher_.movedPrevious(), features, pairs,
                              &motion_support_.previous(), &current_support);

@@ -120,18 +120,16 @@ const std::vector<TrackedObject>& ObjectTracker::update(
   // Objects and tracks whose pairs point to more than one partner split or merged: their centroid
   // jumps without the object moving.
   reshaped_objects_.assign(object_count, 0);
-  std::vector<std::uint8_t> reshaped_tracks(tracks_.size(), 0);
-  std::vector<std::int32_t> object_partner(object_count, -1), track_partner(tracks_.size(), -1);
+  // votes_ holds each (object, track) pair once: more than one vote per object or per track is a
+  // merge or a split.
+  object_votes_.assign(object_count, 0);
+  track_votes_.assign(tracks_.size(), 0);
   for (const Vote& vote : votes_) {
-    if (object_partner[vote.object] >= 0 && object_partner[vote.object] != static_cast<std::int32_t>(vote.track))
-      reshaped_objects_[vote.object] = 1;
-    object_partner[vote.object] = static_cast<std::int32_t>(vote.track);
-    if (track_partner[vote.track] >= 0 && track_partner[vote.track] != static_cast<std::int32_t>(vote.object))
-      reshaped_tracks[vote.track] = 1;
-    track_partner[vote.track] = static_cast<std::int32_t>(vote.object);
+    ++object_votes_[vote.object];
+    ++track_votes_[vote.track];
   }
   for (const Vote& vote : votes_)
-    if (reshaped_tracks[vote.track]) reshaped_objects_[vote.object] = 1;
+    if (object_votes_[vote.object] > 1 || track_votes_[vote.track] > 1) reshaped_objects_[vote.object] = 1;
 
   objects_.resize(object_count);
   for (std::uint32_t object = 0; object < object_count; ++object) {

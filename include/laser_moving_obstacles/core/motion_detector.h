@@ -93,6 +93,8 @@ class MotionDetector {
   /// Reports STATIC the MOVING objects (those MOVING by their own displacements, or the members
   /// raised by their group) that lie where earlier scans saw a surface.
   void checkStaticSurfaces(const ScanFeatures& features, double stamp, bool group_members);
+  /// Forgets tracks, groups and the scans kept for comparison; the odometry goes on.
+  void forgetTracks();
 
   MotionDetectorParams params_;
   LaserOdometry odometry_;

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "laser_moving_obstacles/core/motion_classification.h"
 #include "laser_moving_obstacles/core/pose2.h"
 #include "laser_moving_obstacles/core/range_noise_model.h"
 #include "laser_moving_obstacles/core/scan_features.h"
@@ -16,6 +17,13 @@ namespace laser_moving_obstacles {
 /// as its object does (a leg walking out from behind a chair leg, seen by a standing robot): it
 /// then supports motion as a real point does. Its displacement is still the projection of
 /// eqs. 12-14; only its support changes.
+/// m/s, the drift of a shadow edge the sensor's own motion may cause for an apparent point still
+/// to support motion: a quarter of the speed that keeps an object MOVING, so that it cannot make
+/// anything MOVING.
+inline double maxShadowSpeed(const MotionClassificationParams& rules) {
+  return 0.25 * rules.moving_speed * rules.static_speed_ratio;
+}
+
 class MotionSupport {
  public:
   /// Per significant point of `current` (scan at `stamp`, s, from the sensor at `sensor_pose` in

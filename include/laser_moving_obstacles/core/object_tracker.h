@@ -91,6 +91,8 @@ class ObjectTracker {
   std::vector<std::int32_t> object_track_;  ///< per current object: continued track, or -1
   std::vector<std::uint8_t> track_taken_;
   std::vector<std::uint8_t> reshaped_objects_;  ///< per current object: split or merged this scan
+  std::vector<std::uint32_t> object_votes_;     ///< per current object: tracks it has pairs with
+  std::vector<std::uint32_t> track_votes_;      ///< per previous track: objects it has pairs with
   std::vector<TrackedObject> objects_;
 };
 

@@ -71,6 +71,18 @@ def truth_of(simulated_bag):
     return [sensor_frame_objects(message, truth=True) for message in messages]
 
 
+def simulated_run_pairs(world_name, folder, duration, seed, scan_rate=40.0):
+    """Simulates `duration` s of a shipped world into `folder`, runs the detector over it and
+    returns its scans paired with the ground truth; every scan must have been evaluated."""
+    from laser_moving_obstacles.evaluation.objects import pair_scans
+    simulated = simulate(world_name, pathlib.Path(folder) / 'sim.bag', duration, seed)
+    run_detector(simulated, pathlib.Path(folder) / 'run.bag')
+    _, detections = detections_of(pathlib.Path(folder) / 'run.bag')
+    pairs = pair_scans(detections, truth_of(simulated), MAX_TIME_DIFFERENCE)
+    assert len(pairs) == pytest.approx(duration * scan_rate, abs=2), 'not every scan was evaluated'
+    return pairs
+
+
 def moving_reports_on_static_things(pairs, clearance, settle):
     """Per scan, (MOVING detections farther than `clearance` (m) from every object that moves at
     some time of the run: structure reported as moving; MOVING detections within `clearance` of

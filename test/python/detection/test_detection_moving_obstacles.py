@@ -4,8 +4,7 @@ starting to move and stays so while moving; walls and furniture are never MOVING
 the person once they have stood still for as long."""
 import pytest
 
-from detection_runs import (MAX_TIME_DIFFERENCE, detections_of, moving_reports_on_static_things,
-                            run_detector, simulate, truth_of)
+from detection_runs import moving_reports_on_static_things, simulated_run_pairs
 
 MAX_ONSET_LATENCY = 0.5   # s
 MIN_COVERAGE = 0.9        # of the scans the person is visible and was seen moving MAX_ONSET_LATENCY ago
@@ -36,15 +35,9 @@ FAR_START = 'the person starts 7 m away between chairs (issue 4)'
 def evaluations(tmp_path_factory):
     """(pairs, onset latencies, coverage) per scene, computed once for the module."""
     from laser_moving_obstacles.evaluation.detection import moving_coverage, onset_latencies
-    from laser_moving_obstacles.evaluation.objects import pair_scans
     results = {}
     for scene, (world, duration) in WORLDS.items():
-        folder = tmp_path_factory.mktemp(scene)
-        simulated = simulate(world, folder / 'sim.bag', duration, SEED)
-        run_detector(simulated, folder / 'run.bag')
-        _, detections = detections_of(folder / 'run.bag')
-        pairs = pair_scans(detections, truth_of(simulated), MAX_TIME_DIFFERENCE)
-        assert len(pairs) == pytest.approx(duration * 40, abs=2)
+        pairs = simulated_run_pairs(world, tmp_path_factory.mktemp(scene), duration, SEED)
         coverage = moving_coverage(pairs, GATE, MAX_ONSET_LATENCY)['coverage']
         results[scene] = (pairs, onset_latencies(pairs, GATE), coverage)
     return results
@@ -67,12 +60,8 @@ def test_person_moving_within_half_a_second_seen_from_a_standing_robot(evaluatio
 @pytest.mark.parametrize('seed', OTHER_SEEDS)
 def test_person_moving_within_half_a_second_seen_from_a_standing_robot_at_other_seeds(tmp_path, seed):
     from laser_moving_obstacles.evaluation.detection import onset_latencies
-    from laser_moving_obstacles.evaluation.objects import pair_scans
     world, duration = WORLDS['static_robot']
-    simulated = simulate(world, tmp_path / 'sim.bag', duration, seed)
-    run_detector(simulated, tmp_path / 'run.bag')
-    _, detections = detections_of(tmp_path / 'run.bag')
-    latency = onset_latencies(pair_scans(detections, truth_of(simulated), MAX_TIME_DIFFERENCE), GATE)
+    latency = onset_latencies(simulated_run_pairs(world, tmp_path, duration, seed), GATE)
     assert latency['onsets'] >= 2 and latency['detected_onsets'] == latency['onsets'], latency['events']
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 

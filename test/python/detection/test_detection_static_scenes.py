@@ -3,7 +3,7 @@ every MOVING report is false. Issue 4: at most 1 false MOVING object per 1000 sc
 robot driving through the scene on a loosely mounted scanner."""
 import pytest
 
-from detection_runs import MAX_TIME_DIFFERENCE, detections_of, run_detector, simulate, truth_of
+from detection_runs import simulated_run_pairs
 
 MAX_FALSE_MOVING_PER_1000_SCANS = 1.0
 SEED = 11
@@ -13,13 +13,7 @@ DRIVING_SEEDS = (SEED, 2)
 
 def false_moving(tmp_path, world, duration, seed=SEED):
     from laser_moving_obstacles.evaluation.detection import false_moving_in_static_scenes
-    from laser_moving_obstacles.evaluation.objects import pair_scans
-    simulated = simulate(world, tmp_path / 'sim.bag', duration, seed)
-    run_detector(simulated, tmp_path / 'run.bag')
-    _, detections = detections_of(tmp_path / 'run.bag')
-    pairs = pair_scans(detections, truth_of(simulated), MAX_TIME_DIFFERENCE)
-    assert len(pairs) == pytest.approx(duration * 40, abs=2)   # every 40 Hz scan evaluated
-    return false_moving_in_static_scenes(pairs)
+    return false_moving_in_static_scenes(simulated_run_pairs(world, tmp_path, duration, seed))
 
 
 def test_static_robot_in_a_static_scene_reports_nothing_moving(tmp_path):
