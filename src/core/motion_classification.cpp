@@ -28,6 +28,42 @@ MotionEstimate unobserved() {
 
 }  // namespace
 
+MotionHistory::VelocityTrend MotionHistory::velocityTrend(const WindowMotion& window,
+                                                         double min_significance) const {
+  // Least squares of the samples' velocities, weighted by their durations, on a line in time:
+  // d_i = (v + a (t_i - t_mean)) dt_i. The line keeps the window's mean velocity v = sum / duration.
+  VelocityTrend trend;
+  if (window.count == 0 || window.duration <= 0.0) return trend;
+  for (std::size_t i = window.first; i < samples_.size(); ++i)
+    trend.mean_time += samples_[i].duration * samples_[i].stamp;
+  trend.mean_time /= window.duration;
+  if (window.count < 4) return trend;
+  const double mean_time = trend.mean_time;
+  Eigen::Vector2d numerator = Eigen::Vector2d::Zero();
+  double denominator = 0.0, lever_squares = 0.0;
+  for (std::size_t i = window.first; i < samples_.size(); ++i) {
+    const double lever = samples_[i].stamp - mean_time;
+    numerator += lever * samples_[i].displacement;
+    denominator += samples_[i].duration * lever * lever;
+    lever_squares += lever * lever;
+  }
+  if (denominator <= 0.0) return trend;
+  const Eigen::Vector2d velocity = window.sum / window.duration;
+  const Eigen::Vector2d acceleration = numerator / denominator;
+  if (acceleration.dot(velocity) <= 0.0) return trend;
+  // Its standard deviation from the scatter about the line (two components, two parameters).
+  double residual_squares = 0.0;
+  for (std::size_t i = window.first; i < samples_.size(); ++i) {
+    const double lever = samples_[i].stamp - mean_time;
+    const Eigen::Vector2d expected = (velocity + acceleration * lever) * samples_[i].duration;
+    residual_squares += (samples_[i].displacement - expected).squaredNorm();
+  }
+  const double sample_variance = residual_squares / (2.0 * static_cast<double>(window.count - 2));
+  const double acceleration_sigma = std::sqrt(sample_variance * lever_squares) / denominator;
+  if (acceleration.norm() > min_significance * acceleration_sigma) trend.acceleration = acceleration;
+  return trend;
+}
+
 void MotionHistory::shiftStartPositions(const Eigen::Vector2d& jump) {
   for (DisplacementSample& sample : samples_) sample.start_position += jump;
 }
@@ -96,12 +132,20 @@ MotionEstimate MotionHistory::classify(const MotionClassificationParams& params,
   // are matched scan after scan the displacements are differences of positions and their noise
   // cancels in the sum (C1 = -C0 / 2 gives Cov = C0), when the matched points change it does not
   // (C1 = 0 gives n C0). Never below the noise of the window's two end positions, 2 sigma^2.
+  // The residuals are taken about a velocity that grows linearly over the window where the track
+  // speeds up significantly (a person setting off, a leg starting its swing): that change of
+  // speed is motion, not noise. A centroid that slides while an occluded object is revealed slows
+  // down instead, and a trend that the scatter does not show is left out.
   const Eigen::Vector2d velocity = sum / duration;
+  VelocityTrend trend = velocityTrend(window, params.min_speed_significance);
+  if (paper_mode) trend.acceleration.setZero();
   Eigen::Matrix2d lag0 = Eigen::Matrix2d::Zero(), lag1 = Eigen::Matrix2d::Zero();
   Eigen::Vector2d previous_residual = Eigen::Vector2d::Zero();
   for (std::size_t i = window.first; i < samples_.size(); ++i) {
     const DisplacementSample& sample = samples_[i];
-    const Eigen::Vector2d residual = sample.displacement - velocity * sample.duration;
+    const Eigen::Vector2d expected =
+        (velocity + trend.acceleration * (sample.stamp - trend.mean_time)) * sample.duration;
+    const Eigen::Vector2d residual = sample.displacement - expected;
     lag0 += residual * residual.transpose();
     if (i > window.first)
       lag1 += 0.5 * (residual * previous_residual.transpose() + previous_residual * residual.transpose());

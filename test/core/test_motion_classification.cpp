@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "laser_moving_obstacles/core/motion_classification.h"
 
 namespace laser_moving_obstacles {
@@ -71,6 +73,71 @@ TEST(MotionHistory, ApparentDisplacementsHoldAMovingTrackOnlyWhenAllowed) {
   EXPECT_EQ(history.classify(params, 0.5, now, 0.0, 20, ObstacleState::Moving).state, ObstacleState::Static);
   EXPECT_EQ(history.classify(params, 0.5, now, 0.0, 20, ObstacleState::Moving, false).state, ObstacleState::Moving);
   EXPECT_EQ(history.classify(params, 0.5, now, 0.0, 20, ObstacleState::Static, false).state, ObstacleState::Static);
+}
+
+/// A track whose speed along x changes linearly from `first_speed` to `last_speed` (m/s) over
+/// `scans` scans, each displacement off by +-2 mm in turn.
+MotionHistory rampOf(double first_speed, double last_speed, int scans) {
+  MotionHistory history;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  for (int k = 0; k < scans; ++k) {
+    const double speed = first_speed + (last_speed - first_speed) * (k + 0.5) / scans;
+    DisplacementSample sample;
+    sample.stamp = (k + 1) * kScanPeriod;
+    sample.duration = kScanPeriod;
+    sample.displacement = Eigen::Vector2d(speed * kScanPeriod + (k % 2 ? 0.002 : -0.002), 0.0);
+    sample.real = true;
+    sample.start_position = position;
+    position += sample.displacement;
+    history.add(sample);
+  }
+  return history;
+}
+
+TEST(MotionHistory, SpeedingUpIsMotionNotNoise) {
+  // A person setting off: from standing to 1.2 m/s over the window. Its velocity is as certain as
+  // that of a track at constant speed with the same scatter; a track slowing down from 1.2 m/s to
+  // a stop (an occluded object's centroid sliding while it is revealed) counts its change of speed
+  // as noise.
+  const MotionClassificationParams params;
+  const int scans = 20;
+  const double now = scans * kScanPeriod;
+  const auto classify = [&](const MotionHistory& history) {
+    return history.classify(params, now, Eigen::Vector2d(0.3, 0.0), 0.0, scans, ObstacleState::Static);
+  };
+  const MotionEstimate setting_off = classify(rampOf(0.0, 1.2, scans));
+  const MotionEstimate stopping = classify(rampOf(1.2, 0.0, scans));
+  const MotionEstimate steady = classify(rampOf(0.6, 0.6, scans));
+  EXPECT_NEAR(setting_off.velocity.x(), 0.6, 1e-9);
+  EXPECT_NEAR(stopping.velocity.x(), 0.6, 1e-9);
+  const double setting_off_sigma = std::sqrt(setting_off.velocity_covariance(0, 0));
+  const double stopping_sigma = std::sqrt(stopping.velocity_covariance(0, 0));
+  const double steady_sigma = std::sqrt(steady.velocity_covariance(0, 0));
+  EXPECT_NEAR(setting_off_sigma, steady_sigma, 0.1 * steady_sigma);
+  EXPECT_GT(stopping_sigma, 2.0 * setting_off_sigma);
+}
+
+TEST(MotionHistory, ASpeedUpHiddenInTheScatterStaysNoise) {
+  // Displacements 2 cm off in turn hide a speed-up from 0.25 to 0.35 m/s: it is judged like the
+  // same displacements in reverse order, slowing down, whose change of speed counts as noise.
+  const MotionClassificationParams params;
+  const auto sigma = [&](bool reversed) {
+    MotionHistory history;
+    for (int k = 0; k < 20; ++k) {
+      const int j = reversed ? 19 - k : k;
+      DisplacementSample sample;
+      sample.stamp = (k + 1) * kScanPeriod;
+      sample.duration = kScanPeriod;
+      const double speed = 0.25 + 0.1 * (j + 0.5) / 20;
+      sample.displacement = Eigen::Vector2d(speed * kScanPeriod + (j % 2 ? 0.02 : -0.02), 0.0);
+      sample.real = true;
+      history.add(sample);
+    }
+    const MotionEstimate estimate =
+        history.classify(params, 0.5, Eigen::Vector2d(0.15, 0.0), 0.0, 20, ObstacleState::Static);
+    return std::sqrt(estimate.velocity_covariance.trace());
+  };
+  EXPECT_NEAR(sigma(false), sigma(true), 1e-9);
 }
 
 TEST(MotionHistory, ExpiryKeepsTheGaitCycle) {

@@ -101,6 +101,15 @@ class MotionHistory {
                           bool hold_needs_real = true) const;
 
  private:
+  /// A velocity changing linearly over a window: v + acceleration (t - mean_time).
+  struct VelocityTrend {
+    double mean_time = 0.0;  ///< s, duration-weighted mean stamp of the window's samples
+    Eigen::Vector2d acceleration = Eigen::Vector2d::Zero();  ///< m/s^2
+  };
+  /// The window's mean stamp, and its acceleration where the track speeds up along its motion by
+  /// more than `min_significance` standard deviations of the fit (zero elsewhere).
+  VelocityTrend velocityTrend(const WindowMotion& window, double min_significance) const;
+
   std::vector<DisplacementSample> samples_;
 };
 
