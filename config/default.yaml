@@ -40,7 +40,7 @@ tf_ownership_wait: 0.5         # s of scans to look for another publisher before
 
 # Matching of significant points between scans (Fig. 21)
 match_distance: 0.15           # m, pairing gate for a static point
-max_object_speed: 2.5          # m/s, the gate grows by this times the scan interval
+max_object_speed: 2.5          # m/s, fastest object: the gate grows by this times the scan interval; faster displacements are changes of shape
 max_match_distance: 1.0        # m, largest gate
 max_scan_interval: 5.0         # s, a longer gap restarts tracking
 static_surface_fraction: 0.5   # a MOVING object lying this much where the scan one window earlier saw a surface is STATIC

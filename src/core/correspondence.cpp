@@ -30,6 +30,18 @@ using KdTreeIndex = nanoflann::KDTreeSingleIndexAdaptor<
 
 constexpr std::size_t kNeighbours = 2;  // Fig. 21: the two closest points
 
+/// 0: an object's first end, 1: its last end, 2: a point inside its outline.
+int roleOf(SignificantPointKind kind) {
+  switch (kind) {
+    case SignificantPointKind::FirstOutline:
+      return 0;
+    case SignificantPointKind::LastOutline:
+      return 1;
+    default:
+      return 2;
+  }
+}
+
 }  // namespace
 
 struct SignificantPointMatcher::KdTree {
@@ -47,7 +59,7 @@ SignificantPointMatcher::~SignificantPointMatcher() = default;
 
 const std::vector<SignificantPointPair>& SignificantPointMatcher::match(
     const std::vector<SignificantPoint>& previous, const Pose2& motion,
-    const std::vector<SignificantPoint>& current, double gate_distance) {
+    const std::vector<SignificantPoint>& current, double gate_distance, PointRoles roles) {
   pairs_.clear();
   candidates_.clear();
   moved_previous_.resize(previous.size());
@@ -70,6 +82,8 @@ const std::vector<SignificantPointPair>& SignificantPointMatcher::match(
                                                      neighbour_distance_squared);
     for (std::size_t k = 0; k < found; ++k) {
       if (!(neighbour_distance_squared[k] <= gate_squared)) continue;
+      if (roles == PointRoles::Same && roleOf(previous[neighbour_index[k]].kind) != roleOf(current[c].kind))
+        continue;
       SignificantPointPair pair;
       pair.previous = neighbour_index[k];
       pair.current = static_cast<std::uint32_t>(c);

@@ -75,8 +75,8 @@ std::string describeDetectorParamsProblem(const DetectorParams& params) {
 
   const MotionDetectorParams& d = params.detection;
   check.require(positive(d.match_distance), "match_distance", d.match_distance, "must be > 0 m");
-  check.require(nonNegative(d.max_object_speed), "max_object_speed",
-                d.max_object_speed, "must be >= 0 m/s");
+  check.require(nonNegative(d.tracker.max_object_speed), "max_object_speed",
+                d.tracker.max_object_speed, "must be >= 0 m/s");
   check.require(std::isfinite(d.max_match_distance) && d.max_match_distance >= d.match_distance,
                 "max_match_distance", d.max_match_distance, "must be >= match_distance");
   check.require(positive(d.max_scan_interval), "max_scan_interval", d.max_scan_interval, "must be > 0 s");

@@ -102,9 +102,11 @@ const DetectionResult& MotionDetector::process(const ScanFeatures& features, dou
   // Previous significant points moved into the current frame by the odometry (Fig. 21).
   const Pose2 motion = previous_pose_.inverse() * result_.odometry.pose;
   const double gate = std::min(params_.max_match_distance,
-                               params_.match_distance + params_.max_object_speed * interval);
+                               params_.match_distance + params_.tracker.max_object_speed * interval);
+  const PointRoles roles =
+      params_.tracker.mode == ClassificationMode::PaperFaithful ? PointRoles::Any : PointRoles::Same;
   const std::vector<SignificantPointPair>& pairs =
-      matcher_.match(previous_points_, motion, features.significant_points, gate);
+      matcher_.match(previous_points_, motion, features.significant_points, gate, roles);
   const Clock::time_point correspondence_done = Clock::now();
 
   const std::vector<std::uint8_t>& current_support =

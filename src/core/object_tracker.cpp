@@ -130,6 +130,17 @@ const std::vector<TrackedObject>& ObjectTracker::update(
   }
   for (const Vote& vote : votes_)
     if (object_votes_[vote.object] > 1 || track_votes_[vote.track] > 1) reshaped_objects_[vote.object] = 1;
+  // So did an object that moved faster than any object moves: its points now lie on another
+  // surface (one behind it seen past its edge, a neighbour it touched).
+  if (params_.mode == ClassificationMode::RateIndependent) {
+    const double position_noise = 3.0 * std::sqrt(2.0) * params_.position_sigma;
+    for (std::uint32_t object = 0; object < object_count && object < displacements.size(); ++object) {
+      const Track& track = next_tracks_[object];
+      if (displacements[object].pairs == 0 || track.object.observations == 0) continue;
+      const double largest = params_.max_object_speed * (stamp - track.last_stamp) + position_noise;
+      if (displacements[object].robust.norm() > largest) reshaped_objects_[object] = 1;
+    }
+  }
 
   objects_.resize(object_count);
   for (std::uint32_t object = 0; object < object_count; ++object) {

@@ -120,7 +120,8 @@ void BM_MatchingAndTracking(benchmark::State& state) {
     }
     const double stamp = loop_offset + k / kRate;
     const auto& previous = features[k - 1].significant_points;
-    const auto& pairs = matcher.match(previous, lmo::Pose2(), features[k].significant_points, 0.21);
+    const auto& pairs = matcher.match(previous, lmo::Pose2(), features[k].significant_points, 0.21,
+                                      lmo::PointRoles::Same);
     const auto& current_support = support.update(features[k], stamp, lmo::Pose2(), tracker.params().window_duration,
                                                  lmo::maxShadowSpeed(tracker.params()), noise);
     const auto& displacements = estimator.estimate(previous, matcher.movedPrevious(), features[k], pairs,

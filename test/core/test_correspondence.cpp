@@ -48,7 +48,7 @@ std::vector<SignificantPointPair> referenceMatch(const std::vector<Point2>& prev
 TEST(SignificantPointMatcher, StaticPointsPairWithThemselves) {
   const auto points = pointsAt({{1.0, 0.0}, {2.0, 1.0}, {0.5, -3.0}, {-4.0, 2.0}});
   SignificantPointMatcher matcher;
-  const auto& pairs = matcher.match(points, Pose2(), points, 0.5);
+  const auto& pairs = matcher.match(points, Pose2(), points, 0.5, PointRoles::Any);
   ASSERT_EQ(pairs.size(), points.size());
   for (const SignificantPointPair& pair : pairs) {
     EXPECT_EQ(pair.previous, pair.current);
@@ -64,7 +64,7 @@ TEST(SignificantPointMatcher, PreviousPointsAreMovedIntoTheCurrentFrameByTheOdom
   const auto previous = makeFeatures({world}, before).significant_points;
   const auto current = makeFeatures({world}, before * motion).significant_points;
   SignificantPointMatcher matcher;
-  const auto& pairs = matcher.match(previous, motion, current, 0.05);
+  const auto& pairs = matcher.match(previous, motion, current, 0.05, PointRoles::Any);
   ASSERT_EQ(pairs.size(), current.size());
   for (const SignificantPointPair& pair : pairs) EXPECT_EQ(pair.previous, pair.current);
   for (std::size_t i = 0; i < current.size(); ++i) {
@@ -78,7 +78,7 @@ TEST(SignificantPointMatcher, ShortestPairWinsAndEachPointIsUsedOnce) {
   const auto previous = pointsAt({{0.0, 0.0}, {1.0, 0.0}});
   const auto current = pointsAt({{0.1, 0.0}, {0.05, 0.0}});
   SignificantPointMatcher matcher;
-  const auto& wide = matcher.match(previous, Pose2(), current, 1.0);
+  const auto& wide = matcher.match(previous, Pose2(), current, 1.0, PointRoles::Any);
   ASSERT_EQ(wide.size(), 2u);
   EXPECT_EQ(wide[0].current, 1u);  // c1-A, 0.05 m
   EXPECT_EQ(wide[0].previous, 0u);
@@ -87,7 +87,7 @@ TEST(SignificantPointMatcher, ShortestPairWinsAndEachPointIsUsedOnce) {
   EXPECT_EQ(wide[1].previous, 1u);
   EXPECT_NEAR(wide[1].distance, 0.9, 1e-6);
 
-  const auto& gated = matcher.match(previous, Pose2(), current, 0.5);
+  const auto& gated = matcher.match(previous, Pose2(), current, 0.5, PointRoles::Any);
   ASSERT_EQ(gated.size(), 1u);  // c0-B is farther than the gate
   EXPECT_EQ(gated[0].current, 1u);
 }
@@ -98,9 +98,42 @@ TEST(SignificantPointMatcher, OnlyTheTwoNearestAreCandidates) {
   const auto previous = pointsAt({{0.0, 0.0}, {0.3, 0.0}, {-0.6, 0.0}});
   const auto current = pointsAt({{0.01, 0.0}, {0.29, 0.0}, {-0.05, 0.0}});
   SignificantPointMatcher matcher;
-  const auto& pairs = matcher.match(previous, Pose2(), current, 1.0);
+  const auto& pairs = matcher.match(previous, Pose2(), current, 1.0, PointRoles::Any);
   ASSERT_EQ(pairs.size(), 2u);
   for (const SignificantPointPair& pair : pairs) EXPECT_NE(pair.current, 2u);
+}
+
+TEST(SignificantPointMatcher, ALegStepPairsEachPointWithOneOfItsRole) {
+  // A leg's first end, eccentric point and last end, 3 cm apart, step 2 cm along it: each current
+  // point is nearer to the previous point ahead of it than to its own.
+  const auto previous = pointsAt({{0.00, 3.0}, {0.03, 3.0}, {0.06, 3.0}});
+  const auto current = pointsAt({{0.02, 3.0}, {0.05, 3.0}, {0.08, 3.0}});
+  SignificantPointMatcher matcher;
+  const auto& same = matcher.match(previous, Pose2(), current, 0.2, PointRoles::Same);
+  ASSERT_EQ(same.size(), 3u);
+  for (const SignificantPointPair& pair : same) {
+    EXPECT_EQ(pair.previous, pair.current);
+    EXPECT_NEAR(pair.distance, 0.02, 1e-6);
+  }
+  // Fig. 21 as printed pairs neighbours: the shorter pairs win and the step shrinks.
+  const auto& any = matcher.match(previous, Pose2(), current, 0.2, PointRoles::Any);
+  double mean_step = 0.0;
+  for (const SignificantPointPair& pair : any)
+    mean_step += (current[pair.current].position - matcher.movedPrevious()[pair.previous]).x() / any.size();
+  EXPECT_LT(mean_step, 0.015);
+}
+
+TEST(SignificantPointMatcher, APointWhoseTwoNearestHaveOtherRolesStaysUnpaired) {
+  // A last end whose two nearest previous points are interior points is not paired, although a
+  // previous last end lies within the gate beyond them.
+  const auto previous =
+      makeFeatures({realObject({{0.0, 2.0}, {0.10, 2.0}, {0.11, 2.0}, {0.3, 2.0}})}).significant_points;
+  const auto current = makeFeatures({realObject({{-0.5, 2.0}, {0.105, 2.0}})}).significant_points;
+  SignificantPointMatcher matcher;
+  const auto& pairs = matcher.match(previous, Pose2(), current, 0.5, PointRoles::Same);
+  for (const SignificantPointPair& pair : pairs) EXPECT_NE(pair.current, 1u);
+  const auto& any = matcher.match(previous, Pose2(), current, 0.5, PointRoles::Any);
+  EXPECT_TRUE(std::any_of(any.begin(), any.end(), [](const SignificantPointPair& pair) { return pair.current == 1u; }));
 }
 
 TEST(SignificantPointMatcher, AgreesWithABruteForceReferenceOnRandomPoints) {
@@ -116,7 +149,7 @@ TEST(SignificantPointMatcher, AgreesWithABruteForceReferenceOnRandomPoints) {
     }
     const auto previous = pointsAt(before);
     const auto current = pointsAt(after);
-    const auto& pairs = matcher.match(previous, Pose2(), current, 0.4);
+    const auto& pairs = matcher.match(previous, Pose2(), current, 0.4, PointRoles::Any);
     const auto expected = referenceMatch(matcher.movedPrevious(), current, 0.4);
     ASSERT_EQ(pairs.size(), expected.size());
     for (std::size_t k = 0; k < pairs.size(); ++k) {
@@ -132,9 +165,9 @@ TEST(SignificantPointMatcher, AgreesWithABruteForceReferenceOnRandomPoints) {
 TEST(SignificantPointMatcher, EmptyScansGiveNoPairs) {
   const auto points = pointsAt({{1.0, 0.0}, {2.0, 0.0}});
   SignificantPointMatcher matcher;
-  EXPECT_TRUE(matcher.match({}, Pose2(), points, 1.0).empty());
-  EXPECT_TRUE(matcher.match(points, Pose2(), {}, 1.0).empty());
-  EXPECT_EQ(matcher.match(points, Pose2(), points, 1.0).size(), 2u);  // and recovers
+  EXPECT_TRUE(matcher.match({}, Pose2(), points, 1.0, PointRoles::Any).empty());
+  EXPECT_TRUE(matcher.match(points, Pose2(), {}, 1.0, PointRoles::Any).empty());
+  EXPECT_EQ(matcher.match(points, Pose2(), points, 1.0, PointRoles::Any).size(), 2u);  // and recovers
 }
 
 }  // namespace

@@ -96,7 +96,7 @@ struct Scene {
 const std::vector<ObjectDisplacement>& estimate(const Scene& scene, SignificantPointMatcher& matcher,
                                                 DisplacementEstimator& estimator, double gate = 0.5) {
   const auto& pairs = matcher.match(scene.previous.significant_points, scene.motion,
-                                    scene.current.significant_points, gate);
+                                    scene.current.significant_points, gate, PointRoles::Same);
   return estimator.estimate(scene.previous.significant_points, matcher.movedPrevious(), scene.current,
                             pairs);
 }
@@ -193,7 +193,7 @@ TEST(ObjectDisplacementTest, ApparentPairsCountAsSupportedOnlyWhereMotionSupport
   SignificantPointMatcher matcher;
   DisplacementEstimator estimator;
   const auto& pairs = matcher.match(scene.previous.significant_points, scene.motion,
-                                    scene.current.significant_points, 0.5);
+                                    scene.current.significant_points, 0.5, PointRoles::Same);
   const std::vector<std::uint8_t> all(3, 1), real_only = {0, 1, 1}, wrong_size(2, 1);
   // The apparent end supports motion in both scans: all three pairs count.
   EXPECT_EQ(estimator.estimate(scene.previous.significant_points, matcher.movedPrevious(), scene.current, pairs,

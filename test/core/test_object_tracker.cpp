@@ -28,7 +28,7 @@ class TrackingRun {
     const std::vector<SignificantPointPair>* pairs = &kNoPairs;
     if (has_previous_) {
       pairs = &matcher_.match(previous_.significant_points, previous_pose_.inverse() * sensor_pose,
-                              current.significant_points, 0.5);
+                              current.significant_points, 0.5, PointRoles::Same);
     }
     const auto& displacements =
         estimator_.estimate(previous_.significant_points, matcher_.movedPrevious(), current, *pairs);
@@ -214,6 +214,28 @@ TEST(ObjectTracker, DisplacementSeenOnlyThroughApparentPointsIsNotMovingByDefaul
     }
     EXPECT_EQ(state, mode == ClassificationMode::PaperFaithful ? ObstacleState::Moving
                                                                : ObstacleState::Static);
+  }
+}
+
+TEST(ObjectTracker, AJumpFasterThanAnyObjectIsAChangeOfShapeNotMotion) {
+  // A post 3 m ahead whose beams, from one scan on, pass its edge and end on a surface 0.18 m
+  // behind: at 40 scans/s that step would be 7 m/s, more than max_object_speed (2.5 m/s). An
+  // object at 2 m/s, 5 cm per scan, is followed.
+  const WorldObject post = realObject({{3.0, -0.02}, {3.0, 0.02}});
+  TrackingRun jumping, fast;
+  for (int scan = 0; scan < 40; ++scan) {
+    const double stamp = 0.025 * scan;
+    const bool behind = scan >= 20;
+    const auto& objects = jumping.step(stamp, {translated(post, {behind ? 0.18 : 0.0, 0.0})});
+    ASSERT_EQ(objects.size(), 1u);
+    if (scan == 20) EXPECT_NE(objects[0].latest_sample.stamp, stamp) << "no displacement from the jump";
+    if (behind) {
+      EXPECT_NE(objects[0].state, ObstacleState::Moving) << "scan " << scan;
+      EXPECT_LT(objects[0].velocity.norm(), 0.05) << "scan " << scan;
+    }
+    const auto& moving = fast.step(stamp, {translated(post, {0.0, 0.05 * scan})});
+    ASSERT_EQ(moving.size(), 1u);
+    if (scan >= 20) EXPECT_NEAR(moving[0].velocity.y(), 2.0, 0.05) << "scan " << scan;
   }
 }
 

@@ -42,7 +42,7 @@ void forEachParameter(DetectorParams& params, Visitor&& visit) {
 
   MotionDetectorParams& d = params.detection;
   visit("match_distance", d.match_distance);
-  visit("max_object_speed", d.max_object_speed);
+  visit("max_object_speed", d.tracker.max_object_speed);
   visit("max_match_distance", d.max_match_distance);
   visit("max_scan_interval", d.max_scan_interval);
   visit("static_surface_fraction", d.static_surface_fraction);

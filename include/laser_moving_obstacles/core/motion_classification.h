@@ -27,6 +27,11 @@ struct MotionClassificationParams {
   int paper_window_scans = 10;                ///< at most 10 consecutive measurements
   double paper_displacement_threshold = 0.2;  ///< m, t
 
+  /// m/s, fastest object to follow: the pairing gate of significant points grows by this speed
+  /// times the scan interval, and (rate-independent mode) an object's displacement faster than
+  /// this, beyond the noise of two positions, is a change of its shape, not motion.
+  double max_object_speed = 2.5;
+
   // Rate-independent mode.
   double window_duration = 0.5;        ///< s, displacements older than this are forgotten
   double min_observation_time = 0.2;   ///< s, an object tracked for less is UNKNOWN

@@ -21,10 +21,9 @@ struct MotionDetectorParams {
   LaserOdometryParams odometry;
   ObjectTrackerParams tracker;
   GroupTrackerParams groups;
-  /// m, significant points farther apart than this (plus the motion allowed below) are not paired.
+  /// m, significant points farther apart than this (plus tracker.max_object_speed times the scan
+  /// interval) are not paired.
   double match_distance = 0.15;
-  /// m/s, fastest object to follow: the pairing gate grows by this speed times the scan interval.
-  double max_object_speed = 2.5;
   /// m, the gate never exceeds this, however long the interval.
   double max_match_distance = 1.0;
   /// s, a longer gap between scans restarts tracking (the odometry goes on).

@@ -18,8 +18,8 @@ WORLDS = {'static_robot': ('lab_static_robot_moving_obstacle', 30.0),
           'moving_robot': ('lab_moving_robot_moving_obstacle', 40.0)}
 
 # What the detector reaches today, as regression bounds that a broken detector fails (measured:
-# latency 0.40 s standing / 1.40 s driving, coverage 0.75 / 0.82).
-REGRESSION_MAX_LATENCY = {'static_robot': 0.5, 'moving_robot': 1.6}  # s
+# latency 0.40 s standing / 0.53 s driving, coverage 0.77 / 0.88).
+REGRESSION_MAX_LATENCY = {'static_robot': 0.5, 'moving_robot': 1.0}  # s
 REGRESSION_MIN_COVERAGE = 0.7
 
 # Why issue 4's targets are not met yet. A person's legs are grouped into one track that carries
@@ -66,13 +66,13 @@ def test_person_moving_within_half_a_second_seen_from_a_standing_robot_at_other_
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-@pytest.mark.xfail(strict=True, reason='measured 1.40 s from a driving robot: ' + FAR_START)
+@pytest.mark.xfail(strict=True, reason='measured 0.53 s from a driving robot: ' + FAR_START)
 def test_person_moving_within_half_a_second_seen_from_a_driving_robot(evaluations):
     _, latency, _ = evaluations['moving_robot']
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-@pytest.mark.xfail(strict=True, reason='measured coverage 0.75 / 0.82: ' + NEW_TRACKS)
+@pytest.mark.xfail(strict=True, reason='measured coverage 0.77 / 0.88: ' + NEW_TRACKS)
 @pytest.mark.parametrize('scene', sorted(WORLDS))
 def test_person_stays_moving_while_walking(evaluations, scene):
     _, _, coverage = evaluations[scene]
