@@ -76,6 +76,13 @@ lmo_build() {
 lmo_source_workspace() {
   export ROS_HOME=${ROS_HOME:-$LMO_WS/ros_home}
   mkdir -p "$ROS_HOME"
+  # roslaunch and rostest reach their own servers by the machine's name; where that name does not
+  # resolve (a container or chroot without it in /etc/hosts) they fail with "Unable to contact my
+  # own server". The local name always resolves.
+  if [ -z "${ROS_HOSTNAME:-}" ] && [ -z "${ROS_IP:-}" ] && ! getent hosts "$(hostname)" >/dev/null 2>&1; then
+    lmo_log "the host name $(hostname) does not resolve: using ROS_HOSTNAME=localhost"
+    export ROS_HOSTNAME=localhost
+  fi
   # setup.bash reads unset variables.
   set +u
   # shellcheck disable=SC1091
