@@ -107,6 +107,9 @@ std::string describeDetectorParamsProblem(const DetectorParams& params) {
                 "must be > 0 m");
   check.require(nonNegative(g.memory), "group_memory", g.memory, "must be >= 0 s");
   check.require(positive(t.position_sigma), "position_sigma", t.position_sigma, "must be > 0 m");
+  check.require(nonNegative(t.lost_track_memory), "lost_track_memory", t.lost_track_memory, "must be >= 0 s");
+  check.require(nonNegative(t.lost_track_distance), "lost_track_distance", t.lost_track_distance,
+                "must be >= 0 m");
 
   const LaserOdometryParams& o = d.odometry;
   check.require(o.max_iterations >= 1, "icp_max_iterations", o.max_iterations, "must be >= 1");

@@ -35,7 +35,56 @@ ObjectTracker::ObjectTracker(const ObjectTrackerParams& params) : params_(params
 void ObjectTracker::reset() {
   tracks_.clear();
   next_tracks_.clear();
+  lost_tracks_.clear();
+  next_lost_tracks_.clear();
   objects_.clear();
+}
+
+long ObjectTracker::lostTrackNear(const Eigen::Vector2d& position, double stamp) const {
+  long nearest = -1;
+  double nearest_distance = params_.lost_track_distance;
+  for (std::size_t k = 0; k < lost_tracks_.size(); ++k) {
+    if (lost_recovered_[k]) continue;
+    const TrackedObject& lost = lost_tracks_[k].object;
+    const Eigen::Vector2d expected = lost.position + lost.velocity * (stamp - lost_tracks_[k].last_stamp);
+    const double distance = (position - expected).norm();
+    if (distance <= nearest_distance) {
+      nearest = static_cast<long>(k);
+      nearest_distance = distance;
+    }
+  }
+  return nearest;
+}
+
+void ObjectTracker::recoverLostTrack(std::size_t lost, const Eigen::Vector2d& position, double stamp,
+                                     Track& track) {
+  track = std::move(lost_tracks_[lost]);
+  lost_recovered_[lost] = 1;
+  // No point of the object was matched over the gap: its centroid's move is the displacement, and
+  // it is not real.
+  DisplacementSample gap;
+  gap.stamp = stamp;
+  gap.duration = stamp - track.last_stamp;
+  gap.displacement = position - track.object.position;
+  gap.real = false;
+  gap.start_position = track.object.position;
+  track.history.add(gap);
+  track.object.latest_sample = gap;
+  track.last_stamp = stamp;
+}
+
+void ObjectTracker::keepLostTracks(double stamp) {
+  next_lost_tracks_.clear();
+  for (std::size_t k = 0; k < lost_tracks_.size(); ++k) {
+    if (!lost_recovered_[k] && stamp - lost_tracks_[k].last_stamp <= params_.lost_track_memory)
+      next_lost_tracks_.push_back(std::move(lost_tracks_[k]));
+  }
+  // tracks_ holds the previous scan's tracks; those no object continued have ended.
+  for (std::size_t t = 0; t < tracks_.size(); ++t) {
+    if (!track_taken_[t] && tracks_[t].object.state == ObstacleState::Moving)
+      next_lost_tracks_.push_back(std::move(tracks_[t]));
+  }
+  lost_tracks_.swap(next_lost_tracks_);
 }
 
 void ObjectTracker::countVotes(const ScanFeatures& current,
@@ -90,6 +139,10 @@ const std::vector<TrackedObject>& ObjectTracker::update(
   }
 
   next_tracks_.resize(object_count);
+  const bool recover_lost =
+      params_.mode == ClassificationMode::RateIndependent && params_.lost_track_memory > 0.0;
+  if (!recover_lost) lost_tracks_.clear();
+  lost_recovered_.assign(lost_tracks_.size(), 0);
   // Split parts first: they copy the history of the track they come from, which the
   // continuations below then move away.
   for (std::uint32_t object = 0; object < object_count; ++object) {
@@ -100,6 +153,15 @@ const std::vector<TrackedObject>& ObjectTracker::update(
       if (vote.object == object) {
         origin = &vote;  // votes_ is sorted by count: the first one has most pairs
         break;
+      }
+    }
+    if (!origin && recover_lost) {
+      const Eigen::Vector2d position =
+          sensor_pose.transform(objectCentroid(current, current.objects[object]));
+      const long lost = lostTrackNear(position, stamp);
+      if (lost >= 0) {
+        recoverLostTrack(static_cast<std::size_t>(lost), position, stamp, track);
+        continue;  // keeps its id
       }
     }
     if (origin) {
@@ -181,6 +243,7 @@ const std::vector<TrackedObject>& ObjectTracker::update(
     classify(track, stamp);
     objects_[object] = track.object;
   }
+  if (recover_lost) keepLostTracks(stamp);
   tracks_.swap(next_tracks_);
   return objects_;
 }

@@ -105,3 +105,33 @@ TEST(MotionSupport, PreviousFlagsAreThoseOfThePreviousScanAndResetForgetsThem) {
   const ScanFeatures features = wallBehindPost(0.3, 99);
   expectSupport(support.update(features, 101.0, Pose2(), kWindow, kMaxShadowSpeed, noise), features, false);
 }
+
+TEST(MotionSupport, AnObjectCutByAnEdgeOfTheScanSupportsNothing) {
+  // A wall behind the scanner's right, running through beam 0's direction (-135 deg), and a post
+  // ahead. The wall is seen in part, and a turning sensor shows more or less of it: even its real
+  // end supports no motion. The post's points do.
+  SyntheticScanner scanner;
+  const std::vector<float> ranges =
+      scanner.scan({Shape::segment({-4.0, -2.0}, {0.0, -2.0}), Shape::circle({2.0, 0.0}, 0.1)});
+  ScanPerception perception;
+  const ScanFeatures features = perception.process(ScanView(ranges, scanner.geometry));
+  MotionSupport support;
+  const std::vector<std::uint8_t>& flags =
+      support.update(features, 100.0, Pose2(), kWindow, kMaxShadowSpeed, RangeNoiseModel());
+  ASSERT_EQ(flags.size(), features.significant_points.size());
+  std::size_t wall_points = 0, post_real_points = 0;
+  for (std::size_t k = 0; k < flags.size(); ++k) {
+    const SignificantPoint& point = features.significant_points[k];
+    const ScanObject& object = features.objects[point.object];
+    const bool cut = features.segment_beams[object.beams.begin] == 0;
+    if (cut) {
+      ++wall_points;
+      EXPECT_EQ(flags[k], 0) << "point " << k << " on beam " << point.beam;
+    } else if (!point.apparent) {
+      ++post_real_points;
+      EXPECT_EQ(flags[k], 1) << "point " << k << " on beam " << point.beam;
+    }
+  }
+  EXPECT_GE(wall_points, 2u);
+  EXPECT_GE(post_real_points, 2u);
+}

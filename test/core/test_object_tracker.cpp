@@ -239,6 +239,51 @@ TEST(ObjectTracker, AJumpFasterThanAnyObjectIsAChangeOfShapeNotMotion) {
   }
 }
 
+/// Scans of a post walking along y at 1 m/s, at 40 Hz, unseen in scans [hidden_from, hidden_to)
+/// and seen again `offset` (m, along x) from where it walks.
+std::vector<std::vector<TrackedObject>> hiddenWalk(const ObjectTrackerParams& params, int hidden_from,
+                                                   int hidden_to, double offset) {
+  const WorldObject post = realObject({{3.0, -0.04}, {2.96, 0.0}, {3.0, 0.04}});
+  TrackingRun run(params);
+  std::vector<std::vector<TrackedObject>> scans;
+  for (int scan = 0; scan < 60; ++scan) {
+    const double stamp = 0.025 * scan;
+    const bool hidden = scan >= hidden_from && scan < hidden_to;
+    const double x = scan >= hidden_to ? offset : 0.0;
+    scans.push_back(run.step(stamp, hidden ? std::vector<WorldObject>{}
+                                           : std::vector<WorldObject>{translated(post, {x, stamp})}));
+  }
+  return scans;
+}
+
+TEST(ObjectTracker, AMovingObjectHiddenForAMomentKeepsItsTrack) {
+  // Hidden for 0.1 s (a leg behind the other), it is seen again where it was heading: the same
+  // id, still MOVING at its speed, the gap a displacement that is not real.
+  const auto scans = hiddenWalk(ObjectTrackerParams(), 30, 34, 0.0);
+  ASSERT_EQ(scans[29].size(), 1u);
+  ASSERT_EQ(scans[34].size(), 1u);
+  EXPECT_EQ(scans[29][0].state, ObstacleState::Moving);
+  EXPECT_EQ(scans[34][0].id, scans[29][0].id);
+  EXPECT_FALSE(scans[34][0].latest_sample.real);
+  EXPECT_NEAR(scans[34][0].latest_sample.duration, 0.125, 1e-9);
+  for (int scan = 34; scan < 60; ++scan) {
+    EXPECT_EQ(scans[scan][0].state, ObstacleState::Moving) << "scan " << scan;
+    EXPECT_NEAR(scans[scan][0].velocity.y(), 1.0, 0.1) << "scan " << scan;
+  }
+}
+
+TEST(ObjectTracker, ANewObjectFarFromWhereALostTrackWasHeadingStartsItsOwn) {
+  ObjectTrackerParams params;
+  const auto away = hiddenWalk(params, 30, 34, 0.5);  // seen again 0.5 m aside
+  EXPECT_NE(away[34][0].id, away[29][0].id);
+  EXPECT_EQ(away[34][0].state, ObstacleState::Unknown);
+  const auto late = hiddenWalk(params, 30, 42, 0.0);  // hidden for 0.3 s, more than the memory
+  EXPECT_NE(late[42][0].id, late[29][0].id);
+  params.lost_track_memory = 0.0;  // not kept at all
+  const auto forgotten = hiddenWalk(params, 30, 34, 0.0);
+  EXPECT_NE(forgotten[34][0].id, forgotten[29][0].id);
+}
+
 TEST(ObjectTracker, SplitKeepsTheIdAndTheHistory) {
   TrackingRun run;
   // Two legs, points farther apart than a scan's motion (0.05 m at 0.5 m/s, 10 Hz).

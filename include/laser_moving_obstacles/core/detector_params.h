@@ -63,6 +63,8 @@ void forEachParameter(DetectorParams& params, Visitor&& visit) {
   visit("min_speed_significance", t.min_speed_significance);
   visit("min_real_fraction", t.min_real_fraction);
   visit("position_sigma", t.position_sigma);
+  visit("lost_track_memory", t.lost_track_memory);
+  visit("lost_track_distance", t.lost_track_distance);
 
   GroupTrackerParams& g = d.groups;
   visit("group_objects", g.enabled);

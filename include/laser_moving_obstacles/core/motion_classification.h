@@ -46,6 +46,12 @@ struct MotionClassificationParams {
   /// s, a walking person's gait cycle: the speed over this longer window tells a leg that stands
   /// between two steps from an object that stands still (see GroupTracker).
   double gait_cycle_duration = 1.2;
+  /// s, a MOVING track whose object is seen no more is kept this long (0: not at all), for a new
+  /// object where it is expected to continue it: a leg hidden for a moment behind the other.
+  double lost_track_memory = 0.2;
+  /// m, how near to a kept track's predicted position (its last one moved on at its velocity) a
+  /// new object must appear to continue it.
+  double lost_track_distance = 0.2;
 };
 
 /// One displacement of a tracked object (or group) between two of its scans.

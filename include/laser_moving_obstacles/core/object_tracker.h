@@ -45,7 +45,10 @@ struct TrackedObject {
 /// splits, the part with most pairs keeps the id and the others start new ids that inherit the
 /// track's history (observations, first_seen, displacements), so a person whose legs separate is
 /// still known to move. When objects merge, the merged object keeps the id with most pairs.
-/// Objects without pairs start new tracks; tracks without a current object end.
+/// Objects without pairs start new tracks; tracks without a current object end. In the
+/// rate-independent mode a MOVING track that ends is kept for lost_track_memory: a new object
+/// within lost_track_distance of where it is expected continues it (a leg seen again after the
+/// other hid it), with the centroid's move over the gap as a displacement that is not real.
 class ObjectTracker {
  public:
   explicit ObjectTracker(const ObjectTrackerParams& params = ObjectTrackerParams());
@@ -81,12 +84,22 @@ class ObjectTracker {
 
   void countVotes(const ScanFeatures& current, const std::vector<SignificantPoint>& previous_points,
                   const std::vector<SignificantPointPair>& pairs);
+  /// Index into lost_tracks_ of the unused kept track expected nearest to `position` (fixed frame)
+  /// at `stamp`, within lost_track_distance; -1 when none.
+  long lostTrackNear(const Eigen::Vector2d& position, double stamp) const;
+  /// Continues a kept track in `track` with an object now at `position`.
+  void recoverLostTrack(std::size_t lost, const Eigen::Vector2d& position, double stamp, Track& track);
+  /// Keeps the MOVING tracks that ended this scan and forgets those kept too long or recovered.
+  void keepLostTracks(double stamp);
   void classify(Track& track, double stamp) const;
 
   ObjectTrackerParams params_;
   std::uint32_t next_id_ = 1;
   std::vector<Track> tracks_;           ///< one per object of the previous scan, in its order
   std::vector<Track> next_tracks_;      ///< being built for the current scan
+  std::vector<Track> lost_tracks_;      ///< MOVING tracks that ended lately
+  std::vector<Track> next_lost_tracks_;
+  std::vector<std::uint8_t> lost_recovered_;  ///< per lost track
   std::vector<Vote> votes_;
   std::vector<std::int32_t> object_track_;  ///< per current object: continued track, or -1
   std::vector<std::uint8_t> track_taken_;

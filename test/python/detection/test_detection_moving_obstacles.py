@@ -18,14 +18,15 @@ WORLDS = {'static_robot': ('lab_static_robot_moving_obstacle', 30.0),
           'moving_robot': ('lab_moving_robot_moving_obstacle', 40.0)}
 
 # What the detector reaches today, as regression bounds that a broken detector fails (measured:
-# latency 0.40 s standing / 0.53 s driving, coverage 0.77 / 0.88).
+# latency 0.40 s standing / 0.525 s driving, coverage 0.805 / 0.899).
 REGRESSION_MAX_LATENCY = {'static_robot': 0.5, 'moving_robot': 1.0}  # s
-REGRESSION_MIN_COVERAGE = 0.7
+REGRESSION_MIN_COVERAGE = 0.75
 
-# Why issue 4's targets are not met yet. A person's legs are grouped into one track that carries
-# the standing leg along, but a leg hidden behind the other, or merged with a chair leg, comes
-# back as a new track, and a group whose legs are all new has to show its motion again.
-NEW_TRACKS = 'a leg hidden or merged with furniture comes back as a new track (issue 4)'
+# Why issue 4's targets are not met yet. A person's legs are grouped into one track, and a leg
+# hidden for less than lost_track_memory keeps its track, but a leg merged with furniture or
+# hidden longer comes back as a new track that must show its motion again, and some scans see the
+# person with 1 or 2 beams, too few for an object.
+NEW_TRACKS = 'a leg merged with furniture or hidden long comes back as a new track (issue 4)'
 # The slowest start: the person sets off 7 m away between chairs, where a leg is 4 beams wide
 # and often merged with a chair leg.
 FAR_START = 'the person starts 7 m away between chairs (issue 4)'
@@ -66,14 +67,20 @@ def test_person_moving_within_half_a_second_seen_from_a_standing_robot_at_other_
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-@pytest.mark.xfail(strict=True, reason='measured 0.53 s from a driving robot: ' + FAR_START)
+# Measured 0.525 s at this seed, one scan over the target, and 0.55-1.45 s at seeds 6-12: not
+# strict, since a scan either way (another MRPT release's ICP) decides.
+@pytest.mark.xfail(strict=False, reason='measured 0.525 s from a driving robot: ' + FAR_START)
 def test_person_moving_within_half_a_second_seen_from_a_driving_robot(evaluations):
     _, latency, _ = evaluations['moving_robot']
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-@pytest.mark.xfail(strict=True, reason='measured coverage 0.77 / 0.88: ' + NEW_TRACKS)
-@pytest.mark.parametrize('scene', sorted(WORLDS))
+# The driving robot's 0.899 at this seed (0.88-0.91 at seeds 6-12) is at the target's edge, where
+# one scan in 730 decides: not strict.
+@pytest.mark.parametrize('scene', [
+    pytest.param('moving_robot', marks=pytest.mark.xfail(strict=False, reason='measured 0.899: ' + NEW_TRACKS)),
+    pytest.param('static_robot', marks=pytest.mark.xfail(strict=True, reason='measured 0.805: ' + NEW_TRACKS)),
+])
 def test_person_stays_moving_while_walking(evaluations, scene):
     _, _, coverage = evaluations[scene]
     assert coverage >= MIN_COVERAGE

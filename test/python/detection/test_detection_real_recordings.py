@@ -100,7 +100,7 @@ def walking_tracks(arrays):
 def test_most_walking_people_are_reported_moving(people_run):
     walkers = walking_tracks(people_run[1])
     assert len(walkers) >= 10, 'fewer than ten small objects walked %.1f m' % PERSON_MIN_TRAVEL
-    # 52 of the 62 walking tracks (84 %) are MOVING at some point today.
+    # 56 of the 66 walking tracks (85 %) are MOVING at some point today.
     assert sum(walkers.values()) >= 0.8 * len(walkers), walkers
 
 
