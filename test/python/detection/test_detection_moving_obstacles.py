@@ -67,7 +67,7 @@ def test_person_moving_within_half_a_second_seen_from_a_standing_robot_at_other_
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-# Measured 0.525 s at this seed, one scan over the target, and 0.55-1.45 s at seeds 6-12: not
+# Measured 0.525 s at this seed, one scan over the target, and 0.575-1.45 s at seeds 6-12: not
 # strict, since a scan either way (another MRPT release's ICP) decides.
 @pytest.mark.xfail(strict=False, reason='measured 0.525 s from a driving robot: ' + FAR_START)
 def test_person_moving_within_half_a_second_seen_from_a_driving_robot(evaluations):
