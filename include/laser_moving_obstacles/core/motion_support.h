@@ -16,7 +16,9 @@ namespace laser_moving_obstacles {
 /// would be MOVING. When neither moves, the cut stays where it is and an apparent end moves only
 /// as its object does (a leg walking out from behind a chair leg, seen by a standing robot): it
 /// then supports motion as a real point does. Its displacement is still the projection of
-/// eqs. 12-14; only its support changes.
+/// eqs. 12-14; only its support changes. No point of an object cut by an edge of the scan (one
+/// that takes its first or last beam) supports motion: the object is seen in part, and a turning
+/// sensor shows more or less of it.
 /// m/s, the drift of a shadow edge the sensor's own motion may cause for an apparent point still
 /// to support motion: a quarter of the speed that keeps an object MOVING, so that it cannot make
 /// anything MOVING.
@@ -32,7 +34,8 @@ class MotionSupport {
   /// the sensor moved so little over the last `still_window` s that a shadow edge at the point's
   /// range moved slower than `max_shadow_speed` (m/s) over it. (The odometry of single scans
   /// jitters by millimetres: the sensor's motion is judged over the window.) Without a previous
-  /// scan of the same size, only real points support motion.
+  /// scan of the same size, only real points support motion; on an object cut by an edge of the
+  /// scan, none does.
   const std::vector<std::uint8_t>& update(const ScanFeatures& current, double stamp,
                                           const Pose2& sensor_pose, double still_window,
                                           double max_shadow_speed, const RangeNoiseModel& noise);
