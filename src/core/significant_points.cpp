@@ -148,7 +148,8 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
       } else {
         add(end_beam, kind, outlineIsApparent(end_beam, direction, neighbour));
       }
-    };    addOutlineEnd(first, -1, SignificantPointKind::FirstOutline);
+    };
+    addOutlineEnd(first, -1, SignificantPointKind::FirstOutline);
 
     // Running sums of x, y, xx, xy, yy over the object's beams, and where each vertex lies among
     // them, for the line fits of the legs.

@@ -76,16 +76,19 @@ TEST(MotionHistory, ApparentDisplacementsHoldAMovingTrackOnlyWhenAllowed) {
 }
 
 /// A track whose speed along x changes linearly from `first_speed` to `last_speed` (m/s) over
-/// `scans` scans, each displacement off by +-2 mm in turn.
-MotionHistory rampOf(double first_speed, double last_speed, int scans) {
+/// `scans` scans, each displacement off by +-`scatter` (m) in turn; `reversed`: the same
+/// displacements in reverse order.
+MotionHistory rampOf(double first_speed, double last_speed, int scans, double scatter = 0.002,
+                     bool reversed = false) {
   MotionHistory history;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   for (int k = 0; k < scans; ++k) {
-    const double speed = first_speed + (last_speed - first_speed) * (k + 0.5) / scans;
+    const int j = reversed ? scans - 1 - k : k;
+    const double speed = first_speed + (last_speed - first_speed) * (j + 0.5) / scans;
     DisplacementSample sample;
     sample.stamp = (k + 1) * kScanPeriod;
     sample.duration = kScanPeriod;
-    sample.displacement = Eigen::Vector2d(speed * kScanPeriod + (k % 2 ? 0.002 : -0.002), 0.0);
+    sample.displacement = Eigen::Vector2d(speed * kScanPeriod + (j % 2 ? scatter : -scatter), 0.0);
     sample.real = true;
     sample.start_position = position;
     position += sample.displacement;
@@ -122,19 +125,9 @@ TEST(MotionHistory, ASpeedUpHiddenInTheScatterStaysNoise) {
   // same displacements in reverse order, slowing down, whose change of speed counts as noise.
   const MotionClassificationParams params;
   const auto sigma = [&](bool reversed) {
-    MotionHistory history;
-    for (int k = 0; k < 20; ++k) {
-      const int j = reversed ? 19 - k : k;
-      DisplacementSample sample;
-      sample.stamp = (k + 1) * kScanPeriod;
-      sample.duration = kScanPeriod;
-      const double speed = 0.25 + 0.1 * (j + 0.5) / 20;
-      sample.displacement = Eigen::Vector2d(speed * kScanPeriod + (j % 2 ? 0.02 : -0.02), 0.0);
-      sample.real = true;
-      history.add(sample);
-    }
-    const MotionEstimate estimate =
-        history.classify(params, 0.5, Eigen::Vector2d(0.15, 0.0), 0.0, 20, ObstacleState::Static);
+    const MotionEstimate estimate = rampOf(0.25, 0.35, 20, 0.02, reversed)
+                                        .classify(params, 0.5, Eigen::Vector2d(0.15, 0.0), 0.0, 20,
+                                                  ObstacleState::Static);
     return std::sqrt(estimate.velocity_covariance.trace());
   };
   EXPECT_NEAR(sigma(false), sigma(true), 1e-9);
