@@ -40,6 +40,7 @@ void MotionDetector::forgetTracks() {
   groups_.reset();
   static_surfaces_.reset();
   motion_support_.reset();
+  hidden_.reset();
   previous_points_.clear();
 }
 
@@ -123,8 +124,11 @@ const DetectionResult& MotionDetector::process(const ScanFeatures& features, dou
     checkStaticSurfaces(features, stamp, false);
     groups_.update(stamp, features, params_.tracker, result_.objects);
     checkStaticSurfaces(features, stamp, true);
+    result_.hidden_objects = hidden_.update(stamp, result_.objects, params_.tracker.lost_track_memory);
   } else {
     groups_.reset();  // eq. 16 classifies objects alone
+    hidden_.reset();
+    result_.hidden_objects.clear();
   }
   const double memory = std::max(params_.tracker.window_duration, params_.tracker.gait_cycle_duration);
   static_surfaces_.remember(stamp, result_.odometry.pose, features, memory);

@@ -64,10 +64,8 @@ MovingObstacleArrayPtr makeObstacleArray(const ScanFeatures& features, const Det
   }
   const Eigen::Matrix2d rotation = Eigen::Rotation2Dd(frames.fixed_from_origin.yaw).toRotationMatrix();
 
-  array->obstacles.resize(result.objects.size());
-  for (std::size_t i = 0; i < result.objects.size(); ++i) {
-    const TrackedObject& tracked = result.objects[i];
-    MovingObstacle& obstacle = array->obstacles[i];
+  // What the track says; a hidden object has no significant points and no outline.
+  const auto trackedObstacle = [&](const TrackedObject& tracked, MovingObstacle& obstacle) {
     obstacle.id = tracked.id;
     obstacle.state = static_cast<std::uint8_t>(tracked.state);
     obstacle.confidence = tracked.confidence;
@@ -81,7 +79,13 @@ MovingObstacleArrayPtr makeObstacleArray(const ScanFeatures& features, const Det
     obstacle.observations = tracked.observations;
     obstacle.displacement = static_cast<float>(tracked.displacement);
     obstacle.first_seen = ros::Time(std::max(0.0, tracked.first_seen));
+  };
 
+  array->obstacles.resize(result.objects.size() + result.hidden_objects.size());
+  for (std::size_t i = 0; i < result.objects.size(); ++i) {
+    const TrackedObject& tracked = result.objects[i];
+    MovingObstacle& obstacle = array->obstacles[i];
+    trackedObstacle(tracked, obstacle);
     const ScanObject& object = features.objects[tracked.object];
     obstacle.significant_points.reserve(object.significant_points.size());
     obstacle.apparent.reserve(object.significant_points.size());
@@ -96,6 +100,8 @@ MovingObstacleArrayPtr makeObstacleArray(const ScanFeatures& features, const Det
           toPointMessage(sensor_pose.transform(features.point(features.polyline_beams[k]).cast<double>())));
     }
   }
+  for (std::size_t i = 0; i < result.hidden_objects.size(); ++i)
+    trackedObstacle(result.hidden_objects[i], array->obstacles[result.objects.size() + i]);
   return array;
 }
 

@@ -171,5 +171,53 @@ TEST(MotionDetector, BeamsOfMovingObjectsAreListed) {
   EXPECT_GT(last->timings.total(), 0.0);
 }
 
+// The obstacle walks for 1 s, then vanishes (a person behind a pillar): it is reported hidden,
+// MOVING where it walks, for lost_track_memory, and then no more.
+std::vector<int> hiddenReportsOfAVanishingWalker(MotionDetectorParams params) {
+  SyntheticScanner scanner;
+  ScanPerception perception;
+  MotionDetector detector(params);
+  const Eigen::Vector2d start(0.5, -1.8), velocity(0.0, 1.0);
+  std::vector<int> hidden_near;  // per scan after it vanished: hidden reports near where it walks
+  for (int scan = 0; scan <= 60; ++scan) {
+    const double t = scan / kRate;
+    std::vector<Shape> world = furnishedRoom();
+    const Eigen::Vector2d centre = start + velocity * t;
+    const bool vanished = scan > 40;
+    if (!vanished) world.push_back(Shape::circle(centre, kObstacleRadius));
+    const DetectionResult& result =
+        detector.process(perception.process(ScanView(scanner.scan(world), scanner.geometry)), t);
+    if (!vanished) {
+      EXPECT_TRUE(result.hidden_objects.empty()) << "at " << t << " s";
+      continue;
+    }
+    int near = 0;
+    for (const TrackedObject& object : result.hidden_objects) {
+      EXPECT_EQ(object.state, ObstacleState::Moving);
+      near += (object.position - centre).norm() < kObstacleRadius;
+    }
+    EXPECT_EQ(near, static_cast<int>(result.hidden_objects.size())) << "a hidden report far from the walker";
+    hidden_near.push_back(near);
+  }
+  return hidden_near;
+}
+
+TEST(MotionDetector, AWalkerThatVanishesIsReportedHiddenForTheLostTrackMemory) {
+  MotionDetectorParams params;
+  params.tracker.lost_track_memory = 0.2;
+  const std::vector<int> hidden = hiddenReportsOfAVanishingWalker(params);
+  // 0.2 s at 40 Hz: the 8 scans after the last one that showed it.
+  for (std::size_t k = 0; k < hidden.size(); ++k) EXPECT_EQ(hidden[k], k < 8 ? 1 : 0) << "scan " << k + 1 << " after";
+}
+
+TEST(MotionDetector, NothingIsReportedHiddenInThePaperModeOrWithoutMemory) {
+  MotionDetectorParams paper;
+  paper.tracker.mode = ClassificationMode::PaperFaithful;
+  for (int near : hiddenReportsOfAVanishingWalker(paper)) EXPECT_EQ(near, 0);
+  MotionDetectorParams no_memory;
+  no_memory.tracker.lost_track_memory = 0.0;
+  for (int near : hiddenReportsOfAVanishingWalker(no_memory)) EXPECT_EQ(near, 0);
+}
+
 }  // namespace
 }  // namespace laser_moving_obstacles

@@ -7,6 +7,7 @@
 #include "laser_moving_obstacles/core/correspondence.h"
 #include "laser_moving_obstacles/core/displacement.h"
 #include "laser_moving_obstacles/core/group_tracker.h"
+#include "laser_moving_obstacles/core/hidden_obstacles.h"
 #include "laser_moving_obstacles/core/laser_odometry.h"
 #include "laser_moving_obstacles/core/motion_support.h"
 #include "laser_moving_obstacles/core/object_tracker.h"
@@ -60,6 +61,9 @@ struct DetectionResult {
   double stamp = 0.0;                     ///< s, of the scan
   OdometryEstimate odometry;              ///< pose of the scan's frame in the odometry frame
   std::vector<TrackedObject> objects;     ///< one per object of the scan, in object order
+  /// MOVING objects of earlier scans that this scan does not show, reported for
+  /// tracker.lost_track_memory at their predicted positions (HiddenObstacles; default rule only).
+  std::vector<TrackedObject> hidden_objects;
   std::vector<std::uint32_t> moving_beams;  ///< beams on MOVING objects, ascending
   StageTimings timings;
   DetectorReset reset = DetectorReset::None;
@@ -103,6 +107,7 @@ class MotionDetector {
   ObjectTracker tracker_;
   GroupTracker groups_;
   StaticSurfaceCheck static_surfaces_;
+  HiddenObstacles hidden_;
   DetectionResult result_;
   std::vector<SignificantPoint> previous_points_;
   Pose2 previous_pose_;

@@ -41,7 +41,9 @@ struct DetectorFrames {
   Pose2 basePose(const DetectionResult& result) const { return sensorPose(result) * base_from_sensor.inverse(); }
 };
 
-/// Every tracked object of the scan in the fixed frame, with the sensor's pose.
+/// Every tracked object of the scan in the fixed frame, with the sensor's pose, then the MOVING
+/// objects hidden in this scan (DetectionResult::hidden_objects), without significant points or
+/// outline.
 MovingObstacleArrayPtr makeObstacleArray(const ScanFeatures& features, const DetectionResult& result,
                                          const DetectorFrames& frames, const ros::Time& stamp);
 

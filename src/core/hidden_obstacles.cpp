@@ -1,0 +1,38 @@
+#include "laser_moving_obstacles/core/hidden_obstacles.h"
+
+#include <algorithm>
+
+namespace laser_moving_obstacles {
+
+void HiddenObstacles::reset() {
+  remembered_.clear();
+  next_remembered_.clear();
+  hidden_.clear();
+}
+
+const std::vector<TrackedObject>& HiddenObstacles::update(double stamp,
+                                                          const std::vector<TrackedObject>& objects,
+                                                          double memory) {
+  seen_ids_.clear();
+  for (const TrackedObject& object : objects) seen_ids_.push_back(object.id);
+  std::sort(seen_ids_.begin(), seen_ids_.end());
+
+  hidden_.clear();
+  next_remembered_.clear();
+  for (Remembered& remembered : remembered_) {
+    const double hidden_for = stamp - remembered.last_seen;
+    if (hidden_for > memory || hidden_for < 0.0) continue;
+    if (std::binary_search(seen_ids_.begin(), seen_ids_.end(), remembered.object.id)) continue;
+    TrackedObject predicted = remembered.object;
+    predicted.position += predicted.velocity * hidden_for;
+    hidden_.push_back(predicted);
+    next_remembered_.push_back(std::move(remembered));
+  }
+  for (const TrackedObject& object : objects) {
+    if (object.state == ObstacleState::Moving) next_remembered_.push_back(Remembered{object, stamp});
+  }
+  remembered_.swap(next_remembered_);
+  return hidden_;
+}
+
+}  // namespace laser_moving_obstacles
