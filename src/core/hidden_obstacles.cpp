@@ -12,7 +12,7 @@ void HiddenObstacles::reset() {
 
 const std::vector<TrackedObject>& HiddenObstacles::update(double stamp,
                                                           const std::vector<TrackedObject>& objects,
-                                                          double memory) {
+                                                          double memory, double distance) {
   seen_ids_.clear();
   for (const TrackedObject& object : objects) seen_ids_.push_back(object.id);
   std::sort(seen_ids_.begin(), seen_ids_.end());
@@ -25,8 +25,11 @@ const std::vector<TrackedObject>& HiddenObstacles::update(double stamp,
     if (std::binary_search(seen_ids_.begin(), seen_ids_.end(), remembered.object.id)) continue;
     TrackedObject predicted = remembered.object;
     predicted.position += predicted.velocity * hidden_for;
-    hidden_.push_back(predicted);
     next_remembered_.push_back(std::move(remembered));
+    const bool reported_by_another = std::any_of(objects.begin(), objects.end(), [&](const TrackedObject& seen) {
+      return seen.state == ObstacleState::Moving && (seen.position - predicted.position).norm() <= distance;
+    });
+    if (!reported_by_another) hidden_.push_back(predicted);
   }
   for (const TrackedObject& object : objects) {
     if (object.state == ObstacleState::Moving) next_remembered_.push_back(Remembered{object, stamp});
