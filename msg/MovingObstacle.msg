@@ -7,7 +7,7 @@ float32 confidence              # 0..1
 geometry_msgs/Point position    # in the array's header.frame_id
 geometry_msgs/Vector3 velocity  # m/s in header.frame_id, the robot's own motion removed
 float32[4] velocity_covariance  # row-major 2x2, (m/s)^2
-geometry_msgs/Point[] significant_points
+geometry_msgs/Point[] significant_points  # none when no beam saw it in this scan (hidden)
 bool[] apparent                 # one per significant point: true where occluded (apparent)
 geometry_msgs/Point[] outline   # the simplified polyline
 uint32 observations             # scans in which it was matched (dim(O) in eq. 16)
