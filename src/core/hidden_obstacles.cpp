@@ -24,7 +24,7 @@ const std::vector<TrackedObject>& HiddenObstacles::update(double stamp,
     if (hidden_for > memory || hidden_for < 0.0) continue;
     if (std::binary_search(seen_ids_.begin(), seen_ids_.end(), remembered.object.id)) continue;
     TrackedObject predicted = remembered.object;
-    predicted.position += predicted.velocity * hidden_for;
+    predicted.position = predicted.expectedPosition(hidden_for);
     next_remembered_.push_back(std::move(remembered));
     const bool reported_by_another = std::any_of(objects.begin(), objects.end(), [&](const TrackedObject& seen) {
       return seen.state == ObstacleState::Moving && (seen.position - predicted.position).norm() <= distance;

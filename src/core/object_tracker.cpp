@@ -45,8 +45,7 @@ long ObjectTracker::lostTrackNear(const Eigen::Vector2d& position, double stamp)
   double nearest_distance = params_.lost_track_distance;
   for (std::size_t k = 0; k < lost_tracks_.size(); ++k) {
     if (lost_recovered_[k]) continue;
-    const TrackedObject& lost = lost_tracks_[k].object;
-    const Eigen::Vector2d expected = lost.position + lost.velocity * (stamp - lost_tracks_[k].last_stamp);
+    const Eigen::Vector2d expected = lost_tracks_[k].object.expectedPosition(stamp - lost_tracks_[k].last_stamp);
     const double distance = (position - expected).norm();
     if (distance <= nearest_distance) {
       nearest = static_cast<long>(k);

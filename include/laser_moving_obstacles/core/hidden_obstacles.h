@@ -22,7 +22,6 @@ class HiddenObstacles {
   /// `distance` (m). Valid until the next call.
   const std::vector<TrackedObject>& update(double stamp, const std::vector<TrackedObject>& objects,
                                            double memory, double distance);
-  const std::vector<TrackedObject>& hidden() const { return hidden_; }
   /// Forgets every object.
   void reset();
 

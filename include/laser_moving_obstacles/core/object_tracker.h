@@ -36,6 +36,9 @@ struct TrackedObject {
   double gait_duration = 0.0;
   /// MOVING as a member of a MOVING group (GroupTracker), not by its own displacements.
   bool moving_with_group = false;
+
+  /// m, fixed frame: where it is `seconds` after this estimate, moving on at its velocity.
+  Eigen::Vector2d expectedPosition(double seconds) const { return position + velocity * seconds; }
 };
 
 /// Keeps object identities across scans through matched significant points and classifies each
