@@ -62,7 +62,7 @@ void MotionDetector::checkStaticSurfaces(const ScanFeatures& features, double st
     const double speed = object.velocity.norm();
     const double window = rules.window_duration;
     const double age = std::min(window, std::max(kMinStaticSurfaceAge, speed > 0.0 ? 2.0 * tolerance / speed : window));
-    // Negative: unknown then (hidden, no return, out of view).
+    // Negative: unknown then (hidden, invalid beams, out of view).
     const auto seen_before = [&](double seconds) {
       return static_surfaces_.seenBeforeFraction(features, scan_object, result_.odometry.pose, stamp, seconds,
                                                  params_.static_surface_tolerance, params_.range_noise);

@@ -23,9 +23,12 @@ void ScanPerception::updateBeamDirections(const ScanView& scan) {
 void ScanPerception::computePoints(const ScanView& scan) {
   const float not_a_point = std::numeric_limits<float>::quiet_NaN();
   features_.points.resize(scan.size());
+  features_.beam_status.resize(scan.size());
   for (std::size_t beam = 0; beam < scan.size(); ++beam) {
-    features_.points[beam] = scan.isValid(beam) ? Point2(beam_directions_[beam] * scan.range(beam))
-                                                : Point2(not_a_point, not_a_point);
+    const BeamStatus status = scan.status(beam);
+    features_.beam_status[beam] = status;
+    features_.points[beam] = status == BeamStatus::Valid ? Point2(beam_directions_[beam] * scan.range(beam))
+                                                         : Point2(not_a_point, not_a_point);
   }
 }
 

@@ -30,9 +30,15 @@ void StaticSurfaceCheck::remember(double stamp, const Pose2& sensor_pose, const 
   slot.sensor_pose = sensor_pose;
   slot.geometry = features.geometry;
   slot.ranges.resize(features.points.size());
+  const bool statuses_known = features.beam_status.size() == features.points.size();
   for (std::size_t beam = 0; beam < features.points.size(); ++beam) {
     const Point2& p = features.points[beam];
-    slot.ranges[beam] = p.allFinite() ? p.norm() : std::numeric_limits<float>::quiet_NaN();
+    if (p.allFinite())
+      slot.ranges[beam] = p.norm();
+    else if (statuses_known && features.beam_status[beam] == BeamStatus::NoReturn)
+      slot.ranges[beam] = std::numeric_limits<float>::infinity();  // nothing up to range_max
+    else
+      slot.ranges[beam] = std::numeric_limits<float>::quiet_NaN();
   }
 }
 
@@ -67,6 +73,11 @@ double StaticSurfaceCheck::seenBeforeFraction(const ScanFeatures& features, cons
     for (long b = beam - 1; b <= beam + 1; ++b) {
       if (b < 0 || b >= static_cast<long>(older->ranges.size())) continue;
       const float older_range = older->ranges[static_cast<std::size_t>(b)];
+      // No return: the beam passed the point's place and found nothing up to range_max.
+      if (older_range == std::numeric_limits<float>::infinity()) {
+        observed = observed || range < older->geometry.range_max;
+        continue;
+      }
       if (!std::isfinite(older_range)) continue;
       // A return well in front of the point: it was hidden then, nothing is known.
       if (older_range < range - tolerance - 3.0 * std::sqrt(2.0) * noise.sigma(range)) continue;

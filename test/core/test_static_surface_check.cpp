@@ -95,3 +95,28 @@ TEST(StaticSurfaceCheck, UsesAScanOldEnoughAndForgetsOlderOnes) {
   check.reset();
   EXPECT_LT(check.seenBeforeFraction(observation.features, object, Pose2(), 6.0, 0.5, 0.03, kNoise), 0.0);
 }
+
+TEST(StaticSurfaceCheck, ABeamThatReturnedNothingSawThePlaceFree) {
+  // No wall behind the person: where they stand now, the older scan's beams went on to range_max
+  // without a return (REP-117 +inf). That place was seen free, not unknown.
+  using V = Eigen::Vector2d;
+  StaticSurfaceCheck check;
+  const Observation before = observe({Shape::circle(V(2.0, 0.6), 0.15)}, Pose2(), 1);
+  check.remember(0.0, Pose2(), before.features, 1.0);
+  const Observation now = observe({Shape::circle(V(2.0, 0.0), 0.15)}, Pose2(), 2);
+  const int person = objectAt(now.features, 0.0);
+  ASSERT_GE(person, 0);
+  const ScanObject& object = now.features.objects[person];
+  EXPECT_EQ(check.seenBeforeFraction(now.features, object, Pose2(), 0.5, 0.5, 0.03, kNoise), 0.0);
+
+  // The same beams invalid (NaN) instead: nothing is known of the place.
+  Observation invalid = before;
+  for (float& range : invalid.ranges) {
+    if (std::isinf(range)) range = std::numeric_limits<float>::quiet_NaN();
+  }
+  ScanPerception perception;
+  const ScanFeatures& invalid_features = perception.process(ScanView(invalid.ranges, SyntheticScanner().geometry));
+  check.reset();
+  check.remember(0.0, Pose2(), invalid_features, 1.0);
+  EXPECT_LT(check.seenBeforeFraction(now.features, object, Pose2(), 0.5, 0.5, 0.03, kNoise), 0.0);
+}

@@ -58,6 +58,7 @@ struct ScanObject {
 struct ScanFeatures {
   ScanGeometry geometry;                              ///< of the scan these features come from
   std::vector<Point2> points;                         ///< one per beam; NaN where the beam is invalid
+  std::vector<BeamStatus> beam_status;                ///< one per beam (empty: unknown, every NaN invalid)
   std::vector<std::uint32_t> segment_beams;           ///< beam indices of all objects
   std::vector<std::uint32_t> polyline_beams;          ///< beam indices of the simplified outlines
   std::vector<SignificantPoint> significant_points;   ///< of all objects, grouped by object
@@ -65,6 +66,7 @@ struct ScanFeatures {
 
   void clear() {
     points.clear();
+    beam_status.clear();
     segment_beams.clear();
     polyline_beams.clear();
     significant_points.clear();

@@ -20,15 +20,17 @@ class StaticSurfaceCheck {
   /// Forgets every scan.
   void reset();
 
-  /// Remembers a scan (its points per beam and its geometry) with the sensor's pose in the fixed
-  /// frame; scans older than `keep` seconds before `stamp` are forgotten.
+  /// Remembers a scan (its range per beam, +inf where a beam returned nothing, and its geometry)
+  /// with the sensor's pose in the fixed frame; scans older than `keep` seconds before `stamp`
+  /// are forgotten.
   void remember(double stamp, const Pose2& sensor_pose, const ScanFeatures& features, double keep);
 
   /// Fraction of the object's points (of the current scan, seen from `sensor_pose`) that the
   /// newest remembered scan at least `age` seconds older than `stamp` saw at the same place,
   /// within `tolerance` metres plus 3 sigmas of the difference of two ranges. At most
-  /// `max_checks` points are checked. Returns a negative value when no remembered scan is old
-  /// enough or the older scan saw none of those places (occluded, no return, out of its view).
+  /// `max_checks` points are checked. A beam of the older scan that returned nothing saw the
+  /// place free, up to its range_max. Returns a negative value when no remembered scan is old
+  /// enough or the older scan saw none of those places (occluded, invalid beams, out of its view).
   double seenBeforeFraction(const ScanFeatures& features, const ScanObject& object, const Pose2& sensor_pose,
                             double stamp, double age, double tolerance, const RangeNoiseModel& noise,
                             std::size_t max_checks = 32) const;

@@ -14,6 +14,7 @@ WALL_POINT_DISTANCE = 0.2   # m, points this near to a structure seen in every s
 PERSON_MAX_EXTENT = 0.8     # m, a person (or one leg) is smaller than this
 PERSON_MIN_TRAVEL = 1.0     # m, a tracked small object that goes this far is a walking person
 PERSON_MIN_PACE = 0.3       # m/s, ... when it goes that far at least this fast
+MAX_ONSET_LATENCY = 0.5     # s, a walking track's age from which it is expected MOVING
 
 
 def outline_length(obstacle):
@@ -76,32 +77,58 @@ def test_walls_of_the_people_recording_are_never_moving(people_run):
     assert moving_walls == [], '%d MOVING wall reports, first %s' % (len(moving_walls), moving_walls[:5])
 
 
-def walking_tracks(arrays):
-    """{id: ever MOVING} of the small objects whose track spans more than PERSON_MIN_TRAVEL at no
-    less than PERSON_MIN_PACE: people walking. A piece of structure whose visible part is small
-    now and then also spans a metre, over many seconds."""
-    tracks = {}   # id: (stamps, positions, ever MOVING)
+def on_structure(obstacle, structure):
+    """Whether every outline point of the obstacle lies within WALL_POINT_DISTANCE of the walls."""
+    from laser_moving_obstacles.evaluation.matching import distance_matrix
+    points = np.array([(p.x, p.y) for p in obstacle.outline]).reshape(-1, 2)
+    return bool(len(points)) and distance_matrix(points, structure).min(axis=1).max() < WALL_POINT_DISTANCE
+
+
+def walking_tracks(arrays, structure):
+    """{id: [(stamp, age, MOVING)]} of the small objects whose track spans more than
+    PERSON_MIN_TRAVEL at no less than PERSON_MIN_PACE: people walking. A piece of a wall whose
+    visible part slides as people pass in front of it spans a metre too, but lies on the wall in
+    most of its scans."""
+    tracks = {}   # id: (positions, scans on the wall, [(stamp, age, MOVING)])
     for array in arrays:
+        stamp = array.header.stamp.to_sec()
         for obstacle in array.obstacles:
             if extent(obstacle) >= PERSON_MAX_EXTENT:
                 continue
-            stamps, positions, moving = tracks.setdefault(obstacle.id, ([], [], [False]))
-            stamps.append(array.header.stamp.to_sec())
+            positions, on_wall, scans = tracks.setdefault(obstacle.id, ([], [0], []))
             positions.append((obstacle.position.x, obstacle.position.y))
-            moving[0] |= obstacle.state == obstacle.MOVING
+            on_wall[0] += on_structure(obstacle, structure)
+            scans.append((stamp, stamp - obstacle.first_seen.to_sec(), obstacle.state == obstacle.MOVING))
     walkers = {}
-    for key, (stamps, positions, moving) in tracks.items():
+    for key, (positions, on_wall, scans) in tracks.items():
         span = np.linalg.norm(np.ptp(np.array(positions), axis=0))
-        if span > PERSON_MIN_TRAVEL and span >= PERSON_MIN_PACE * (stamps[-1] - stamps[0]):
-            walkers[key] = moving[0]
+        duration = scans[-1][0] - scans[0][0]
+        if span > PERSON_MIN_TRAVEL and span >= PERSON_MIN_PACE * duration and on_wall[0] < 0.5 * len(scans):
+            walkers[key] = scans
     return walkers
 
 
-def test_most_walking_people_are_reported_moving(people_run):
-    walkers = walking_tracks(people_run[1])
+@pytest.fixture(scope='module')
+def walkers(people_run):
+    arrays = people_run[1]
+    return walking_tracks(arrays, permanent_structure(arrays))
+
+
+def test_most_walking_people_are_reported_moving(walkers):
     assert len(walkers) >= 10, 'fewer than ten small objects walked %.1f m' % PERSON_MIN_TRAVEL
-    # 56 of the 66 walking tracks (85 %) are MOVING at some point today.
-    assert sum(walkers.values()) >= 0.8 * len(walkers), walkers
+    ever_moving = {key: any(moving for _, _, moving in scans) for key, scans in walkers.items()}
+    # 66 of the 67 walking tracks (98 %) are MOVING at some point today.
+    assert sum(ever_moving.values()) >= 0.9 * len(walkers), ever_moving
+
+
+def test_walking_people_stay_moving(walkers):
+    """Once a walking track is MAX_ONSET_LATENCY old, it is MOVING in most of its scans. Where
+    the room is beyond the scanner's 5.6 m, the beams behind a person return nothing: the place
+    a leg steps into was seen free then, not unknown."""
+    scans = [moving for track in walkers.values() for _, age, moving in track if age >= MAX_ONSET_LATENCY]
+    assert len(scans) >= 500
+    # Measured 0.83 (0.59 while a beam without return told nothing of the places it crossed).
+    assert np.mean(scans) >= 0.75, np.mean(scans)
 
 
 def test_laser_odometry_of_the_figure_eight_beats_the_wheel_odometry(tmp_path):
