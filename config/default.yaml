@@ -1,6 +1,10 @@
 # Defaults of the detector's parameters (private namespace). SI units: metres, radians, seconds.
 # The values in comments are the paper's (Dekan et al. 2018, Table 1) where it gives one.
 
+# Returns nearer than this are the robot itself: read as too close (below range_min), they form
+# no object and give the odometry no point. 0 keeps every return the scanner reports.
+min_range: 0.0                 # m
+
 # Range noise of the scanner: sigma rises linearly from noise_sigma_near at noise_near_range to
 # noise_sigma_far at noise_far_range (Hokuyo UTM-30LX datasheet: < 10 mm to 10 m, < 30 mm to 30 m).
 noise_sigma_near: 0.010        # m
@@ -78,7 +82,6 @@ icp_threshold_decay: 0.5
 icp_final_match_distance: 0.03    # m
 icp_decimation: 1
 icp_max_points: 250            # decimation grows so that at most this many points search (0: off)
-min_range: 0.0                 # m, nearer returns are the robot itself and are ignored
 use_key_scan: true
 key_scan_distance: 0.1         # m
 key_scan_angle: 0.1745         # rad

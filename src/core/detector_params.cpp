@@ -31,6 +31,7 @@ bool fraction(double value) { return nonNegative(value) && value <= 1.0; }
 std::string describeDetectorParamsProblem(const DetectorParams& params) {
   Checker check;
   const PerceptionParams& perception = params.perception;
+  check.require(nonNegative(perception.min_range), "min_range", perception.min_range, "must be >= 0 m");
 
   const RangeNoiseModel& noise = perception.noise;
   check.require(positive(noise.sigma_near), "noise_sigma_near", noise.sigma_near, "must be > 0 m");
@@ -120,7 +121,6 @@ std::string describeDetectorParamsProblem(const DetectorParams& params) {
   check.require(positive(o.threshold_decay) && o.threshold_decay < 1.0, "icp_threshold_decay", o.threshold_decay,
                 "must be in (0, 1)");
   check.require(o.decimation >= 1, "icp_decimation", o.decimation, "must be >= 1");
-  check.require(nonNegative(o.min_range), "min_range", o.min_range, "must be >= 0 m");
   check.require(positive(o.key_scan_distance), "key_scan_distance", o.key_scan_distance, "must be > 0 m");
   check.require(positive(o.key_scan_angle), "key_scan_angle", o.key_scan_angle, "must be > 0 rad");
   check.require(fraction(o.min_goodness), "odometry_min_goodness", o.min_goodness, "must be in [0, 1]");

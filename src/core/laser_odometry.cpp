@@ -110,7 +110,7 @@ struct LaserOdometry::Matcher {
   mrpt::maps::CSimplePointsMap maps[2];
   int key = 0;  ///< index of the key scan's map; the other holds the current scan
   TranslationConstraint key_constraint;
-  std::vector<std::uint8_t> used;  ///< per input point: finite and beyond min_range
+  std::vector<std::uint8_t> used;  ///< per input point: finite
 
   mrpt::maps::CSimplePointsMap& keyMap() { return maps[key]; }
   mrpt::maps::CSimplePointsMap& currentMap() { return maps[1 - key]; }
@@ -131,13 +131,12 @@ struct LaserOdometry::Matcher {
     options.doRANSAC = false;
   }
 
-  /// Loads the usable points into the current map without freeing its memory.
-  std::size_t load(const Point2* points, std::size_t count, double min_range) {
+  /// Loads the usable (finite) points into the current map without freeing its memory.
+  std::size_t load(const Point2* points, std::size_t count) {
     used.assign(count, 0);
     std::size_t usable = 0;
-    const float min_squared = static_cast<float>(min_range * min_range);
     for (std::size_t i = 0; i < count; ++i) {
-      used[i] = points[i].allFinite() && points[i].squaredNorm() >= min_squared;
+      used[i] = points[i].allFinite();
       usable += used[i];
     }
     mrpt::maps::CSimplePointsMap& map = currentMap();
@@ -186,7 +185,7 @@ Eigen::Matrix3d LaserOdometry::priorCovariance(const Pose2& motion, bool from_wh
 const OdometryEstimate& LaserOdometry::update(const Point2* points, std::size_t count, double stamp,
                                               const std::optional<Pose2>& prior_motion) {
   Matcher& matcher = *matcher_;
-  const std::size_t usable = matcher.load(points, count, params_.min_range);
+  const std::size_t usable = matcher.load(points, count);
   const std::size_t key_points = matcher.keyMap().size();
 
   if (!initialized_) {

@@ -1,5 +1,6 @@
 #include "laser_moving_obstacles/core/scan_perception.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -32,10 +33,13 @@ void ScanPerception::computePoints(const ScanView& scan) {
   }
 }
 
-const ScanFeatures& ScanPerception::process(const ScanView& scan) {
+const ScanFeatures& ScanPerception::process(const ScanView& input) {
   features_.clear();
-  features_.geometry = scan.geometry();
-  if (!describeScanProblem(scan.geometry(), scan.size()).empty()) return features_;
+  features_.geometry = input.geometry();
+  if (!describeScanProblem(input.geometry(), input.size()).empty()) return features_;
+  // Returns from the robot itself read as too close.
+  features_.geometry.range_min = std::max(features_.geometry.range_min, static_cast<float>(params_.min_range));
+  const ScanView scan(input.data(), input.size(), features_.geometry);
   updateBeamDirections(scan);
   computePoints(scan);
   segmenter_.segment(scan, params_.segmentation, params_.noise, features_);

@@ -219,5 +219,44 @@ TEST(MotionDetector, NothingIsReportedHiddenInThePaperModeOrWithoutMemory) {
   for (int near : hiddenReportsOfAVanishingWalker(no_memory)) EXPECT_EQ(near, 0);
 }
 
+// A mount post of the robot, 0.13 m from the scanner, drives along with it: in the fixed frame it
+// moves at the robot's speed. Counts the scans with a MOVING object within 0.3 m of the sensor,
+// and checks that the odometry holds.
+int scansWithTheRobotsOwnPostMoving(double min_range) {
+  SyntheticScanner scanner;
+  PerceptionParams perception_params;
+  perception_params.min_range = min_range;
+  ScanPerception perception(perception_params);
+  MotionDetector detector;
+  const Scenario driving{true, false};
+  const Pose2 odom_origin = robotAt(driving, 0.0);
+  const Eigen::Vector2d post_in_sensor(0.08, 0.1);
+  int moving_scans = 0;
+  for (int scan = 0; scan <= 80; ++scan) {
+    const double t = scan / kRate;
+    const Pose2 sensor = robotAt(driving, t);
+    std::vector<Shape> world = furnishedRoom();
+    world.push_back(Shape::circle(sensor.transform(post_in_sensor), 0.02));
+    scanner.seed = static_cast<unsigned>(scan + 1);
+    const DetectionResult& result =
+        detector.process(perception.process(ScanView(scanner.scan(seenFrom(world, sensor)), scanner.geometry)), t);
+    EXPECT_FALSE(isFallback(result.odometry.status)) << "at " << t << " s";
+    const Pose2 odometry_error = (odom_origin.inverse() * sensor).inverse() * result.odometry.pose;
+    EXPECT_LT(odometry_error.distance(), 0.03) << "at " << t << " s";
+    bool post_moving = false;
+    for (const TrackedObject& object : result.objects) {
+      const double range = result.odometry.pose.inverse().transform(object.position).norm();
+      post_moving |= range < 0.3 && object.state == ObstacleState::Moving;
+    }
+    moving_scans += post_moving;
+  }
+  return moving_scans;
+}
+
+TEST(MotionDetector, TheRobotsOwnBodyNearerThanMinRangeIsNoObstacle) {
+  EXPECT_GT(scansWithTheRobotsOwnPostMoving(0.0), 20);  // the robot's own post, MOVING
+  EXPECT_EQ(scansWithTheRobotsOwnPostMoving(0.2), 0);
+}
+
 }  // namespace
 }  // namespace laser_moving_obstacles

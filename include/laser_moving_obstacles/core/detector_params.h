@@ -21,6 +21,7 @@ struct DetectorParams {
 template <class Visitor>
 void forEachParameter(DetectorParams& params, Visitor&& visit) {
   PerceptionParams& p = params.perception;
+  visit("min_range", p.min_range);
   visit("noise_sigma_near", p.noise.sigma_near);
   visit("noise_near_range", p.noise.near_range);
   visit("noise_sigma_far", p.noise.sigma_far);
@@ -82,7 +83,6 @@ void forEachParameter(DetectorParams& params, Visitor&& visit) {
   visit("icp_final_match_distance", o.final_match_distance);
   visit("icp_decimation", o.decimation);
   visit("icp_max_points", o.max_icp_points);
-  visit("min_range", o.min_range);
   visit("use_key_scan", o.use_key_scan);
   visit("key_scan_distance", o.key_scan_distance);
   visit("key_scan_angle", o.key_scan_angle);

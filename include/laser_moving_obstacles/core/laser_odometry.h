@@ -45,7 +45,6 @@ struct LaserOdometryParams {
   /// The decimation grows so that at most this many points of a scan look for a correspondence:
   /// every second beam of a 361-beam SICK, every fifth of a 1081-beam UTM-30LX (0 disables).
   std::size_t max_icp_points = 250;
-  double min_range = 0.0;  ///< m, points nearer to the sensor are ignored (the robot itself)
 
   // Key scan: matching against one reference scan until the sensor has moved this far removes
   // the scan-to-scan bias of point-to-point ICP at high scan rates.

@@ -12,6 +12,9 @@
 namespace laser_moving_obstacles {
 
 struct PerceptionParams {
+  /// m, nearer returns are the robot itself: read as too close (below range_min), so that they
+  /// form no object, give the odometry no point, and hide what lies behind them.
+  double min_range = 0.0;
   RangeNoiseModel noise;
   SegmentationParams segmentation;
   SimplificationParams simplification;

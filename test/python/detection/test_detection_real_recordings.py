@@ -142,3 +142,24 @@ def test_laser_odometry_of_the_figure_eight_beats_the_wheel_odometry(tmp_path):
     wheel_ate = wheel['odometry']['odom']['absolute']['rmse_m']
     assert laser['odometry']['laser_odom']['absolute']['poses'] >= 340
     assert laser_ate < 0.6 * wheel_ate, (laser_ate, wheel_ate)   # measured 0.15 m against 0.39 m
+
+
+def test_the_figure_eight_robots_own_body_is_no_obstacle_with_min_range(tmp_path):
+    """The Malaga robot's scanner sees parts of the robot at 0.11-0.2 m; they drive along with it
+    and, as objects, are MOVING in a third of the scans. With min_range above them they form no
+    object, and what is left MOVING in this scene is rare."""
+    bag = real_recording('sick_figure8_malaga_with_reference.bag')
+    params = tmp_path / 'body.yaml'
+    params.write_text('min_range: 0.25\n')
+    run_detector(bag, tmp_path / 'run.bag', params)
+    arrays, _ = detections_of(tmp_path / 'run.bag')
+    assert len(arrays) == 343
+    near_sensor = scans_with_moving = 0
+    for array in arrays:
+        sensor = np.array([array.sensor_pose.position.x, array.sensor_pose.position.y])
+        moving = [o for o in array.obstacles if o.state == o.MOVING]
+        scans_with_moving += bool(moving)
+        near_sensor += any(np.hypot(o.position.x - sensor[0], o.position.y - sensor[1]) < 0.3 for o in moving)
+    assert near_sensor == 0
+    # Measured 3 scans (125 with min_range 0).
+    assert scans_with_moving <= 0.02 * len(arrays), scans_with_moving
