@@ -91,4 +91,6 @@ odometry_max_prior_difference_distance: 0.2  # m per scan
 odometry_max_prior_difference_angle: 0.1     # rad per scan
 odometry_max_speed: 3.0        # m/s
 odometry_max_yaw_rate: 3.0     # rad/s
+odometry_max_acceleration: 5.0           # m/s^2, without wheel odometry: a more abrupt ICP motion falls back
+odometry_max_angular_acceleration: 10.0  # rad/s^2
 odometry_min_constraint_ratio: 0.03

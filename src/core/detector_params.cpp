@@ -126,6 +126,9 @@ std::string describeDetectorParamsProblem(const DetectorParams& params) {
   check.require(fraction(o.min_goodness), "odometry_min_goodness", o.min_goodness, "must be in [0, 1]");
   check.require(positive(o.max_speed), "odometry_max_speed", o.max_speed, "must be > 0 m/s");
   check.require(positive(o.max_yaw_rate), "odometry_max_yaw_rate", o.max_yaw_rate, "must be > 0 rad/s");
+  check.require(positive(o.max_acceleration), "odometry_max_acceleration", o.max_acceleration, "must be > 0 m/s^2");
+  check.require(positive(o.max_angular_acceleration), "odometry_max_angular_acceleration",
+                o.max_angular_acceleration, "must be > 0 rad/s^2");
   return check.problem();
 }
 

@@ -101,6 +101,7 @@ const char* describe(OdometryStatus status) {
     case OdometryStatus::NoResult: return "ICP gave no Gaussian result, prior used";
     case OdometryStatus::PriorDisagreement: return "ICP disagrees with wheel odometry, prior used";
     case OdometryStatus::TooFast: return "ICP motion implausibly fast, prior used";
+    case OdometryStatus::TooAbrupt: return "ICP motion implausibly abrupt, prior used";
   }
   return "unknown";
 }
@@ -169,6 +170,7 @@ void LaserOdometry::setParams(const LaserOdometryParams& params) {
 
 void LaserOdometry::reset() {
   initialized_ = false;
+  velocity_known_ = false;
   estimate_ = OdometryEstimate();
   key_pose_ = Pose2();
 }
@@ -180,6 +182,15 @@ Eigen::Matrix3d LaserOdometry::priorCovariance(const Pose2& motion, bool from_wh
   const double sigma_yaw =
       inflation * (params_.prior_sigma_yaw + params_.prior_sigma_yaw_per_radian * std::fabs(motion.yaw));
   return Eigen::Vector3d(sigma_xy * sigma_xy, sigma_xy * sigma_xy, sigma_yaw * sigma_yaw).asDiagonal();
+}
+
+bool LaserOdometry::tooAbrupt(const Pose2& difference, const Eigen::Matrix3d& prior_covariance, double dt) const {
+  // Beyond the guess's own uncertainty (3 sigmas: it moves on at a velocity measured from noisy
+  // matches), only an acceleration explains the difference.
+  const double sigma_xy = std::sqrt(prior_covariance(0, 0));
+  const double sigma_yaw = std::sqrt(prior_covariance(2, 2));
+  return difference.distance() > params_.max_acceleration * dt * dt + 3.0 * sigma_xy ||
+         std::fabs(difference.yaw) > params_.max_angular_acceleration * dt * dt + 3.0 * sigma_yaw;
 }
 
 const OdometryEstimate& LaserOdometry::update(const Point2* points, std::size_t count, double stamp,
@@ -266,6 +277,8 @@ const OdometryEstimate& LaserOdometry::update(const Point2* points, std::size_t 
       } else if (icp_motion.distance() / dt > params_.max_speed ||
                  std::fabs(icp_motion.yaw) / dt > params_.max_yaw_rate) {
         status = OdometryStatus::TooFast;
+      } else if (!from_wheels && velocity_known_ && tooAbrupt(difference, prior_covariance, dt)) {
+        status = OdometryStatus::TooAbrupt;
       } else {
         motion = icp_motion;
         motion_covariance = rotateCovariance(icp_covariance, -previous_pose.yaw);  // previous frame
@@ -282,6 +295,7 @@ const OdometryEstimate& LaserOdometry::update(const Point2* points, std::size_t 
   estimate_.motion = motion;
   estimate_.motion_covariance = motion_covariance;
   if (!fallback || from_wheels) estimate_.velocity = Eigen::Vector3d(motion.x, motion.y, motion.yaw) / dt;
+  velocity_known_ = !fallback || (velocity_known_ && status != OdometryStatus::TooAbrupt);
   estimate_.status = status;
   estimate_.goodness = goodness;
   estimate_.iterations = iterations;

@@ -144,6 +144,48 @@ TEST(LaserOdometry, DisagreementWithTheWheelsFallsBackAndInflatesTheCovariance) 
   EXPECT_GT(slipping.motion_covariance(0, 0), 10.0 * icp_variance);
 }
 
+TEST(LaserOdometry, AMatchThatJumpsFromAStandstillFallsBackOnceThenIsBelieved) {
+  // 10 Hz without wheels, standing still; then one scan 0.24 m further on (what a match that
+  // slides along a corridor reports): 2.4 m/s gained in 0.1 s is no robot's acceleration.
+  SyntheticScanner scanner;
+  const auto room = furnishedRoom();
+  LaserOdometry odometry;
+  for (int scan = 0; scan < 5; ++scan) {
+    scanner.seed = static_cast<unsigned>(scan + 1);
+    EXPECT_FALSE(isFallback(odometry.update(scanPointsFrom(scanner, room, Pose2()), 0.1 * scan).status));
+  }
+  const auto& jumped = odometry.update(scanPointsFrom(scanner, room, Pose2(0.24, 0.0, 0.0)), 0.5);
+  EXPECT_EQ(jumped.status, OdometryStatus::TooAbrupt) << describe(jumped.status);
+  expectPoseNear(jumped.pose, Pose2(), 0.01, 0.3 * kDegree);
+  EXPECT_TRUE(jumped.key_scan_renewed);
+  // A second abrupt step in a row is believed: the sensor did move.
+  const auto& believed = odometry.update(scanPointsFrom(scanner, room, Pose2(0.48, 0.0, 0.0)), 0.6);
+  EXPECT_EQ(believed.status, OdometryStatus::Ok) << describe(believed.status);
+  expectPoseNear(believed.pose, Pose2(0.24, 0.0, 0.0), 0.01, 0.3 * kDegree);
+}
+
+TEST(LaserOdometry, FollowsAStartInMotionAndAStrongAcceleration) {
+  // 40 Hz without wheels: already at 1 m/s at the first scan (a recording started while
+  // driving), then 3 m/s^2 for half a second.
+  SyntheticScanner scanner;
+  scanner.noise_sigma = 0.01;
+  const auto room = furnishedRoom();
+  LaserOdometry odometry;
+  const double rate = 40.0;
+  const double acceleration = 3.0;
+  double speed = 1.0, x = -1.5;
+  int fallbacks = 0;
+  for (int scan = 0; scan <= 40; ++scan) {
+    scanner.seed = static_cast<unsigned>(scan + 1);
+    fallbacks += isFallback(odometry.update(scanPointsFrom(scanner, room, Pose2(x, -0.5, 0.0)), scan / rate).status);
+    if (scan >= 20) speed += acceleration / rate;
+    x += speed / rate;
+  }
+  EXPECT_EQ(fallbacks, 0);
+  EXPECT_NEAR(odometry.estimate().pose.x, x - speed / rate + 1.5, 0.03);
+  EXPECT_NEAR(odometry.estimate().velocity.x(), speed - acceleration / rate, 0.2);
+}
+
 TEST(LaserOdometry, ResetStartsAgainAtTheOrigin) {
   SyntheticScanner scanner;
   const auto room = furnishedRoom();

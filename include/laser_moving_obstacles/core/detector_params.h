@@ -92,6 +92,8 @@ void forEachParameter(DetectorParams& params, Visitor&& visit) {
   visit("odometry_max_prior_difference_angle", o.max_prior_difference_angle);
   visit("odometry_max_speed", o.max_speed);
   visit("odometry_max_yaw_rate", o.max_yaw_rate);
+  visit("odometry_max_acceleration", o.max_acceleration);
+  visit("odometry_max_angular_acceleration", o.max_angular_acceleration);
   visit("odometry_min_constraint_ratio", o.min_constraint_ratio);
 }
 

@@ -21,6 +21,9 @@ enum class OdometryStatus : std::uint8_t {
   NoResult,           ///< fell back: ICP returned no Gaussian estimate
   PriorDisagreement,  ///< fell back: ICP differs from the wheel odometry more than allowed
   TooFast,            ///< fell back: ICP implies a speed the robot cannot have
+  /// fell back: without wheel odometry, ICP departs from the constant-velocity guess by more than
+  /// the robot can accelerate (a match that slid along a corridor); the next scan is believed
+  TooAbrupt,
 };
 
 /// A short English description of a status, for diagnostics.
@@ -59,6 +62,10 @@ struct LaserOdometryParams {
   double max_prior_difference_angle = 0.1;     ///< rad, from wheel odometry, per scan
   double max_speed = 3.0;                     ///< m/s
   double max_yaw_rate = 3.0;                  ///< rad/s
+  /// m/s^2 and rad/s^2: without wheel odometry, the constant-velocity guess is off by at most
+  /// this times the squared scan interval, plus 3 of its sigmas.
+  double max_acceleration = 5.0;
+  double max_angular_acceleration = 10.0;
   /// Smallest eigenvalue over the largest of the key scan's normal-direction matrix below which
   /// the scene constrains one direction too weakly (a corridor): the prior is used along it.
   double min_constraint_ratio = 0.03;
@@ -125,11 +132,18 @@ class LaserOdometry {
   struct Matcher;
 
   Eigen::Matrix3d priorCovariance(const Pose2& motion, bool from_wheels) const;
+  /// Whether ICP's motion departs from the constant-velocity guess (of covariance
+  /// `prior_covariance`) by `difference` (guess to ICP) more than an acceleration within the
+  /// limits explains over `dt` seconds.
+  bool tooAbrupt(const Pose2& difference, const Eigen::Matrix3d& prior_covariance, double dt) const;
 
   LaserOdometryParams params_;
   std::unique_ptr<Matcher> matcher_;
   OdometryEstimate estimate_;
   bool initialized_ = false;
+  /// Whether estimate_.velocity was measured: not before the first match, nor right after a
+  /// match was rejected as too abrupt (two in a row are believed).
+  bool velocity_known_ = false;
   double last_stamp_ = 0.0;
   Pose2 key_pose_;  ///< pose of the key scan in the odometry frame
 };

@@ -43,11 +43,13 @@ def simulate(world_name, path, duration, seed):
     return path
 
 
-def run_detector(input_bag, output_bag, params=None):
+def run_detector(input_bag, output_bag, params=None, scan_topic=None):
     """Runs process_bag; returns its summary (scans, scans per second, median us per scan)."""
     command = [process_bag_executable(), '--input', str(input_bag), '--output', str(output_bag)]
     if params:
         command += ['--params', str(params)]
+    if scan_topic:
+        command += ['--scan-topic', scan_topic]
     result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             universal_newlines=True, timeout=120)
     assert result.returncode == 0, result.stderr

@@ -1,6 +1,7 @@
 """The detector on real recordings (../shared/data/real, see DATA.md). Issue 4: on the leg_tracker
 demo (standing robot, people walking past) the people are MOVING and the walls never; on the Malaga
-figure-eight the laser odometry ends closer to the reference than the wheel odometry does."""
+figure-eight the laser odometry ends closer to the reference than the wheel odometry does and the
+robot's own body is no obstacle; on the two-scanner demo the standing robot's odometry stays put."""
 import math
 
 import numpy as np
@@ -163,3 +164,19 @@ def test_the_figure_eight_robots_own_body_is_no_obstacle_with_min_range(tmp_path
     assert near_sensor == 0
     # Measured 3 scans (125 with min_range 0).
     assert scans_with_moving <= 0.02 * len(arrays), scans_with_moving
+
+
+@pytest.mark.parametrize('topic', ['/front_scan', '/rear_scan'])
+def test_the_laser_odometry_of_a_standing_robot_stays_put(tmp_path, topic):
+    """The two-scanner recording's robot stands still while people walk by. Without wheel
+    odometry, ICP once slid 0.24 m along the rear scanner's corridor-like view, and the
+    constant-velocity guess then carried the pose on for 1.4 m; an ICP motion no robot's
+    acceleration explains now falls back to the guess."""
+    from laser_moving_obstacles.evaluation.loaders import read_bag_topics
+    bag = real_recording('two_lasers_obstacle_detector_demo.bag')
+    run_detector(bag, tmp_path / 'run.bag', scan_topic=topic)
+    odometry = read_bag_topics(tmp_path / 'run.bag', ['/laser_odom'])['/laser_odom']
+    assert len(odometry) >= 320
+    positions = np.array([(m.pose.pose.position.x, m.pose.pose.position.y) for m in odometry])
+    # Measured 0.002 m (front) and 0.009 m (rear); 1.45 m (rear) before.
+    assert np.linalg.norm(positions - positions[0], axis=1).max() < 0.05
