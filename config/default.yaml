@@ -63,8 +63,11 @@ static_speed_ratio: 0.6        # back to STATIC below this fraction of moving_sp
 min_speed_significance: 3.0    # speed / its sigma to become MOVING
 min_real_fraction: 0.5         # share of displacements from real (not apparent) points
 position_sigma: 0.02           # m, per-scan position noise of an object
-lost_track_memory: 0.2         # s, a MOVING object seen no more is still reported and its track kept this long (0: neither)
+lost_track_memory: 0.2         # s, a MOVING track whose object is seen no more is kept this long (0: not at all)
 lost_track_distance: 0.2       # m, a new object this near to where it is expected continues it
+hidden_obstacle_memory: 0.5    # s, a MOVING object seen no more is still reported this long at most (0: never)
+hidden_obstacle_reach: 0.2     # m, a hidden object is moved on at its velocity this far at most
+hidden_obstacle_free_radius: 0.1  # m, a hidden object is reported until a scan sees this disc around where it is expected empty
 
 # Groups: the legs of a person move as one (default rule only)
 group_objects: true

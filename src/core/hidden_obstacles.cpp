@@ -12,7 +12,8 @@ void HiddenObstacles::reset() {
 
 const std::vector<TrackedObject>& HiddenObstacles::update(double stamp,
                                                           const std::vector<TrackedObject>& objects,
-                                                          double memory, double distance) {
+                                                          const HiddenObstacleParams& params,
+                                                          const ScanVisibility* visibility) {
   seen_ids_.clear();
   for (const TrackedObject& object : objects) seen_ids_.push_back(object.id);
   std::sort(seen_ids_.begin(), seen_ids_.end());
@@ -21,13 +22,16 @@ const std::vector<TrackedObject>& HiddenObstacles::update(double stamp,
   next_remembered_.clear();
   for (Remembered& remembered : remembered_) {
     const double hidden_for = stamp - remembered.last_seen;
-    if (hidden_for > memory || hidden_for < 0.0) continue;
+    if (hidden_for > params.memory || hidden_for < 0.0) continue;
     if (std::binary_search(seen_ids_.begin(), seen_ids_.end(), remembered.object.id)) continue;
     TrackedObject predicted = remembered.object;
-    predicted.position = predicted.expectedPosition(hidden_for);
+    const double speed = predicted.velocity.norm();
+    const double moved_for = speed > 0.0 ? std::min(hidden_for, params.reach / speed) : hidden_for;
+    predicted.position = predicted.expectedPosition(moved_for);
+    if (visibility != nullptr && visibility->seesFree(predicted.position, params.free_radius)) continue;
     next_remembered_.push_back(std::move(remembered));
     const bool reported_by_another = std::any_of(objects.begin(), objects.end(), [&](const TrackedObject& seen) {
-      return seen.state == ObstacleState::Moving && (seen.position - predicted.position).norm() <= distance;
+      return seen.state == ObstacleState::Moving && (seen.position - predicted.position).norm() <= params.reach;
     });
     if (!reported_by_another) hidden_.push_back(predicted);
   }

@@ -124,8 +124,8 @@ const DetectionResult& MotionDetector::process(const ScanFeatures& features, dou
     checkStaticSurfaces(features, stamp, false);
     groups_.update(stamp, features, params_.tracker, result_.objects);
     checkStaticSurfaces(features, stamp, true);
-    result_.hidden_objects = hidden_.update(stamp, result_.objects, params_.tracker.lost_track_memory,
-                                            params_.tracker.lost_track_distance);
+    const ScanVisibility visibility(features, result_.odometry.pose);
+    result_.hidden_objects = hidden_.update(stamp, result_.objects, params_.hidden, &visibility);
   } else {
     groups_.reset();  // eq. 16 classifies objects alone
     hidden_.reset();

@@ -171,52 +171,67 @@ TEST(MotionDetector, BeamsOfMovingObjectsAreListed) {
   EXPECT_GT(last->timings.total(), 0.0);
 }
 
-// The obstacle walks for 1 s, then vanishes (a person behind a pillar): it is reported hidden,
-// MOVING where it walks, for lost_track_memory, and then no more.
-std::vector<int> hiddenReportsOfAVanishingWalker(MotionDetectorParams params) {
+// A person walks at 1 m/s along x = 1.6 m. Behind a board (at x = 0.8 m, 0.5 m wide) they are
+// hidden from about 1.25 s to 1.95 s; or, without the board, they vanish at 1.0 s in the open.
+// Returns, per scan from 1.0 s to 1.75 s, the hidden reports near where they walk.
+std::vector<int> hiddenReportsOfAWalker(MotionDetectorParams params, bool behind_board) {
   SyntheticScanner scanner;
   ScanPerception perception;
   MotionDetector detector(params);
-  const Eigen::Vector2d start(0.5, -1.8), velocity(0.0, 1.0);
-  std::vector<int> hidden_near;  // per scan after it vanished: hidden reports near where it walks
-  for (int scan = 0; scan <= 60; ++scan) {
+  const Eigen::Vector2d start(1.6, -1.6), velocity(0.0, 1.0);
+  std::vector<int> hidden_near;
+  for (int scan = 0; scan <= 70; ++scan) {
     const double t = scan / kRate;
     std::vector<Shape> world = furnishedRoom();
     const Eigen::Vector2d centre = start + velocity * t;
-    const bool vanished = scan > 40;
-    if (!vanished) world.push_back(Shape::circle(centre, kObstacleRadius));
+    if (behind_board) world.push_back(Shape::segment(Eigen::Vector2d(0.8, -0.25), Eigen::Vector2d(0.8, 0.25)));
+    if (behind_board || t < 1.0) world.push_back(Shape::circle(centre, kObstacleRadius));
+    scanner.seed = static_cast<unsigned>(scan + 1);
     const DetectionResult& result =
         detector.process(perception.process(ScanView(scanner.scan(world), scanner.geometry)), t);
-    if (!vanished) {
+    if (t < 1.0) {
       EXPECT_TRUE(result.hidden_objects.empty()) << "at " << t << " s";
       continue;
     }
     int near = 0;
     for (const TrackedObject& object : result.hidden_objects) {
       EXPECT_EQ(object.state, ObstacleState::Moving);
-      near += (object.position - centre).norm() < kObstacleRadius;
+      // Moved on up to the reach, then held while the person walks on.
+      near += (object.position - centre).norm() < 0.5;
     }
-    EXPECT_EQ(near, static_cast<int>(result.hidden_objects.size())) << "a hidden report far from the walker";
+    EXPECT_EQ(near, static_cast<int>(result.hidden_objects.size())) << "a hidden report far from the walker at " << t;
     hidden_near.push_back(near);
   }
   return hidden_near;
 }
 
-TEST(MotionDetector, AWalkerThatVanishesIsReportedHiddenForTheLostTrackMemory) {
+TEST(MotionDetector, AWalkerBehindABoardIsReportedHiddenForTheMemory) {
   MotionDetectorParams params;
-  params.tracker.lost_track_memory = 0.2;
-  const std::vector<int> hidden = hiddenReportsOfAVanishingWalker(params);
-  // 0.2 s at 40 Hz: the 8 scans after the last one that showed it.
-  for (std::size_t k = 0; k < hidden.size(); ++k) EXPECT_EQ(hidden[k], k < 8 ? 1 : 0) << "scan " << k + 1 << " after";
+  params.hidden.memory = 0.5;
+  const std::vector<int> hidden = hiddenReportsOfAWalker(params, true);
+  // One report at a time, in a single run that lasts the memory (20 scans at 40 Hz).
+  int reports = 0, runs = 0;
+  for (std::size_t k = 0; k < hidden.size(); ++k) {
+    EXPECT_LE(hidden[k], 1);
+    reports += hidden[k];
+    runs += hidden[k] > 0 && (k == 0 || hidden[k - 1] == 0);
+  }
+  EXPECT_EQ(runs, 1);
+  EXPECT_EQ(reports, 20);
+}
+
+TEST(MotionDetector, AWalkerWhoVanishesInTheOpenIsNotReportedHidden) {
+  // The beams pass where they would be and reach the wall behind: nothing hides them there.
+  for (int near : hiddenReportsOfAWalker(MotionDetectorParams(), false)) EXPECT_EQ(near, 0);
 }
 
 TEST(MotionDetector, NothingIsReportedHiddenInThePaperModeOrWithoutMemory) {
   MotionDetectorParams paper;
   paper.tracker.mode = ClassificationMode::PaperFaithful;
-  for (int near : hiddenReportsOfAVanishingWalker(paper)) EXPECT_EQ(near, 0);
+  for (int near : hiddenReportsOfAWalker(paper, true)) EXPECT_EQ(near, 0);
   MotionDetectorParams no_memory;
-  no_memory.tracker.lost_track_memory = 0.0;
-  for (int near : hiddenReportsOfAVanishingWalker(no_memory)) EXPECT_EQ(near, 0);
+  no_memory.hidden.memory = 0.0;
+  for (int near : hiddenReportsOfAWalker(no_memory, true)) EXPECT_EQ(near, 0);
 }
 
 // A mount post of the robot, 0.13 m from the scanner, drives along with it: in the fixed frame it

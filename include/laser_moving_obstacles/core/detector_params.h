@@ -67,6 +67,11 @@ void forEachParameter(DetectorParams& params, Visitor&& visit) {
   visit("lost_track_memory", t.lost_track_memory);
   visit("lost_track_distance", t.lost_track_distance);
 
+  HiddenObstacleParams& h = d.hidden;
+  visit("hidden_obstacle_memory", h.memory);
+  visit("hidden_obstacle_reach", h.reach);
+  visit("hidden_obstacle_free_radius", h.free_radius);
+
   GroupTrackerParams& g = d.groups;
   visit("group_objects", g.enabled);
   visit("group_member_max_extent", g.member_max_extent);

@@ -4,24 +4,36 @@
 #include <vector>
 
 #include "laser_moving_obstacles/core/object_tracker.h"
+#include "laser_moving_obstacles/core/scan_visibility.h"
 
 namespace laser_moving_obstacles {
+
+struct HiddenObstacleParams {
+  /// s, a MOVING object seen no more is reported this long at most (0: never).
+  double memory = 0.5;
+  /// m, it is moved on at its velocity this far at most; a MOVING object of the scan this near to
+  /// where it is expected reports it alone.
+  double reach = 0.2;
+  /// m, a scan that sees the disc of this radius around where it is expected empty ends it.
+  double free_radius = 0.1;
+};
 
 /// MOVING objects that a scan no longer shows: a leg behind the other leg, a person passing
 /// behind a chair or merged with it for a moment, an object seen with too few beams to make a
 /// segment. A planner should not be told that such a person vanished. Each stays reported,
-/// MOVING and at the position its velocity predicts, for `memory` after the scan that last
-/// showed it, unless a scan shows its id again, or shows a MOVING object within `distance` of
-/// where it is expected (the same leg under a new id: one report is enough). Its `object` is not
-/// an index into any scan's objects: it has no beams.
+/// MOVING, for `memory` after the scan that last showed it, where its velocity takes it up to
+/// `reach` away (a leg soon stands, a person may turn). It ends when a scan shows its id again,
+/// or a MOVING object within `reach` of where it is expected (the same leg under a new id: one
+/// report is enough), or sees that place empty (nothing hides it there: it went elsewhere). Its
+/// `object` is not an index into any scan's objects: it has no beams.
 class HiddenObstacles {
  public:
-  /// One scan at `stamp` (s), whose objects, with their final states, are `objects`. Returns the
-  /// MOVING objects of earlier scans that `objects` lacks (by id), last seen at most `memory` (s)
-  /// ago, moved on to `stamp` at their velocity, with no MOVING object of `objects` within
-  /// `distance` (m). Valid until the next call.
+  /// One scan at `stamp` (s), whose objects, with their final states, are `objects`, and which
+  /// saw `visibility` (nullptr: nothing is known of what it saw). Returns the MOVING objects of
+  /// earlier scans that are hidden in it, as described above. Valid until the next call.
   const std::vector<TrackedObject>& update(double stamp, const std::vector<TrackedObject>& objects,
-                                           double memory, double distance);
+                                           const HiddenObstacleParams& params,
+                                           const ScanVisibility* visibility = nullptr);
   /// Forgets every object.
   void reset();
 

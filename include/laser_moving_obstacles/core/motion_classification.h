@@ -47,8 +47,7 @@ struct MotionClassificationParams {
   /// between two steps from an object that stands still (see GroupTracker).
   double gait_cycle_duration = 1.2;
   /// s, a MOVING track whose object is seen no more is kept this long (0: not at all), for a new
-  /// object where it is expected to continue it: a leg hidden for a moment behind the other. A
-  /// MOVING object seen no more is reported as long (HiddenObstacles).
+  /// object where it is expected to continue it: a leg hidden for a moment behind the other.
   double lost_track_memory = 0.2;
   /// m, how near to a kept track's predicted position (its last one moved on at its velocity) a
   /// new object must appear to continue it.

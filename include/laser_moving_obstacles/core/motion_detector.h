@@ -22,6 +22,7 @@ struct MotionDetectorParams {
   LaserOdometryParams odometry;
   ObjectTrackerParams tracker;
   GroupTrackerParams groups;
+  HiddenObstacleParams hidden;
   /// m, significant points farther apart than this (plus tracker.max_object_speed times the scan
   /// interval) are not paired.
   double match_distance = 0.15;

@@ -18,16 +18,11 @@ WORLDS = {'static_robot': ('lab_static_robot_moving_obstacle', 30.0),
           'moving_robot': ('lab_moving_robot_moving_obstacle', 40.0)}
 
 # What the detector reaches today, as regression bounds that a broken detector fails (measured:
-# latency 0.40 s standing / 0.525 s driving, coverage 0.839 / 0.951).
+# latency 0.40 s standing / 0.525 s driving, coverage 0.906 / 0.969).
 REGRESSION_MAX_LATENCY = {'static_robot': 0.5, 'moving_robot': 1.0}  # s
 REGRESSION_MIN_COVERAGE = 0.75
 
-# Why issue 4's targets are not met yet. A person's legs are grouped into one track, and a leg
-# hidden for less than lost_track_memory keeps its track and is reported meanwhile, but a leg
-# merged with furniture or hidden longer comes back as a new track that must show its motion
-# again; and a leg seen alone is rightly STATIC while it stands between two steps.
-NEW_TRACKS = 'a leg hidden long comes back as a new track, a leg seen alone stands between steps (issue 4)'
-# The slowest start: the person sets off 7 m away between chairs, where a leg is 4 beams wide
+# Why the driving robot's latency target is not met yet. The slowest start: the person sets off 7 m away between chairs, where a leg is 4 beams wide
 # and often merged with a chair leg.
 FAR_START = 'the person starts 7 m away between chairs (issue 4)'
 
@@ -75,11 +70,10 @@ def test_person_moving_within_half_a_second_seen_from_a_driving_robot(evaluation
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-# Measured 0.951 from the driving robot at this seed (0.915-0.936 at seeds 6-9).
-@pytest.mark.parametrize('scene', [
-    'moving_robot',
-    pytest.param('static_robot', marks=pytest.mark.xfail(strict=True, reason='measured 0.839: ' + NEW_TRACKS)),
-])
+# Measured 0.906 (standing robot) and 0.969 (driving robot) at this seed; 0.918-0.964 and
+# 0.928-0.948 at seeds 6-9. A leg seen alone is rightly STATIC while it stands between two steps;
+# the other leg, hidden behind it, is reported where it is expected (HiddenObstacles).
+@pytest.mark.parametrize('scene', sorted(WORLDS))
 def test_person_stays_moving_while_walking(evaluations, scene):
     _, _, coverage = evaluations[scene]
     assert coverage >= MIN_COVERAGE

@@ -94,8 +94,8 @@ def walking_tracks(arrays, structure):
     for array in arrays:
         stamp = array.header.stamp.to_sec()
         for obstacle in array.obstacles:
-            if extent(obstacle) >= PERSON_MAX_EXTENT:
-                continue
+            if not obstacle.outline or extent(obstacle) >= PERSON_MAX_EXTENT:
+                continue   # hidden (no beam saw it this scan), or too large for a person
             positions, on_wall, scans = tracks.setdefault(obstacle.id, ([], [0], []))
             positions.append((obstacle.position.x, obstacle.position.y))
             on_wall[0] += on_structure(obstacle, structure)
@@ -118,7 +118,7 @@ def walkers(people_run):
 def test_most_walking_people_are_reported_moving(walkers):
     assert len(walkers) >= 10, 'fewer than ten small objects walked %.1f m' % PERSON_MIN_TRAVEL
     ever_moving = {key: any(moving for _, _, moving in scans) for key, scans in walkers.items()}
-    # 66 of the 67 walking tracks (98 %) are MOVING at some point today.
+    # 57 of the 58 walking tracks (98 %) are MOVING at some point today.
     assert sum(ever_moving.values()) >= 0.9 * len(walkers), ever_moving
 
 
@@ -128,7 +128,7 @@ def test_walking_people_stay_moving(walkers):
     a leg steps into was seen free then, not unknown."""
     scans = [moving for track in walkers.values() for _, age, moving in track if age >= MAX_ONSET_LATENCY]
     assert len(scans) >= 500
-    # Measured 0.83 (0.59 while a beam without return told nothing of the places it crossed).
+    # Measured 0.83 (0.57 while a beam without return told nothing of the places it crossed).
     assert np.mean(scans) >= 0.75, np.mean(scans)
 
 
