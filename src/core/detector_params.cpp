@@ -112,6 +112,8 @@ std::string describeDetectorParamsProblem(const DetectorParams& params) {
   const HiddenObstacleParams& h = params.detection.hidden;
   check.require(nonNegative(h.memory), "hidden_obstacle_memory", h.memory, "must be >= 0 s");
   check.require(nonNegative(h.reach), "hidden_obstacle_reach", h.reach, "must be >= 0 m");
+  check.require(nonNegative(h.covered_distance), "hidden_obstacle_covered_distance", h.covered_distance,
+                "must be >= 0 m");
   check.require(positive(h.free_radius), "hidden_obstacle_free_radius", h.free_radius, "must be > 0 m");
   check.require(nonNegative(t.lost_track_distance), "lost_track_distance", t.lost_track_distance,
                 "must be >= 0 m");

@@ -11,8 +11,8 @@ namespace {
 
 constexpr double kScanPeriod = 0.025;  // s, 40 Hz
 constexpr double kMemory = 0.2;        // s
-const HiddenObstacleParams kParams{kMemory, 0.2, 0.1};  // memory, reach, free radius
-const HiddenObstacleParams kNoMemory{0.0, 0.2, 0.1};
+const HiddenObstacleParams kParams{kMemory, 0.2, 0.5, 0.1};  // memory, reach, covered distance, free radius
+const HiddenObstacleParams kNoMemory{0.0, 0.2, 0.5, 0.1};
 
 TrackedObject trackedObject(std::uint32_t id, ObstacleState state, const Eigen::Vector2d& position,
                             const Eigen::Vector2d& velocity) {
@@ -81,10 +81,10 @@ TEST(HiddenObstacles, OnlyTheMissingOfSeveralMovingObjectsIsHidden) {
   const Eigen::Vector2d velocity(0.0, 1.0);
   hidden.update(0.0,
                 {trackedObject(4, ObstacleState::Moving, Eigen::Vector2d(1.0, 0.0), velocity),
-                 trackedObject(5, ObstacleState::Moving, Eigen::Vector2d(1.5, 0.0), velocity)},
+                 trackedObject(5, ObstacleState::Moving, Eigen::Vector2d(2.0, 0.0), velocity)},
                 kParams);
   const std::vector<TrackedObject>& reported = hidden.update(
-      kScanPeriod, {trackedObject(5, ObstacleState::Moving, Eigen::Vector2d(1.5, 0.025), velocity)}, kParams);
+      kScanPeriod, {trackedObject(5, ObstacleState::Moving, Eigen::Vector2d(2.0, 0.025), velocity)}, kParams);
   ASSERT_EQ(reported.size(), 1u);
   EXPECT_EQ(reported[0].id, 4u);
 }
@@ -102,6 +102,25 @@ TEST(HiddenObstacles, AMovingObjectWhereAHiddenOneIsExpectedReportsItAlone) {
       2 * kScanPeriod, {trackedObject(10, ObstacleState::Unknown, beside, Eigen::Vector2d::Zero())}, kParams);
   ASSERT_EQ(reported.size(), 1u);
   EXPECT_EQ(reported[0].id, 9u);
+}
+
+TEST(HiddenObstacles, ALegHiddenBehindItsMovingPartnerIsNotReportedTwice) {
+  // Two legs 0.3 m apart; one hides behind the other. While the other is MOVING it reports the
+  // person; while it stands between two steps (STATIC), the hidden leg is the one MOVING report.
+  HiddenObstacles hidden;
+  const Eigen::Vector2d velocity(1.0, 0.0);
+  hidden.update(0.0,
+                {trackedObject(13, ObstacleState::Moving, Eigen::Vector2d(2.0, 0.0), velocity),
+                 trackedObject(14, ObstacleState::Moving, Eigen::Vector2d(2.0, 0.3), velocity)},
+                kParams);
+  EXPECT_TRUE(
+      hidden.update(kScanPeriod, {trackedObject(14, ObstacleState::Moving, Eigen::Vector2d(2.025, 0.3), velocity)}, kParams)
+          .empty());
+  const std::vector<TrackedObject>& reported = hidden.update(
+      2 * kScanPeriod, {trackedObject(14, ObstacleState::Static, Eigen::Vector2d(2.025, 0.3), Eigen::Vector2d::Zero())},
+      kParams);
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].id, 13u);
 }
 
 TEST(HiddenObstacles, ZeroMemoryOrAResetReportsNothing) {

@@ -70,6 +70,7 @@ void forEachParameter(DetectorParams& params, Visitor&& visit) {
   HiddenObstacleParams& h = d.hidden;
   visit("hidden_obstacle_memory", h.memory);
   visit("hidden_obstacle_reach", h.reach);
+  visit("hidden_obstacle_covered_distance", h.covered_distance);
   visit("hidden_obstacle_free_radius", h.free_radius);
 
   GroupTrackerParams& g = d.groups;

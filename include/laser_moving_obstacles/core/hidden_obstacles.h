@@ -11,9 +11,11 @@ namespace laser_moving_obstacles {
 struct HiddenObstacleParams {
   /// s, a MOVING object seen no more is reported this long at most (0: never).
   double memory = 0.5;
-  /// m, it is moved on at its velocity this far at most; a MOVING object of the scan this near to
-  /// where it is expected reports it alone.
+  /// m, it is moved on at its velocity this far at most.
   double reach = 0.2;
+  /// m, a MOVING object of the scan this near to where it is expected already reports that place:
+  /// the same leg under a new id, or the other leg of the same person.
+  double covered_distance = 0.5;
   /// m, a scan that sees the disc of this radius around where it is expected empty ends it.
   double free_radius = 0.1;
 };
@@ -23,9 +25,10 @@ struct HiddenObstacleParams {
 /// segment. A planner should not be told that such a person vanished. Each stays reported,
 /// MOVING, for `memory` after the scan that last showed it, where its velocity takes it up to
 /// `reach` away (a leg soon stands, a person may turn). It ends when a scan shows its id again,
-/// or a MOVING object within `reach` of where it is expected (the same leg under a new id: one
-/// report is enough), or sees that place empty (nothing hides it there: it went elsewhere). Its
-/// `object` is not an index into any scan's objects: it has no beams.
+/// or sees that place empty (nothing hides it there: it went elsewhere). It is not reported while
+/// a MOVING object of the scan lies within `covered_distance` of where it is expected (the same
+/// leg under a new id, or the person's other leg: one report is enough). Its `object` is not an
+/// index into any scan's objects: it has no beams.
 class HiddenObstacles {
  public:
   /// One scan at `stamp` (s), whose objects, with their final states, are `objects`, and which
