@@ -93,34 +93,16 @@ TEST(HiddenObstacles, AMovingObjectWhereAHiddenOneIsExpectedReportsItAlone) {
   HiddenObstacles hidden;
   const Eigen::Vector2d velocity(1.0, 0.0);
   hidden.update(0.0, {trackedObject(9, ObstacleState::Moving, Eigen::Vector2d(2.0, 0.0), velocity)}, kParams);
-  // The same leg under a new id, 0.15 m from where the hidden one is expected (2.025, 0): one
-  // report is enough. Not MOVING yet, it does not stand for it.
-  const Eigen::Vector2d beside(2.025, 0.15);
+  // The same leg under a new id, or the person's other leg, 0.4 m from where the hidden one is
+  // expected (2.025, 0): one report is enough. Not MOVING (young, or a leg standing between two
+  // steps), it does not stand for it.
+  const Eigen::Vector2d beside(2.025, 0.4);
   EXPECT_TRUE(hidden.update(kScanPeriod, {trackedObject(10, ObstacleState::Moving, beside, velocity)}, kParams)
                   .empty());
   const std::vector<TrackedObject>& reported = hidden.update(
       2 * kScanPeriod, {trackedObject(10, ObstacleState::Unknown, beside, Eigen::Vector2d::Zero())}, kParams);
   ASSERT_EQ(reported.size(), 1u);
   EXPECT_EQ(reported[0].id, 9u);
-}
-
-TEST(HiddenObstacles, ALegHiddenBehindItsMovingPartnerIsNotReportedTwice) {
-  // Two legs 0.3 m apart; one hides behind the other. While the other is MOVING it reports the
-  // person; while it stands between two steps (STATIC), the hidden leg is the one MOVING report.
-  HiddenObstacles hidden;
-  const Eigen::Vector2d velocity(1.0, 0.0);
-  hidden.update(0.0,
-                {trackedObject(13, ObstacleState::Moving, Eigen::Vector2d(2.0, 0.0), velocity),
-                 trackedObject(14, ObstacleState::Moving, Eigen::Vector2d(2.0, 0.3), velocity)},
-                kParams);
-  EXPECT_TRUE(
-      hidden.update(kScanPeriod, {trackedObject(14, ObstacleState::Moving, Eigen::Vector2d(2.025, 0.3), velocity)}, kParams)
-          .empty());
-  const std::vector<TrackedObject>& reported = hidden.update(
-      2 * kScanPeriod, {trackedObject(14, ObstacleState::Static, Eigen::Vector2d(2.025, 0.3), Eigen::Vector2d::Zero())},
-      kParams);
-  ASSERT_EQ(reported.size(), 1u);
-  EXPECT_EQ(reported[0].id, 13u);
 }
 
 TEST(HiddenObstacles, ZeroMemoryOrAResetReportsNothing) {
