@@ -30,10 +30,11 @@ const std::vector<TrackedObject>& HiddenObstacles::update(double stamp,
     predicted.position = predicted.expectedPosition(moved_for);
     if (visibility != nullptr && visibility->seesFree(predicted.position, params.free_radius)) continue;
     next_remembered_.push_back(std::move(remembered));
-    const bool reported_by_another = std::any_of(objects.begin(), objects.end(), [&](const TrackedObject& seen) {
-      return seen.state == ObstacleState::Moving && (seen.position - predicted.position).norm() <= params.covered_distance;
+    const bool covered = std::any_of(objects.begin(), objects.end(), [&](const TrackedObject& seen) {
+      return seen.state == ObstacleState::Moving &&
+             (seen.position - predicted.position).norm() <= params.covered_distance;
     });
-    if (!reported_by_another) hidden_.push_back(predicted);
+    if (!covered) hidden_.push_back(predicted);
   }
   for (const TrackedObject& object : objects) {
     if (object.state == ObstacleState::Moving) next_remembered_.push_back(Remembered{object, stamp});
