@@ -17,15 +17,11 @@ bool ScanVisibility::seesFree(const Eigen::Vector2d& place, double radius) const
   const double first = std::ceil((bearing - half_width - geometry.angle_min) / geometry.angle_increment);
   const double last = std::floor((bearing + half_width - geometry.angle_min) / geometry.angle_increment);
   if (first < 0.0 || last > static_cast<double>(beams - 1) || last < first) return false;
-  const bool statuses_known = features_.beam_status.size() == beams;
   for (std::size_t beam = static_cast<std::size_t>(first); beam <= static_cast<std::size_t>(last); ++beam) {
-    const Point2& point = features_.points[beam];
-    if (point.allFinite()) {
-      if (point.norm() < far_edge) return false;
-    } else if (!statuses_known || features_.beam_status[beam] != BeamStatus::NoReturn ||
-               far_edge >= geometry.range_max) {
-      return false;
-    }
+    const float beam_range = features_.beamRange(beam);
+    // Stopped at the disc or in front of it, or told nothing (NaN fails the test).
+    if (!(beam_range >= far_edge)) return false;
+    if (std::isinf(beam_range) && far_edge >= geometry.range_max) return false;  // no return, too far to tell
   }
   return true;
 }

@@ -30,16 +30,7 @@ void StaticSurfaceCheck::remember(double stamp, const Pose2& sensor_pose, const 
   slot.sensor_pose = sensor_pose;
   slot.geometry = features.geometry;
   slot.ranges.resize(features.points.size());
-  const bool statuses_known = features.beam_status.size() == features.points.size();
-  for (std::size_t beam = 0; beam < features.points.size(); ++beam) {
-    const Point2& p = features.points[beam];
-    if (p.allFinite())
-      slot.ranges[beam] = p.norm();
-    else if (statuses_known && features.beam_status[beam] == BeamStatus::NoReturn)
-      slot.ranges[beam] = std::numeric_limits<float>::infinity();  // nothing up to range_max
-    else
-      slot.ranges[beam] = std::numeric_limits<float>::quiet_NaN();
-  }
+  for (std::size_t beam = 0; beam < features.points.size(); ++beam) slot.ranges[beam] = features.beamRange(beam);
 }
 
 double StaticSurfaceCheck::seenBeforeFraction(const ScanFeatures& features, const ScanObject& object,

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "laser_moving_obstacles/core/scan_view.h"
@@ -73,6 +75,14 @@ struct ScanFeatures {
     objects.clear();
   }
   const Point2& point(std::uint32_t beam) const { return points[beam]; }
+  /// m, what a beam saw: its point's range; +inf where it returned nothing (free up to
+  /// geometry.range_max); NaN where it tells nothing (invalid, too close, or statuses unknown).
+  float beamRange(std::size_t beam) const {
+    const Point2& p = points[beam];
+    if (p.allFinite()) return p.norm();
+    const bool no_return = beam_status.size() == points.size() && beam_status[beam] == BeamStatus::NoReturn;
+    return no_return ? std::numeric_limits<float>::infinity() : std::numeric_limits<float>::quiet_NaN();
+  }
 };
 
 }  // namespace laser_moving_obstacles
