@@ -137,8 +137,8 @@ MotionEstimate MotionHistory::classify(const MotionClassificationParams& params,
   // speed is motion, not noise. A centroid that slides while an occluded object is revealed slows
   // down instead, and a trend that the scatter does not show is left out.
   const Eigen::Vector2d velocity = sum / duration;
-  VelocityTrend trend = velocityTrend(window, params.min_speed_significance);
-  if (paper_mode) trend.acceleration.setZero();
+  // (Eq. 16 as printed has no trend: a zero acceleration makes mean_time irrelevant.)
+  const VelocityTrend trend = paper_mode ? VelocityTrend() : velocityTrend(window, params.min_speed_significance);
   Eigen::Matrix2d lag0 = Eigen::Matrix2d::Zero(), lag1 = Eigen::Matrix2d::Zero();
   Eigen::Vector2d previous_residual = Eigen::Vector2d::Zero();
   for (std::size_t i = window.first; i < samples_.size(); ++i) {
