@@ -63,20 +63,22 @@ static:
   - {type: chair, center: [1.00, 11.40], yaw: 0.88}
   - {type: chair, center: [1.00, 10.10], yaw: 0.04}
 moving:
+  # in the aisles between the rows and columns of shapes: at least 0.15 m from every static
+  # surface (test_sim_world_clearance.py), and the two people never meet within the duration
   - type: person
     loop: true
     waypoints:
-      - {x: 1.0, y: 6.0}
-      - {x: 15.0, y: 6.0, speed: 1.2}
+      - {x: 1.6, y: 6.82}
+      - {x: 14.6, y: 6.82, speed: 1.2}
   - type: person
     loop: true
-    start: 2.0
+    start: 6.0
     waypoints:
-      - {x: 8.0, y: 11.0}
-      - {x: 8.0, y: 1.0, speed: 1.0}
+      - {x: 7.07, y: 11.0}
+      - {x: 7.07, y: 1.0, speed: 1.0}
   - type: box
     size: [0.6, 0.5]
     loop: true
     waypoints:
-      - {x: 14.5, y: 1.0}
-      - {x: 14.5, y: 11.0, speed: 0.7}
+      - {x: 15.45, y: 1.0}
+      - {x: 15.45, y: 11.0, speed: 0.7}

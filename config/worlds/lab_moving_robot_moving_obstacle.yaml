@@ -24,3 +24,6 @@ moving:
       - {x: 4.5, y: 6.6}
       - {x: 6.0, y: 4.2, speed: 1.0}
       - {x: 8.8, y: 2.8, speed: 1.0, wait: 1.0}
+      # back to the door around the pillar and the table, not through them
+      - {x: 8.7, y: 4.5, speed: 1.0}
+      - {x: 8.2, y: 6.4, speed: 1.0}

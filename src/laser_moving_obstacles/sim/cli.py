@@ -5,6 +5,7 @@ import sys
 from .ros_messages import FrameNames
 from .scanner import SCANNER_FIELDS
 from .scanner_presets import PRESET_NAMES
+from .world_clearance import describe_collision, moving_obstacle_collisions
 from .world_file import WorldFileError, load_world, shipped_worlds
 
 
@@ -90,6 +91,9 @@ def main(argv=None):
     except WorldFileError as error:
         print('hokuyo_sim: %s' % error, file=sys.stderr)
         return 2
+    for collision in moving_obstacle_collisions(world):
+        print('hokuyo_sim: warning: %s: the scan shows them merged' % describe_collision(collision),
+              file=sys.stderr)
     frames = FrameNames(args.world_frame.lstrip('/'), args.odom_frame.lstrip('/'),
                         args.base_frame.lstrip('/'), args.laser_frame.lstrip('/'))
     if args.benchmark:
