@@ -61,6 +61,8 @@ min_observation_time: 0.2      # s, UNKNOWN before
 moving_speed: 0.3              # m/s, MOVING above
 static_speed_ratio: 0.6        # back to STATIC below this fraction of moving_speed
 min_speed_significance: 3.0    # speed / its sigma to become MOVING
+corroborated_speed_significance: 2.0  # the same where the object's centroid corroborates the motion
+corroboration_max_extent: 0.45 # m, widest object whose centroid can corroborate (a leg, not a surface seen in part)
 min_real_fraction: 0.5         # share of displacements from real (not apparent) points
 position_sigma: 0.02           # m, per-scan position noise of an object
 lost_track_memory: 0.2         # s, a MOVING track whose object is seen no more is kept this long (0: not at all)

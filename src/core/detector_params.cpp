@@ -99,6 +99,10 @@ std::string describeDetectorParamsProblem(const DetectorParams& params) {
   check.require(fraction(t.static_speed_ratio), "static_speed_ratio", t.static_speed_ratio, "must be in [0, 1]");
   check.require(nonNegative(t.min_speed_significance),
                 "min_speed_significance", t.min_speed_significance, "must be >= 0");
+  check.require(nonNegative(t.corroborated_speed_significance), "corroborated_speed_significance",
+                t.corroborated_speed_significance, "must be >= 0");
+  check.require(nonNegative(t.corroboration_max_extent), "corroboration_max_extent",
+                t.corroboration_max_extent, "must be >= 0 m");
   check.require(fraction(t.min_real_fraction), "min_real_fraction", t.min_real_fraction, "must be in [0, 1]");
   const GroupTrackerParams& g = d.groups;
   check.require(positive(g.member_max_extent), "group_member_max_extent", g.member_max_extent, "must be > 0 m");

@@ -8,29 +8,6 @@ namespace laser_moving_obstacles {
 
 namespace {
 
-/// m, diagonal of the bounding box of an object's valid beam points (its significant points for
-/// hand-made features without beams).
-double objectExtent(const ScanFeatures& features, const ScanObject& object) {
-  Eigen::Vector2f low = Eigen::Vector2f::Constant(std::numeric_limits<float>::infinity());
-  Eigen::Vector2f high = -low;
-  bool any = false;
-  for (std::uint32_t k = object.beams.begin; k < object.beams.end; ++k) {
-    const std::uint32_t beam = features.segment_beams[k];
-    if (beam >= features.points.size() || !features.points[beam].allFinite()) continue;
-    low = low.cwiseMin(features.points[beam]);
-    high = high.cwiseMax(features.points[beam]);
-    any = true;
-  }
-  if (!any) {
-    for (std::uint32_t k = object.significant_points.begin; k < object.significant_points.end; ++k) {
-      low = low.cwiseMin(features.significant_points[k].position);
-      high = high.cwiseMax(features.significant_points[k].position);
-      any = true;
-    }
-  }
-  return any ? static_cast<double>((high - low).norm()) : 0.0;
-}
-
 std::uint32_t findRoot(std::vector<std::uint32_t>& parent, std::uint32_t i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
   return i;
@@ -50,7 +27,7 @@ void GroupTracker::formGroups(const ScanFeatures& features, const std::vector<Tr
   for (std::uint32_t i = 0; i < objects.size(); ++i) {
     const std::uint32_t object = objects[i].object;
     if (object < features.objects.size() &&
-        objectExtent(features, features.objects[object]) <= params_.member_max_extent)
+        features.extent(features.objects[object]) <= params_.member_max_extent)
       small_objects_.push_back(i);
   }
   // Single-link clusters of the small objects' centroids.

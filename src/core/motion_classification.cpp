@@ -10,6 +10,12 @@ namespace {
 /// (m/s)^2 reported for a track whose velocity has not been observed yet.
 constexpr double kUnobservedVelocityVariance = 1e4;
 
+/// A centroid fit needs this many positions (as the medians of MotionHistory::window do).
+constexpr std::size_t kMinCentroidFitPositions = 6;
+
+/// cos 45 deg: the centroid's velocity corroborates the displacements' within this angle.
+constexpr double kCorroborationCosine = 0.70710678118654752;
+
 /// Standard normal cumulative distribution.
 double normalCdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
@@ -112,10 +118,49 @@ WindowMotion MotionHistory::window(double since, const Eigen::Vector2d& position
   return motion;
 }
 
+CentroidFit MotionHistory::fitCentroid(const WindowMotion& window, const Eigen::Vector2d& position,
+                                       double stamp, double position_sigma) const {
+  CentroidFit fit;
+  const std::size_t positions = window.count + 1;
+  if (window.count == 0 || positions < kMinCentroidFitPositions) return fit;
+  const auto position_at = [&](std::size_t i) -> const Eigen::Vector2d& {
+    return i < window.count ? samples_[window.first + i].start_position : position;
+  };
+  const auto time_at = [&](std::size_t i) {
+    return i < window.count ? samples_[window.first + i].stamp - samples_[window.first + i].duration : stamp;
+  };
+  double mean_time = 0.0;
+  Eigen::Vector2d mean_position = Eigen::Vector2d::Zero();
+  for (std::size_t i = 0; i < positions; ++i) {
+    mean_time += time_at(i);
+    mean_position += position_at(i);
+  }
+  mean_time /= static_cast<double>(positions);
+  mean_position /= static_cast<double>(positions);
+  double time_squares = 0.0;
+  Eigen::Vector2d time_position = Eigen::Vector2d::Zero();
+  for (std::size_t i = 0; i < positions; ++i) {
+    const double lever = time_at(i) - mean_time;
+    time_squares += lever * lever;
+    time_position += lever * (position_at(i) - mean_position);
+  }
+  if (time_squares <= 0.0) return fit;
+  fit.velocity = time_position / time_squares;
+  double residual_squares = 0.0;
+  for (std::size_t i = 0; i < positions; ++i)
+    residual_squares += (position_at(i) - mean_position - fit.velocity * (time_at(i) - mean_time)).squaredNorm();
+  // Two components, two parameters each.
+  const double scatter = residual_squares / (2.0 * static_cast<double>(positions - 2));
+  const double variance = std::max(scatter, 0.25 * position_sigma * position_sigma);
+  fit.velocity_sigma = std::sqrt(variance / time_squares);
+  fit.valid = true;
+  return fit;
+}
+
 MotionEstimate MotionHistory::classify(const MotionClassificationParams& params, double stamp,
                                        const Eigen::Vector2d& position, double first_seen,
                                        std::uint32_t observations, ObstacleState previous,
-                                       bool hold_needs_real) const {
+                                       bool hold_needs_real, bool centroid_corroborates) const {
   const bool paper_mode = params.mode == ClassificationMode::PaperFaithful;
   // The paper's window is a count of scans, which expire() keeps.
   const WindowMotion window =
@@ -188,9 +233,22 @@ MotionEstimate MotionHistory::classify(const MotionClassificationParams& params,
   // between table legs, the eccentric point of a pillar) while its centroid stays: the centroid
   // must move too.
   const bool real_support = real_fraction >= params.min_real_fraction || (was_moving && !hold_needs_real);
+  // The displacements of a far leg's few significant points scatter by centimetres: at its speed
+  // they take most of a window to become significant. The centroid of its beams scatters less.
+  // Where the centroid's own velocity is significant, fast enough and along the displacements,
+  // the two measures agree, and the displacements need a lower significance.
+  double significance_needed = params.min_speed_significance;
+  if (centroid_corroborates && !was_moving && estimate.displacement > 0.0) {
+    const CentroidFit centroid = fitCentroid(window, position, stamp, params.position_sigma);
+    const double centroid_speed = centroid.velocity.norm();
+    if (centroid.valid && centroid_speed > threshold &&
+        centroid_speed > params.min_speed_significance * centroid.velocity_sigma &&
+        centroid.velocity.dot(sum) > kCorroborationCosine * centroid_speed * estimate.displacement)
+      significance_needed = std::min(significance_needed, params.corroborated_speed_significance);
+  }
   const bool moving = speed > threshold && real_support &&
                       window.centroid_speed > threshold &&
-                      (was_moving || speed > params.min_speed_significance * speed_sigma);
+                      (was_moving || speed > significance_needed * speed_sigma);
   const double moving_probability = normalCdf((speed - threshold) / speed_sigma);
   estimate.state = moving ? ObstacleState::Moving : ObstacleState::Static;
   estimate.confidence = static_cast<float>(moving ? moving_probability : 1.0 - moving_probability);

@@ -239,6 +239,7 @@ const std::vector<TrackedObject>& ObjectTracker::update(
       // displacement, so all of the centroid's jump is the change of shape).
       track.history.shiftStartPositions(track.object.position - previous_position);
     }
+    track.centroid_corroborates = current.extent(current.objects[object]) <= params_.corroboration_max_extent;
     classify(track, stamp);
     objects_[object] = track.object;
   }
@@ -250,8 +251,9 @@ const std::vector<TrackedObject>& ObjectTracker::update(
 void ObjectTracker::classify(Track& track, double stamp) const {
   TrackedObject& object = track.object;
   track.history.expire(stamp, params_);
-  const MotionEstimate estimate = track.history.classify(
-      params_, stamp, object.position, object.first_seen, object.observations, object.state);
+  const MotionEstimate estimate =
+      track.history.classify(params_, stamp, object.position, object.first_seen, object.observations,
+                             object.state, true, track.centroid_corroborates);
   object.state = estimate.state;
   object.confidence = estimate.confidence;
   object.velocity = estimate.velocity;

@@ -133,6 +133,64 @@ TEST(MotionHistory, ASpeedUpHiddenInTheScatterStaysNoise) {
   EXPECT_NEAR(sigma(false), sigma(true), 1e-9);
 }
 
+/// A far leg walking 0.8 m/s along x for 10 scans: its centroid moves steadily (5 mm of scatter),
+/// but the displacements of its few significant points scatter by 2 cm, in runs. `centroid_velocity`: the
+/// centroid's (m/s).
+MotionHistory farLegOf(const Eigen::Vector2d& centroid_velocity) {
+  const double scatter[10] = {1.0, 0.8, 0.6, -0.4, -0.9, -1.1, -0.5, 0.7, 1.0, -0.2};
+  MotionHistory history;
+  for (int k = 0; k < 10; ++k) {
+    DisplacementSample sample;
+    sample.stamp = (k + 1) * kScanPeriod;
+    sample.duration = kScanPeriod;
+    sample.displacement = Eigen::Vector2d(0.8 * kScanPeriod + 0.022 * scatter[k], 0.022 * scatter[(k + 3) % 10]);
+    sample.real = true;
+    sample.start_position = centroid_velocity * (k * kScanPeriod) + Eigen::Vector2d(0.005 * scatter[(k + 5) % 10], 0.0);
+    history.add(sample);
+  }
+  return history;
+}
+
+TEST(MotionHistory, ACentroidMovingAlongTheDisplacementsCorroboratesThem) {
+  const MotionClassificationParams params;
+  const double now = 10 * kScanPeriod;
+  const auto classify = [&](const Eigen::Vector2d& centroid_velocity, bool corroborates) {
+    const Eigen::Vector2d position = centroid_velocity * now;
+    return farLegOf(centroid_velocity)
+        .classify(params, now, position, 0.0, 10, ObstacleState::Static, true, corroborates);
+  };
+  // The displacements alone are 2-3 standard deviations from standing: STATIC by themselves.
+  const MotionEstimate alone = classify(Eigen::Vector2d(0.8, 0.0), false);
+  const double significance =
+      alone.velocity.norm() / std::sqrt(alone.velocity.normalized().dot(alone.velocity_covariance * alone.velocity.normalized()));
+  ASSERT_GT(significance, params.corroborated_speed_significance);
+  ASSERT_LT(significance, params.min_speed_significance);
+  EXPECT_EQ(alone.state, ObstacleState::Static);
+  // A small object whose centroid moves the same way is MOVING.
+  EXPECT_EQ(classify(Eigen::Vector2d(0.8, 0.0), true).state, ObstacleState::Moving);
+  EXPECT_EQ(classify(Eigen::Vector2d(0.7, 0.5), true).state, ObstacleState::Moving);  // 36 deg off
+  // A centroid that stands, moves across the displacements or too slowly corroborates nothing.
+  EXPECT_EQ(classify(Eigen::Vector2d(0.0, 0.0), true).state, ObstacleState::Static);
+  EXPECT_EQ(classify(Eigen::Vector2d(0.0, 0.8), true).state, ObstacleState::Static);
+  EXPECT_EQ(classify(Eigen::Vector2d(0.25, 0.0), true).state, ObstacleState::Static);
+}
+
+TEST(MotionHistory, TheCentroidFitMeasuresTheCentroidsOwnVelocity) {
+  const MotionHistory history = farLegOf(Eigen::Vector2d(0.6, -0.2));
+  const double now = 10 * kScanPeriod;
+  const Eigen::Vector2d position = Eigen::Vector2d(0.6, -0.2) * now;
+  const CentroidFit fit = history.fitCentroid(history.window(-1.0, position), position, now, 0.02);
+  ASSERT_TRUE(fit.valid);
+  EXPECT_NEAR(fit.velocity.x(), 0.6, 0.05);
+  EXPECT_NEAR(fit.velocity.y(), -0.2, 0.05);
+  // 5 mm of scatter is below the floor, half of position_sigma: 1 cm over 11 positions 25 ms apart.
+  EXPECT_NEAR(fit.velocity_sigma, 0.01 / std::sqrt(110 * kScanPeriod * kScanPeriod), 1e-9);
+  // Five positions are too few.
+  MotionHistory short_history;
+  for (int k = 0; k < 4; ++k) short_history.add(history.samples()[static_cast<std::size_t>(k)]);
+  EXPECT_FALSE(short_history.fitCentroid(short_history.window(-1.0, position), position, 5 * kScanPeriod, 0.02).valid);
+}
+
 TEST(MotionHistory, ExpiryKeepsTheGaitCycle) {
   std::vector<Eigen::Vector2d> positions;
   for (int k = 0; k < 80; ++k) positions.emplace_back(0.0, 0.0);

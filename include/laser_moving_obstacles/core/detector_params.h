@@ -62,6 +62,8 @@ void forEachParameter(DetectorParams& params, Visitor&& visit) {
   visit("moving_speed", t.moving_speed);
   visit("static_speed_ratio", t.static_speed_ratio);
   visit("min_speed_significance", t.min_speed_significance);
+  visit("corroborated_speed_significance", t.corroborated_speed_significance);
+  visit("corroboration_max_extent", t.corroboration_max_extent);
   visit("min_real_fraction", t.min_real_fraction);
   visit("position_sigma", t.position_sigma);
   visit("lost_track_memory", t.lost_track_memory);

@@ -38,6 +38,10 @@ struct MotionClassificationParams {
   double moving_speed = 0.3;           ///< m/s, an object faster than this becomes MOVING
   double static_speed_ratio = 0.6;     ///< a MOVING object becomes STATIC below ratio * moving_speed
   double min_speed_significance = 3.0; ///< speed / its standard deviation needed to become MOVING
+  /// The same where the object's centroid corroborates the motion (MotionHistory::classify).
+  double corroborated_speed_significance = 2.0;
+  /// m, widest object whose centroid can corroborate its motion: a leg, not a surface seen in part.
+  double corroboration_max_extent = 0.45;
   /// Fraction of the window's displacements that must come from real-real pairs for MOVING.
   double min_real_fraction = 0.5;
   /// m, standard deviation of an object's position from one scan (floor of the velocity
@@ -77,6 +81,14 @@ struct WindowMotion {
   double speed() const { return duration > 0.0 ? sum.norm() / duration : 0.0; }
 };
 
+/// A straight line in time through a window's positions (its samples' start positions, then the
+/// track's current one): the centroid's own velocity, independent of the matched points.
+struct CentroidFit {
+  bool valid = false;  ///< at least kMinCentroidFitPositions positions spread in time
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< m/s
+  double velocity_sigma = 0.0;  ///< m/s, its standard deviation from the scatter about the line
+};
+
 /// The state of a track and its velocity over the window.
 struct MotionEstimate {
   ObstacleState state = ObstacleState::Unknown;
@@ -105,11 +117,17 @@ class MotionHistory {
   /// Classifies the track now at `position` (fixed frame, m), first seen at `first_seen` (s),
   /// observed `observations` times, whose state was `previous` (MOVING holds down to the lower
   /// threshold). `hold_needs_real`: a MOVING track stays MOVING only while min_real_fraction of
-  /// its displacements are real (becoming MOVING always needs them).
+  /// its displacements are real (becoming MOVING always needs them). `centroid_corroborates`: the
+  /// track's centroid is a fair measure of its motion (a small object), so that its own velocity,
+  /// significant and along the displacements, lowers the significance they need.
   MotionEstimate classify(const MotionClassificationParams& params, double stamp,
                           const Eigen::Vector2d& position, double first_seen,
                           std::uint32_t observations, ObstacleState previous,
-                          bool hold_needs_real = true) const;
+                          bool hold_needs_real = true, bool centroid_corroborates = false) const;
+  /// The window's positions fitted by a line in time; `position` the track's at `stamp` (s).
+  /// Their scatter is taken as no less than half of `position_sigma` (m).
+  CentroidFit fitCentroid(const WindowMotion& window, const Eigen::Vector2d& position, double stamp,
+                          double position_sigma) const;
 
  private:
   /// A velocity changing linearly over a window: v + acceleration (t - mean_time).

@@ -78,6 +78,8 @@ class ObjectTracker {
     TrackedObject object;
     double last_stamp = 0.0;
     MotionHistory history;
+    /// Its object is small enough for the centroid to corroborate its motion (this scan).
+    bool centroid_corroborates = false;
   };
   struct Vote {
     std::uint32_t object = 0;  ///< current object

@@ -83,6 +83,28 @@ struct ScanFeatures {
     const bool no_return = beam_status.size() == points.size() && beam_status[beam] == BeamStatus::NoReturn;
     return no_return ? std::numeric_limits<float>::infinity() : std::numeric_limits<float>::quiet_NaN();
   }
+  /// m, diagonal of the bounding box of an object's valid beam points (of its significant points
+  /// for hand-made features without beams).
+  double extent(const ScanObject& object) const {
+    Eigen::Vector2f low = Eigen::Vector2f::Constant(std::numeric_limits<float>::infinity());
+    Eigen::Vector2f high = -low;
+    bool any = false;
+    for (std::uint32_t k = object.beams.begin; k < object.beams.end; ++k) {
+      const std::uint32_t beam = segment_beams[k];
+      if (beam >= points.size() || !points[beam].allFinite()) continue;
+      low = low.cwiseMin(points[beam]);
+      high = high.cwiseMax(points[beam]);
+      any = true;
+    }
+    if (!any) {
+      for (std::uint32_t k = object.significant_points.begin; k < object.significant_points.end; ++k) {
+        low = low.cwiseMin(significant_points[k].position);
+        high = high.cwiseMax(significant_points[k].position);
+        any = true;
+      }
+    }
+    return any ? static_cast<double>((high - low).norm()) : 0.0;
+  }
 };
 
 }  // namespace laser_moving_obstacles
