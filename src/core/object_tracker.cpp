@@ -239,8 +239,10 @@ const std::vector<TrackedObject>& ObjectTracker::update(
       // displacement, so all of the centroid's jump is the change of shape).
       track.history.shiftStartPositions(track.object.position - previous_position);
     }
-    track.centroid_corroborates = current.extent(current.objects[object]) <= params_.corroboration_max_extent;
-    classify(track, stamp);
+    // Only a track not yet MOVING can use the corroboration: the extent is measured for those.
+    const bool small = track.object.state != ObstacleState::Moving &&
+                       current.extent(current.objects[object]) <= params_.corroboration_max_extent;
+    classify(track, stamp, small);
     objects_[object] = track.object;
   }
   if (recover_lost) keepLostTracks(stamp);
@@ -248,12 +250,12 @@ const std::vector<TrackedObject>& ObjectTracker::update(
   return objects_;
 }
 
-void ObjectTracker::classify(Track& track, double stamp) const {
+void ObjectTracker::classify(Track& track, double stamp, bool centroid_corroborates) const {
   TrackedObject& object = track.object;
   track.history.expire(stamp, params_);
   const MotionEstimate estimate =
       track.history.classify(params_, stamp, object.position, object.first_seen, object.observations,
-                             object.state, true, track.centroid_corroborates);
+                             object.state, true, centroid_corroborates);
   object.state = estimate.state;
   object.confidence = estimate.confidence;
   object.velocity = estimate.velocity;

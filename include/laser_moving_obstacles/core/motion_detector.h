@@ -62,8 +62,8 @@ struct DetectionResult {
   double stamp = 0.0;                     ///< s, of the scan
   OdometryEstimate odometry;              ///< pose of the scan's frame in the odometry frame
   std::vector<TrackedObject> objects;     ///< one per object of the scan, in object order
-  /// MOVING objects of earlier scans that this scan does not show, reported for
-  /// tracker.lost_track_memory at their predicted positions (HiddenObstacles; default rule only).
+  /// MOVING objects of earlier scans that this scan does not show, reported for up to
+  /// hidden.memory at their predicted positions (HiddenObstacles; default rule only).
   std::vector<TrackedObject> hidden_objects;
   std::vector<std::uint32_t> moving_beams;  ///< beams on MOVING objects, ascending
   StageTimings timings;

@@ -78,8 +78,6 @@ class ObjectTracker {
     TrackedObject object;
     double last_stamp = 0.0;
     MotionHistory history;
-    /// Its object is small enough for the centroid to corroborate its motion (this scan).
-    bool centroid_corroborates = false;
   };
   struct Vote {
     std::uint32_t object = 0;  ///< current object
@@ -96,7 +94,9 @@ class ObjectTracker {
   void recoverLostTrack(std::size_t lost, const Eigen::Vector2d& position, double stamp, Track& track);
   /// Keeps the MOVING tracks that ended this scan and forgets those kept too long or recovered.
   void keepLostTracks(double stamp);
-  void classify(Track& track, double stamp) const;
+  /// `centroid_corroborates`: its object is small enough for the centroid to corroborate its
+  /// motion (MotionHistory::classify).
+  void classify(Track& track, double stamp, bool centroid_corroborates) const;
 
   ObjectTrackerParams params_;
   std::uint32_t next_id_ = 1;
