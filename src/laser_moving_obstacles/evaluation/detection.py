@@ -200,11 +200,18 @@ def moving_coverage(pairs, gate=DEFAULT_GATES[0], settle=0.5):
             'coverage': _ratio(covered, total)}
 
 
-def false_moving_in_static_scenes(pairs):
-    """MOVING detections per 1000 scans over the scans in which no true object moves."""
-    static_scans = [(detected, truth) for detected, truth in pairs if not truth.moving.any()]
-    false_moving = int(sum(int(detected.moving.sum()) for detected, _ in static_scans))
-    return {'static_scans': len(static_scans), 'false_moving': false_moving,
+def false_moving_in_static_scenes(pairs, settle=0.5):
+    """MOVING detections per 1000 scans over the scans in which no true object moves, nor moved in
+    the last `settle` s: a detector needs that long to see a stop, as it does to see a start (in a
+    static scene, every scan)."""
+    static_scans, last_motion = [], None
+    for detected, truth in pairs:
+        if truth.moving.any():
+            last_motion = truth.stamp
+        elif last_motion is None or truth.stamp - last_motion >= settle:
+            static_scans.append(detected)
+    false_moving = int(sum(int(detected.moving.sum()) for detected in static_scans))
+    return {'settle_s': settle, 'static_scans': len(static_scans), 'false_moving': false_moving,
             'per_1000_scans': 1000.0 * false_moving / len(static_scans) if static_scans else None}
 
 

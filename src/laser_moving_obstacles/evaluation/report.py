@@ -69,8 +69,8 @@ def _detection_lines(detection):
               '| latency, mean (scans / s) | %s / %s |' % (_number(latency['mean_scans'], 1), _number(latency['mean_s'])),
               '| latency, max (scans / s) | %s / %s |' % (_number(latency['max_scans']), _number(latency['max_s'])),
               '| coverage, %.1f s after onset | %s (%d scans) |' % (coverage['settle_s'], _number(coverage['coverage']), coverage['scans']),
-              '| false MOVING per 1000 static scans | %s (%d static scans) |'
-              % (_number(static['per_1000_scans'], 1), static['static_scans']),
+              '| false MOVING per 1000 scans without motion, %.1f s after any | %s (%d scans) |'
+              % (static['settle_s'], _number(static['per_1000_scans'], 1), static['static_scans']),
               '| velocity RMSE (m/s) | %s (%d matches) |' % (_number(velocity['rmse_m_per_s']), velocity['matches']),
               '']
     return lines

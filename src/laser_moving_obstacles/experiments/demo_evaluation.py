@@ -41,7 +41,7 @@ def format_table(figures):
             number(detection.get('latency_mean_s'), 2), number(detection.get('onsets_detected')),
             number(detection.get('onsets')))),
         ('scans with the person MOVING, from 0.5 s after onset', number(detection.get('coverage'), 2)),
-        ('false MOVING per 1000 scans without motion', '%s (%s such scans)' % (
+        ('false MOVING per 1000 scans without motion, from 0.5 s after any', '%s (%s such scans)' % (
             number(detection.get('false_moving_per_1000_static_scans'), 0), number(detection.get('static_scans')))),
         ('ATE laser odometry / wheel odometry', '%s m / %s m' % (number(figures['laser_odometry_ate_m']),
                                                                 number(figures['wheel_odometry_ate_m']))),

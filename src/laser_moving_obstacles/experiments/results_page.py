@@ -68,7 +68,7 @@ def _experiment_lines(results):
               'hit it, Hungarian matching within 0.5 m. Latency: from the start of the motion to the first '
               'matched MOVING report. Coverage: the share of the scans, from 0.5 s after the motion was first seen, '
               'in which the moving person is matched by a MOVING report. False MOVING per 1000 static scans: MOVING reports in the scans where '
-              'nothing moves (the whole run in the static scenes). ms/scan: median of process_bag.', '',
+              'nothing moves nor moved in the last 0.5 s (the whole run in the static scenes). ms/scan: median of process_bag.', '',
               '### Objects over time (Figs. 25-27)', '', '![objects over time](results/objects_over_time.png)', '',
               '### MOVING objects over time (Figs. 32-33)', '',
               '![MOVING objects over time](results/moving_objects_over_time.png)', '',

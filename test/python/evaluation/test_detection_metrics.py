@@ -137,6 +137,21 @@ def test_false_moving_per_1000_scans_counts_only_static_scenes():
     assert result['per_1000_scans'] == pytest.approx(20.0)
 
 
+def test_false_moving_leaves_out_the_settling_time_after_a_stop():
+    # 0.1 s scans: the object moves in scans 0-49 and stands from scan 50 (5.0 s). The detector
+    # still reports it MOVING in scans 50-53, and falsely in scan 80.
+    pairs = []
+    for t in range(100):
+        truth = scan(t * 0.1, [1], [[1.0, 0.0]], [t < 50])
+        detected = scan(t * 0.1, [1], [[1.0, 0.0]], [t < 54 or t == 80])
+        pairs.append((detected, truth))
+    result = false_moving_in_static_scenes(pairs, settle=0.5)
+    # Counted from 0.5 s after the last moving scan (4.9 s): scans 54-99.
+    assert (result['static_scans'], result['false_moving']) == (46, 1)
+    without_settling = false_moving_in_static_scenes(pairs, settle=0.0)
+    assert (without_settling['static_scans'], without_settling['false_moving']) == (50, 5)
+
+
 def test_velocity_rmse_of_matched_moving_objects():
     pairs = [(scan(t, [1], [[1.0, 0.0]], [True], velocities=[[1.0, 0.3]]),
               scan(t, [1], [[1.0, 0.0]], [True], velocities=[[1.0, -0.1]])) for t in range(4)]

@@ -97,7 +97,8 @@ def test_evaluation_of_a_known_run(tmp_path):
     assert (loose['true_positives'], loose['false_positives'], loose['false_negatives']) == (26, 1, 4)
     assert written['detection']['latency']['events'][0]['latency_scans'] == 4
     assert written['detection']['latency']['mean_s'] == pytest.approx(4 * PERIOD, abs=1e-6)
-    assert written['detection']['static_scenes'] == {'static_scans': 10, 'false_moving': 1, 'per_1000_scans': 100.0}
+    assert written['detection']['static_scenes'] == {'settle_s': 0.5, 'static_scans': 10, 'false_moving': 1,
+                                                     'per_1000_scans': 100.0}
     assert written['detection']['clear_mot']['id_switches'] == 0
     assert written['odometry']['laser_odom']['absolute']['rmse_m'] == pytest.approx(0.0, abs=1e-6)
     row, = written['simplification']['objects']
