@@ -57,7 +57,7 @@ paper_window_scans: 10         # at most 10 scans
 paper_displacement_threshold: 0.2  # m, t
 window_duration: 0.5           # s, velocity window
 gait_cycle_duration: 1.2       # s, a leg that moved over this long is still walking while it stands
-min_observation_time: 0.2      # s, UNKNOWN before
+min_observation_time: 0.2      # s, UNKNOWN before; MOVING takes displacements this long
 moving_speed: 0.3              # m/s, MOVING above
 static_speed_ratio: 0.6        # back to STATIC below this fraction of moving_speed
 min_speed_significance: 3.0    # speed / its sigma to become MOVING

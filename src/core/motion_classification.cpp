@@ -160,11 +160,32 @@ CentroidFit MotionHistory::fitCentroid(const WindowMotion& window, const Eigen::
 MotionEstimate MotionHistory::classify(const MotionClassificationParams& params, double stamp,
                                        const Eigen::Vector2d& position, double first_seen,
                                        std::uint32_t observations, ObstacleState previous,
-                                       bool hold_needs_real, bool centroid_corroborates) const {
-  const bool paper_mode = params.mode == ClassificationMode::PaperFaithful;
+                                       bool hold_needs_real, bool centroid_corroborates,
+                                       double seen_whole_since) const {
   // The paper's window is a count of scans, which expire() keeps.
-  const WindowMotion window =
-      this->window(paper_mode ? -INFINITY : stamp - params.window_duration, position);
+  const bool paper_mode = params.mode == ClassificationMode::PaperFaithful;
+  const double window_start = paper_mode ? -INFINITY : stamp - params.window_duration;
+  MotionEstimate estimate = classifySince(params, window_start, stamp, position, first_seen, observations,
+                                          previous, hold_needs_real, centroid_corroborates);
+  if (paper_mode || estimate.state != ObstacleState::Moving || previous == ObstacleState::Moving ||
+      seen_whole_since <= window_start)
+    return estimate;
+  // Part of the window saw the object in part: the rest must show the motion on its own.
+  const MotionEstimate seen_whole = classifySince(params, seen_whole_since, stamp, position, first_seen,
+                                                  observations, previous, hold_needs_real, centroid_corroborates);
+  if (seen_whole.state != ObstacleState::Moving) {
+    estimate.state = ObstacleState::Static;
+    estimate.confidence = seen_whole.state == ObstacleState::Static ? seen_whole.confidence : 0.5f;
+  }
+  return estimate;
+}
+
+MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& params, double since,
+                                            double stamp, const Eigen::Vector2d& position, double first_seen,
+                                            std::uint32_t observations, ObstacleState previous,
+                                            bool hold_needs_real, bool centroid_corroborates) const {
+  const bool paper_mode = params.mode == ClassificationMode::PaperFaithful;
+  const WindowMotion window = this->window(since, position);
   if (window.count == 0 || window.duration <= 0.0) return unobserved();
 
   MotionEstimate estimate;
@@ -246,7 +267,11 @@ MotionEstimate MotionHistory::classify(const MotionClassificationParams& params,
         centroid.velocity.dot(sum) > kCorroborationCosine * centroid_speed * estimate.displacement)
       significance_needed = std::min(significance_needed, params.corroborated_speed_significance);
   }
-  const bool moving = speed > threshold && real_support &&
+  // Becoming MOVING takes displacements over min_observation_time: scans without one (the object
+  // split or merged) do not count, nor do those before it was last seen whole (classify()), so a
+  // track is not MOVING on a couple of displacements.
+  const bool observed_long_enough = was_moving || duration >= params.min_observation_time;
+  const bool moving = speed > threshold && real_support && observed_long_enough &&
                       window.centroid_speed > threshold &&
                       (was_moving || speed > significance_needed * speed_sigma);
   const double moving_probability = normalCdf((speed - threshold) / speed_sigma);

@@ -50,12 +50,8 @@ const std::vector<std::uint8_t>& MotionSupport::update(const ScanFeatures& curre
   }
   // An object cut by an edge of the scan is seen in part, and the sensor turning shows more or
   // less of it: none of its points supports motion.
-  const std::size_t beams = current.points.size();
   for (const ScanObject& object : current.objects) {
-    if (object.beams.size() == 0 || beams == 0) continue;
-    const std::uint32_t first = current.segment_beams[object.beams.begin];
-    const std::uint32_t last = current.segment_beams[object.beams.end - 1];
-    if (first != 0 && last + 1 != beams) continue;
+    if (!current.cutByScanEdge(object)) continue;
     for (std::uint32_t k = object.significant_points.begin; k < object.significant_points.end; ++k) current_[k] = 0;
   }
   previous_beams_.assign(current.points.begin(), current.points.end());

@@ -167,6 +167,7 @@ const std::vector<TrackedObject>& ObjectTracker::update(
       track = tracks_[origin->track];
     } else {
       track.history.clear();
+      track.seen_whole_since = -INFINITY;
       track.object = TrackedObject();
       track.object.first_seen = stamp;
       track.last_stamp = stamp;
@@ -239,6 +240,13 @@ const std::vector<TrackedObject>& ObjectTracker::update(
       // displacement, so all of the centroid's jump is the change of shape).
       track.history.shiftStartPositions(track.object.position - previous_position);
     }
+    // An object cut by an edge of the scan is seen in part, and a turning sensor shows more or less
+    // of it: a static object coming into view would move. Its displacements then do not count
+    // towards MOVING; those from the scan after the first in which it is seen whole do.
+    if (current.cutByScanEdge(current.objects[object]))
+      track.seen_whole_since = INFINITY;
+    else if (track.seen_whole_since == INFINITY)
+      track.seen_whole_since = stamp;
     // Only a track not yet MOVING can use the corroboration: the extent is measured for those.
     const bool small = track.object.state != ObstacleState::Moving &&
                        current.extent(current.objects[object]) <= params_.corroboration_max_extent;
@@ -255,7 +263,7 @@ void ObjectTracker::classify(Track& track, double stamp, bool centroid_corrobora
   track.history.expire(stamp, params_);
   const MotionEstimate estimate =
       track.history.classify(params_, stamp, object.position, object.first_seen, object.observations,
-                             object.state, true, centroid_corroborates);
+                             object.state, true, centroid_corroborates, track.seen_whole_since);
   object.state = estimate.state;
   object.confidence = estimate.confidence;
   object.velocity = estimate.velocity;

@@ -49,6 +49,51 @@ TEST(MotionHistory, AWalkerIsMovingAtItsSpeed) {
   EXPECT_NEAR(estimate.velocity.x(), 1.0, 1e-9);
 }
 
+TEST(MotionHistory, BecomingMovingTakesDisplacementsOverTheMinimumObservationTime) {
+  // A track seen for 1 s whose other scans added no displacement (it split, merged, or was cut by
+  // the scan's edge). Four displacements of 1 m/s, 0.1 s in all, are significant (more than three
+  // sigmas of two end positions) but too short; ten (0.25 s) are enough. A MOVING track stays
+  // MOVING on the four.
+  const MotionClassificationParams params;
+  for (int samples : {4, 10}) {
+    std::vector<Eigen::Vector2d> positions;
+    for (int k = 0; k < samples; ++k) positions.emplace_back(0.025 * k, 0.0);
+    const MotionHistory history = historyOf(positions, Eigen::Vector2d(0.025, 0.0));
+    const double now = samples * kScanPeriod;
+    const Eigen::Vector2d position(0.025 * samples, 0.0);
+    const bool long_enough = now > params.min_observation_time;
+    const MotionEstimate estimate = history.classify(params, now, position, now - 1.0, 40, ObstacleState::Static);
+    EXPECT_EQ(estimate.state, long_enough ? ObstacleState::Moving : ObstacleState::Static) << samples;
+    EXPECT_GT(estimate.velocity.norm(), params.min_speed_significance * std::sqrt(estimate.velocity_covariance(0, 0)))
+        << samples;
+    const MotionEstimate held = history.classify(params, now, position, now - 1.0, 40, ObstacleState::Moving);
+    EXPECT_EQ(held.state, ObstacleState::Moving) << samples;
+  }
+}
+
+TEST(MotionHistory, OnlyDisplacementsSinceTheObjectIsSeenWholeMakeItMoving) {
+  // 0.5 s of steady 0.4 m/s displacements: MOVING. Seen whole only for the last 0.125 s (cut by the
+  // scan's edge before), it is not MOVING yet, with the same velocity; seen whole for 0.3 s, it is.
+  std::vector<Eigen::Vector2d> positions;
+  for (int k = 0; k < 20; ++k) positions.emplace_back(0.01 * k, 0.0);
+  const MotionHistory history = historyOf(positions, Eigen::Vector2d(0.01, 0.0));
+  const MotionClassificationParams params;
+  const double now = 20 * kScanPeriod;
+  const Eigen::Vector2d position(0.2, 0.0);
+  const auto classify = [&](double seen_whole_since, ObstacleState previous) {
+    return history.classify(params, now, position, now - 1.0, 40, previous, true, false, seen_whole_since);
+  };
+  const MotionEstimate always_whole = classify(-INFINITY, ObstacleState::Static);
+  EXPECT_EQ(always_whole.state, ObstacleState::Moving);
+  EXPECT_NEAR(always_whole.velocity.x(), 0.4, 1e-9);
+  const MotionEstimate whole_lately = classify(now - 5 * kScanPeriod, ObstacleState::Static);
+  EXPECT_EQ(whole_lately.state, ObstacleState::Static);
+  EXPECT_NEAR(whole_lately.velocity.x(), 0.4, 1e-9);
+  EXPECT_EQ(classify(INFINITY, ObstacleState::Static).state, ObstacleState::Static);  // cut now
+  EXPECT_EQ(classify(now - 12 * kScanPeriod, ObstacleState::Static).state, ObstacleState::Moving);
+  EXPECT_EQ(classify(now - 5 * kScanPeriod, ObstacleState::Moving).state, ObstacleState::Moving);  // holds
+}
+
 TEST(MotionHistory, OneOutlyingFirstCentroidDoesNotMakeAnObjectMove) {
   // Its significant points slide (0.4 m/s of displacements) while its centroid stays, but the
   // centroid of its first scan, half hidden then, lay 0.15 m away: no centroid motion.

@@ -234,6 +234,48 @@ TEST(MotionDetector, NothingIsReportedHiddenInThePaperModeOrWithoutMemory) {
   for (int near : hiddenReportsOfAWalker(no_memory, true)) EXPECT_EQ(near, 0);
 }
 
+// The sensor turns in place, clockwise at `turn_rate` (rad/s), 0.15 m ahead of the turning axis as
+// on a robot. A pillar of `radius` (m), `distance` (m) away and first just behind the scan's edge
+// (-135 deg), comes into view there. Counts the scans in which an object within 0.3 m of the
+// pillar is MOVING.
+int scansWithAPillarComingIntoViewMoving(double turn_rate, double radius, double distance) {
+  SyntheticScanner scanner;
+  scanner.noise_sigma = 0.01;
+  ScanPerception perception;
+  MotionDetector detector;
+  const Pose2 robot(-1.0, 0.5, 0.0), mount(0.15, 0.0, 0.0);
+  const Eigen::Vector2d pillar = robot.transform(distance * Eigen::Vector2d(std::cos(-2.5), std::sin(-2.5)));
+  const Pose2 odom_origin = robot * mount;
+  const Eigen::Vector2d pillar_in_odom = odom_origin.inverse().transform(pillar);
+  int moving_scans = 0;
+  for (int scan = 0; scan <= 60; ++scan) {
+    const double t = scan / kRate;
+    const Pose2 sensor = robot * Pose2(0.0, 0.0, -turn_rate * t) * mount;
+    std::vector<Shape> world = furnishedRoom();
+    world.push_back(Shape::circle(pillar, radius));
+    scanner.seed = static_cast<unsigned>(scan + 1);
+    const DetectionResult& result =
+        detector.process(perception.process(ScanView(scanner.scan(seenFrom(world, sensor)), scanner.geometry)), t);
+    bool pillar_moving = false;
+    for (const TrackedObject& object : result.objects)
+      pillar_moving |= (object.position - pillar_in_odom).norm() < 0.3 && object.state == ObstacleState::Moving;
+    moving_scans += pillar_moving;
+  }
+  return moving_scans;
+}
+
+TEST(MotionDetector, AStaticObjectComingIntoViewAtTheScansEdgeIsNotMoving) {
+  // Seen in part at the edge, more of the pillar shows as the sensor turns: its centroid and the
+  // points of its visible outline move along it. Without the two rules for objects cut by the
+  // scan's edge (MotionSupport's and the tracker's), the 0.25 m pillar 1.8 m away was MOVING in 7
+  // scans at 1 rad/s; either rule alone prevents it here.
+  for (double turn_rate : {0.3, 0.6, 1.0})
+    for (double radius : {0.1, 0.25})
+      for (double distance : {1.2, 1.8, 2.4})
+        EXPECT_EQ(scansWithAPillarComingIntoViewMoving(turn_rate, radius, distance), 0)
+            << turn_rate << " rad/s, radius " << radius << " m, " << distance << " m away";
+}
+
 // A mount post of the robot, 0.13 m from the scanner, drives along with it: in the fixed frame it
 // moves at the robot's speed. Counts the scans with a MOVING object within 0.3 m of the sensor,
 // and checks that the odometry holds.

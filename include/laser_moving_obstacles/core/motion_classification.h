@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -34,7 +35,9 @@ struct MotionClassificationParams {
 
   // Rate-independent mode.
   double window_duration = 0.5;        ///< s, displacements older than this are forgotten
-  double min_observation_time = 0.2;   ///< s, an object tracked for less is UNKNOWN
+  /// s, an object tracked for less is UNKNOWN, and one whose displacements cover less is not
+  /// yet MOVING
+  double min_observation_time = 0.2;
   double moving_speed = 0.3;           ///< m/s, an object faster than this becomes MOVING
   double static_speed_ratio = 0.6;     ///< a MOVING object becomes STATIC below ratio * moving_speed
   double min_speed_significance = 3.0; ///< speed / its standard deviation needed to become MOVING
@@ -119,17 +122,25 @@ class MotionHistory {
   /// threshold). `hold_needs_real`: a MOVING track stays MOVING only while min_real_fraction of
   /// its displacements are real (becoming MOVING always needs them). `centroid_corroborates`: the
   /// track's centroid is a fair measure of its motion (a small object), so that its own velocity,
-  /// significant and along the displacements, lowers the significance they need.
+  /// significant and along the displacements, lowers the significance they need. Only the
+  /// displacements newer than `seen_whole_since` (s) can make a track MOVING that is not yet (its
+  /// object was seen in part before); the estimate is still that of the whole window.
   MotionEstimate classify(const MotionClassificationParams& params, double stamp,
                           const Eigen::Vector2d& position, double first_seen,
                           std::uint32_t observations, ObstacleState previous,
-                          bool hold_needs_real = true, bool centroid_corroborates = false) const;
+                          bool hold_needs_real = true, bool centroid_corroborates = false,
+                          double seen_whole_since = -INFINITY) const;
   /// The window's positions fitted by a line in time; `position` the track's at `stamp` (s).
   /// Their scatter is taken as no less than half of `position_sigma` (m).
   CentroidFit fitCentroid(const WindowMotion& window, const Eigen::Vector2d& position, double stamp,
                           double position_sigma) const;
 
  private:
+  /// classify() over the samples newer than `since` (s).
+  MotionEstimate classifySince(const MotionClassificationParams& params, double since, double stamp,
+                               const Eigen::Vector2d& position, double first_seen,
+                               std::uint32_t observations, ObstacleState previous, bool hold_needs_real,
+                               bool centroid_corroborates) const;
   /// A velocity changing linearly over a window: v + acceleration (t - mean_time).
   struct VelocityTrend {
     double mean_time = 0.0;  ///< s, duration-weighted mean stamp of the window's samples

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -78,6 +79,9 @@ class ObjectTracker {
     TrackedObject object;
     double last_stamp = 0.0;
     MotionHistory history;
+    /// s, stamp of the first scan of those since which its object has not been cut by an edge of
+    /// the scan; +inf while it is.
+    double seen_whole_since = -INFINITY;
   };
   struct Vote {
     std::uint32_t object = 0;  ///< current object

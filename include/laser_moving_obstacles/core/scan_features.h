@@ -83,6 +83,12 @@ struct ScanFeatures {
     const bool no_return = beam_status.size() == points.size() && beam_status[beam] == BeamStatus::NoReturn;
     return no_return ? std::numeric_limits<float>::infinity() : std::numeric_limits<float>::quiet_NaN();
   }
+  /// Whether an object takes the scan's first or last beam: it may go on beyond the field of view,
+  /// and a turning sensor shows more or less of it.
+  bool cutByScanEdge(const ScanObject& object) const {
+    if (object.beams.empty() || points.empty()) return false;
+    return segment_beams[object.beams.begin] == 0 || segment_beams[object.beams.end - 1] + 1 == points.size();
+  }
   /// m, diagonal of the bounding box of an object's valid beam points (of its significant points
   /// for hand-made features without beams).
   double extent(const ScanObject& object) const {
