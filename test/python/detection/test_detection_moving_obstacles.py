@@ -18,14 +18,17 @@ WORLDS = {'static_robot': ('lab_static_robot_moving_obstacle', 30.0),
           'moving_robot': ('lab_moving_robot_moving_obstacle', 40.0)}
 
 # What the detector reaches today, as regression bounds that a broken detector fails (measured:
-# latency 0.30 s standing / 1.575 s driving, coverage 0.949 / 0.907).
+# latency 0.30 s standing / 1.575 s driving, coverage 0.943 / 0.907).
 REGRESSION_MAX_LATENCY = {'static_robot': 0.5, 'moving_robot': 2.0}  # s
 REGRESSION_MIN_COVERAGE = 0.75
 
 # Why the driving robot's latency target is not met yet. The slowest start: the robot turns in
 # place at 0.6 rad/s while the person, 6.5 m away, comes into view at the edge of its field of
-# view, and the legs' first displacements cannot count (an object cut by the scan's edge).
-EDGE_OF_VIEW = 'the person comes into view at the edge of the scan while the robot turns (issue 4)'
+# view, where the legs' displacements cannot count (an object cut by the scan's edge), and walks
+# on behind table and chair legs 2.3 m nearer, whose shadow edges the turning scanner moves: most
+# of the legs' displacements are then not real.
+EDGE_OF_VIEW = ('the person comes into view at the edge of the scan while the robot turns, behind table and '
+                'chair legs (issue 4)')
 # Why the driving robot's structure test fails: the person turns back in the door, and a leg hidden
 # just before is reported moved on along the old heading, 0.72-0.78 m from the person (2 scans).
 DOOR_TURN = 'a hidden leg of the person turning back in the door is reported 0.75 m off (issue 4)'
@@ -75,7 +78,7 @@ def test_person_moving_within_half_a_second_seen_from_a_driving_robot(evaluation
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-# Measured 0.949 (standing robot) and 0.907 (driving robot) at this seed; 0.919-0.949 and
+# Measured 0.943 (standing robot) and 0.907 (driving robot) at this seed; 0.919-0.949 and
 # 0.919-0.974 at seeds 6-12. A leg seen alone is rightly STATIC while it stands between two steps;
 # the other leg, hidden behind it, is reported where it is expected (HiddenObstacles).
 @pytest.mark.parametrize('scene', sorted(WORLDS))
