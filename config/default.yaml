@@ -69,7 +69,7 @@ lost_track_memory: 0.2         # s, a MOVING track whose object is seen no more 
 lost_track_distance: 0.2       # m, a new object this near to where it is expected continues it
 hidden_obstacle_memory: 0.5    # s, a MOVING object seen no more is still reported this long at most (0: never)
 hidden_obstacle_reach: 0.2     # m, a hidden object is moved on at its velocity this far at most
-hidden_obstacle_covered_distance: 0.5  # m, a hidden object is not reported while a MOVING object is this near to where it is expected
+hidden_obstacle_covered_distance: 0.8  # m, a hidden object is not reported while a MOVING object is this near to where it is expected
 hidden_obstacle_free_radius: 0.1  # m, a hidden object is reported until a scan sees this disc around where it is expected empty
 
 # Groups: the legs of a person move as one (default rule only)

@@ -50,8 +50,8 @@ TEST(MotionHistory, AWalkerIsMovingAtItsSpeed) {
 }
 
 TEST(MotionHistory, BecomingMovingTakesDisplacementsOverTheMinimumObservationTime) {
-  // A track seen for 1 s whose other scans added no displacement (it split, merged, or was cut by
-  // the scan's edge). Four displacements of 1 m/s, 0.1 s in all, are significant (more than three
+  // A track seen for 1 s whose other scans added no displacement (its object split or merged).
+  // Four displacements of 1 m/s, 0.1 s in all, are significant (more than three
   // sigmas of two end positions) but too short; ten (0.25 s) are enough. A MOVING track stays
   // MOVING on the four.
   const MotionClassificationParams params;

@@ -14,8 +14,9 @@ struct HiddenObstacleParams {
   /// m, it is moved on at its velocity this far at most.
   double reach = 0.2;
   /// m, a MOVING object of the scan this near to where it is expected already reports that place:
-  /// the same leg under a new id, or the other leg of the same person.
-  double covered_distance = 0.5;
+  /// the same leg under a new id, or the other leg of the same person, up to a stride away (as
+  /// GroupTrackerParams::max_span).
+  double covered_distance = 0.8;
   /// m, a scan that sees the disc of this radius around where it is expected empty ends it.
   double free_radius = 0.1;
 };

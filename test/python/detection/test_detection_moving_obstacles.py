@@ -29,9 +29,6 @@ REGRESSION_MIN_COVERAGE = 0.75
 # of the legs' displacements are then not real.
 EDGE_OF_VIEW = ('the person comes into view at the edge of the scan while the robot turns, behind table and '
                 'chair legs (issue 4)')
-# Why the driving robot's structure test fails: the person turns back in the door, and a leg hidden
-# just before is reported moved on along the old heading, 0.72-0.78 m from the person (2 scans).
-DOOR_TURN = 'a hidden leg of the person turning back in the door is reported 0.75 m off (issue 4)'
 # The standing robot's slowest start at the other seeds: 0.725 s at seed 6, where a leg comes out
 # from behind a box 6 m away seen by 2-4 beams.
 @pytest.fixture(scope='module')
@@ -87,8 +84,11 @@ def test_person_stays_moving_while_walking(evaluations, scene):
     assert coverage >= MIN_COVERAGE
 
 
-@pytest.mark.parametrize('scene', [
-    pytest.param('moving_robot', marks=pytest.mark.xfail(strict=False, reason=DOOR_TURN)), 'static_robot'])
+# The driving robot's run had 2 such scans while hidden objects were reported 0.5-0.8 m from the
+# person's MOVING legs: a leg hidden just before the person turned back in the door, moved on along
+# the old heading. A MOVING object up to a stride away (hidden_obstacle_covered_distance, 0.8 m)
+# now reports the person instead.
+@pytest.mark.parametrize('scene', sorted(WORLDS))
 def test_structure_is_never_moving(evaluations, scene):
     pairs, _, _ = evaluations[scene]
     structure, _ = moving_reports_on_static_things(pairs, STRUCTURE_CLEARANCE, MAX_ONSET_LATENCY)
