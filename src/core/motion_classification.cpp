@@ -170,7 +170,8 @@ MotionEstimate MotionHistory::classify(const MotionClassificationParams& params,
   if (paper_mode || estimate.state != ObstacleState::Moving || previous == ObstacleState::Moving ||
       seen_whole_since <= window_start)
     return estimate;
-  // Part of the window saw the object in part: the rest must show the motion on its own.
+  // The object was seen in part early in the window: the displacements since it is seen whole
+  // must show the motion on their own.
   const MotionEstimate seen_whole = classifySince(params, seen_whole_since, stamp, position, first_seen,
                                                   observations, previous, hold_needs_real, centroid_corroborates);
   if (seen_whole.state != ObstacleState::Moving) {
