@@ -146,7 +146,7 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
     const TrackedObject& object = objects[i];
     member_ids_.push_back(object.id);
     any_moving |= object.state == ObstacleState::Moving;
-    fast_member |= object.gait_duration >= motion.window_duration && object.gait_speed > motion.moving_speed;
+    fast_member |= object.gait_duration >= motion.min_observation_time && object.gait_speed > motion.moving_speed;
     supported |= object.state == ObstacleState::Moving ||
                  (object.gait_duration >= motion.min_observation_time && object.gait_speed > static_speed);
     if (object.latest_sample.stamp != stamp) continue;
@@ -182,8 +182,9 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
   // walking person's displacements are often apparent: once shown moving, apparent ones keep it so.
   // Without such a member the group must pass the whole test on its own displacements (the
   // midpoint of the legs scatters less than either leg, whose swing and stance the significance
-  // test counts as noise), and a member must have travelled faster than moving_speed over at
-  // least a window by its own track.
+  // test counts as noise), and a member must have travelled faster than moving_speed by its own
+  // track, over min_observation_time at least: legs hide each other, so a leg's track seldom
+  // lasts a whole window.
   const ObstacleState previous = group.motion.state;
   ObstacleState evidence = any_moving ? ObstacleState::Moving : previous;
   group.motion = track.history.classify(motion, stamp, group.position, track.first_seen,

@@ -148,18 +148,19 @@ TEST_F(GroupTrackerTest, AGroupWithoutAMovingMemberNeverMoves) {
   for (const TrackedObject& object : objects) EXPECT_EQ(object.state, ObstacleState::Static);
 }
 
-TEST_F(GroupTrackerTest, AGroupMovesByItsOwnDisplacementsWhenAMemberTravelledFastOverAWindow) {
+TEST_F(GroupTrackerTest, AGroupMovesByItsOwnDisplacementsWhenAMemberTravelledFastLongEnough) {
   // Neither leg passes the MOVING test over its own window (a leg's swing and stance scatter its
   // displacements), but each has travelled at 1 m/s over its track, and the midpoint of the two
-  // moves steadily: the group is MOVING, and so are its legs. A member whose track is shorter
-  // than the window does not count yet.
-  for (const double track_duration : {1.2, 0.3}) {
+  // moves steadily: the group is MOVING, and so are its legs. A member tracked for less than
+  // min_observation_time (a leg just seen again) does not count yet; one tracked that long does,
+  // though shorter than a window (legs hide each other, and their tracks restart).
+  for (const double track_duration : {1.2, 0.3, 0.1}) {
     groups_.reset();
     Walker walker;
     std::vector<TrackedObject> objects;
     for (int k = 0; k < 40; ++k) objects = scan((k + 1) * kScanPeriod, walker.step(false, track_duration));
     ASSERT_EQ(groups_.groups().size(), 1u);
-    const bool long_enough = track_duration >= rules_.window_duration;
+    const bool long_enough = track_duration >= rules_.min_observation_time;
     EXPECT_EQ(groups_.groups()[0].motion.state == ObstacleState::Moving, long_enough) << track_duration;
     for (const TrackedObject& object : objects)
       EXPECT_EQ(object.state == ObstacleState::Moving, long_enough) << "leg " << object.id << ", " << track_duration;

@@ -48,7 +48,7 @@ struct ObjectGroup {
 ///
 /// A group only becomes MOVING while one of its members is MOVING by its own track, or passes the
 /// MOVING test on its own displacements while a member has travelled faster than moving_speed
-/// over a window by its own track, so grouping never makes anything move that its own points do
+/// over at least min_observation_time by its own track, so grouping never makes anything move that its own points do
 /// not show moving; an object that stood still over the whole gait cycle (a chair leg the person
 /// passes) is never carried along.
 class GroupTracker {
