@@ -128,7 +128,7 @@ def test_walking_people_stay_moving(walkers):
     a leg steps into was seen free then, not unknown."""
     scans = [moving for track in walkers.values() for _, age, moving in track if age >= MAX_ONSET_LATENCY]
     assert len(scans) >= 500
-    # Measured 0.83 (0.57 while a beam without return told nothing of the places it crossed).
+    # Measured 0.86 (0.57 while a beam without return told nothing of the places it crossed).
     assert np.mean(scans) >= 0.75, np.mean(scans)
 
 
