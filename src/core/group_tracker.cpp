@@ -178,17 +178,20 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
   track.history.expire(stamp, motion);
 
   // A member MOVING by its own points has shown the motion significant and real: the group then
-  // only has to move at all (the lower, holding threshold). Legs hide each other's ends, so a
-  // walking person's displacements are often apparent: once shown moving, apparent ones keep it so.
-  // Without such a member the group must pass the whole test on its own displacements (the
-  // midpoint of the legs scatters less than either leg, whose swing and stance the significance
-  // test counts as noise), and a member must have travelled faster than moving_speed by its own
-  // track, over min_observation_time at least: legs hide each other, so a leg's track seldom
-  // lasts a whole window.
+  // only has to move at all (the lower, holding threshold). Without such a member the group must
+  // pass the whole test on its own displacements (the midpoint of the legs scatters less than
+  // either leg, whose swing and stance the significance test counts as noise), and a member must
+  // have travelled faster than moving_speed by its own track, over min_observation_time at least:
+  // legs hide each other, so a leg's track seldom lasts a whole window. For the same reason a
+  // walking person's displacements are often apparent (a leg behind the other, or behind a chair
+  // leg while the robot drives): a group of two or more needs no real ones, its members' tracks
+  // vouching for the motion. A group of one is that object alone: once shown moving, apparent
+  // displacements keep it so.
   const ObstacleState previous = group.motion.state;
   ObstacleState evidence = any_moving ? ObstacleState::Moving : previous;
+  const RealSupport real_support = group.members.size() >= 2 ? RealSupport::Never : RealSupport::ToBecome;
   group.motion = track.history.classify(motion, stamp, group.position, track.first_seen,
-                                        track.observations, evidence, false);
+                                        track.observations, evidence, real_support);
   if (group.motion.state == ObstacleState::Moving && fast_member) evidence = ObstacleState::Moving;
   // Grouping only carries motion that a member's own points show, now or, through members too
   // young to tell (legs seen again), within the memory.

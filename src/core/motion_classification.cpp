@@ -160,20 +160,20 @@ CentroidFit MotionHistory::fitCentroid(const WindowMotion& window, const Eigen::
 MotionEstimate MotionHistory::classify(const MotionClassificationParams& params, double stamp,
                                        const Eigen::Vector2d& position, double first_seen,
                                        std::uint32_t observations, ObstacleState previous,
-                                       bool hold_needs_real, bool centroid_corroborates,
+                                       RealSupport real_support, bool centroid_corroborates,
                                        double seen_whole_since) const {
   // The paper's window is a count of scans, which expire() keeps.
   const bool paper_mode = params.mode == ClassificationMode::PaperFaithful;
   const double window_start = paper_mode ? -INFINITY : stamp - params.window_duration;
   MotionEstimate estimate = classifySince(params, window_start, stamp, position, first_seen, observations,
-                                          previous, hold_needs_real, centroid_corroborates);
+                                          previous, real_support, centroid_corroborates);
   if (paper_mode || estimate.state != ObstacleState::Moving || previous == ObstacleState::Moving ||
       seen_whole_since <= window_start)
     return estimate;
   // The object was seen in part early in the window: the displacements since it is seen whole
   // must show the motion on their own.
   const MotionEstimate seen_whole = classifySince(params, seen_whole_since, stamp, position, first_seen,
-                                                  observations, previous, hold_needs_real, centroid_corroborates);
+                                                  observations, previous, real_support, centroid_corroborates);
   if (seen_whole.state != ObstacleState::Moving) {
     estimate.state = ObstacleState::Static;
     estimate.confidence = seen_whole.state == ObstacleState::Static ? seen_whole.confidence : 0.5f;
@@ -184,7 +184,7 @@ MotionEstimate MotionHistory::classify(const MotionClassificationParams& params,
 MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& params, double since,
                                             double stamp, const Eigen::Vector2d& position, double first_seen,
                                             std::uint32_t observations, ObstacleState previous,
-                                            bool hold_needs_real, bool centroid_corroborates) const {
+                                            RealSupport real_support, bool centroid_corroborates) const {
   const bool paper_mode = params.mode == ClassificationMode::PaperFaithful;
   const WindowMotion window = this->window(since, position);
   if (window.count == 0 || window.duration <= 0.0) return unobserved();
@@ -254,7 +254,8 @@ MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& pa
   // Significant points of a static object can slide along its outline (the ends of a wall seen
   // between table legs, the eccentric point of a pillar) while its centroid stays: the centroid
   // must move too.
-  const bool real_support = real_fraction >= params.min_real_fraction || (was_moving && !hold_needs_real);
+  const bool supported = real_support == RealSupport::Never || real_fraction >= params.min_real_fraction ||
+                         (was_moving && real_support == RealSupport::ToBecome);
   // The displacements of a far leg's few significant points scatter by centimetres: at its speed
   // they take most of a window to become significant. The centroid of its beams scatters less.
   // Where the centroid's own velocity is significant, fast enough and along the displacements,
@@ -272,7 +273,7 @@ MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& pa
   // split or merged) do not count, nor do those before it was last seen whole (classify()), so a
   // track is not MOVING on a couple of displacements.
   const bool observed_long_enough = was_moving || duration >= params.min_observation_time;
-  const bool moving = speed > threshold && real_support && observed_long_enough &&
+  const bool moving = speed > threshold && supported && observed_long_enough &&
                       window.centroid_speed > threshold &&
                       (was_moving || speed > significance_needed * speed_sigma);
   const double moving_probability = normalCdf((speed - threshold) / speed_sigma);

@@ -263,7 +263,8 @@ void ObjectTracker::classify(Track& track, double stamp, bool centroid_corrobora
   track.history.expire(stamp, params_);
   const MotionEstimate estimate =
       track.history.classify(params_, stamp, object.position, object.first_seen, object.observations,
-                             object.state, true, centroid_corroborates, track.seen_whole_since);
+                             object.state, RealSupport::ToBecomeAndStay, centroid_corroborates,
+                             track.seen_whole_since);
   object.state = estimate.state;
   object.confidence = estimate.confidence;
   object.velocity = estimate.velocity;

@@ -28,6 +28,7 @@ struct ObjectSays {
   double gait_speed;         ///< m/s over the gait cycle
   double gait_duration = 1.2;
   std::vector<Eigen::Vector2d> outline;  ///< empty: a leg at `position`
+  bool real = true;                      ///< its displacement came from points that support motion
 };
 
 class GroupTrackerTest : public ::testing::Test {
@@ -49,7 +50,7 @@ class GroupTrackerTest : public ::testing::Test {
       object.latest_sample.stamp = stamp;
       object.latest_sample.duration = kScanPeriod;
       object.latest_sample.displacement = says[k].step;
-      object.latest_sample.real = true;
+      object.latest_sample.real = says[k].real;
       objects.push_back(object);
     }
     features_ = makeFeatures(world);
@@ -164,6 +165,24 @@ TEST_F(GroupTrackerTest, AGroupMovesByItsOwnDisplacementsWhenAMemberTravelledFas
     EXPECT_EQ(groups_.groups()[0].motion.state == ObstacleState::Moving, long_enough) << track_duration;
     for (const TrackedObject& object : objects)
       EXPECT_EQ(object.state == ObstacleState::Moving, long_enough) << "leg " << object.id << ", " << track_duration;
+  }
+}
+
+TEST_F(GroupTrackerTest, ApparentDisplacementsMoveAGroupOfLegsButNotAGroupOfOne) {
+  // Seen from a driving robot, the legs' ends are hidden by each other and by furniture: none of
+  // their displacements is real. Each leg has travelled at 1 m/s by its own track. The person,
+  // two legs, is MOVING; one such object alone is not (what moves may be the shadows on it).
+  for (const bool both_legs : {true, false}) {
+    groups_.reset();
+    Walker walker;
+    for (int k = 0; k < 40; ++k) {
+      std::vector<ObjectSays> says = walker.step(false);
+      for (ObjectSays& object : says) object.real = false;
+      if (!both_legs) says.resize(1);
+      scan((k + 1) * kScanPeriod, says);
+    }
+    ASSERT_EQ(groups_.groups().size(), 1u);
+    EXPECT_EQ(groups_.groups()[0].motion.state == ObstacleState::Moving, both_legs) << both_legs;
   }
 }
 

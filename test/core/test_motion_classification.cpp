@@ -81,7 +81,8 @@ TEST(MotionHistory, OnlyDisplacementsSinceTheObjectIsSeenWholeMakeItMoving) {
   const double now = 20 * kScanPeriod;
   const Eigen::Vector2d position(0.2, 0.0);
   const auto classify = [&](double seen_whole_since, ObstacleState previous) {
-    return history.classify(params, now, position, now - 1.0, 40, previous, true, false, seen_whole_since);
+    return history.classify(params, now, position, now - 1.0, 40, previous, RealSupport::ToBecomeAndStay, false,
+                            seen_whole_since);
   };
   const MotionEstimate always_whole = classify(-INFINITY, ObstacleState::Static);
   EXPECT_EQ(always_whole.state, ObstacleState::Moving);
@@ -108,7 +109,7 @@ TEST(MotionHistory, OneOutlyingFirstCentroidDoesNotMakeAnObjectMove) {
   EXPECT_EQ(estimate.state, ObstacleState::Static);
 }
 
-TEST(MotionHistory, ApparentDisplacementsHoldAMovingTrackOnlyWhenAllowed) {
+TEST(MotionHistory, ApparentDisplacementsMakeOrHoldMovingOnlyWhereAllowed) {
   std::vector<Eigen::Vector2d> positions;
   for (int k = 0; k < 20; ++k) positions.emplace_back(0.025 * k, 0.0);
   const MotionHistory history = historyOf(positions, Eigen::Vector2d(0.025, 0.0), false);
@@ -116,8 +117,13 @@ TEST(MotionHistory, ApparentDisplacementsHoldAMovingTrackOnlyWhenAllowed) {
   const Eigen::Vector2d now(0.5, 0.0);
   EXPECT_EQ(history.classify(params, 0.5, now, 0.0, 20, ObstacleState::Static).state, ObstacleState::Static);
   EXPECT_EQ(history.classify(params, 0.5, now, 0.0, 20, ObstacleState::Moving).state, ObstacleState::Static);
-  EXPECT_EQ(history.classify(params, 0.5, now, 0.0, 20, ObstacleState::Moving, false).state, ObstacleState::Moving);
-  EXPECT_EQ(history.classify(params, 0.5, now, 0.0, 20, ObstacleState::Static, false).state, ObstacleState::Static);
+  EXPECT_EQ(history.classify(params, 0.5, now, 0.0, 20, ObstacleState::Moving, RealSupport::ToBecome).state,
+            ObstacleState::Moving);
+  EXPECT_EQ(history.classify(params, 0.5, now, 0.0, 20, ObstacleState::Static, RealSupport::ToBecome).state,
+            ObstacleState::Static);
+  // Without real support needed at all (a group of legs), the apparent displacements make it MOVING.
+  EXPECT_EQ(history.classify(params, 0.5, now, 0.0, 20, ObstacleState::Static, RealSupport::Never).state,
+            ObstacleState::Moving);
 }
 
 /// A track whose speed along x changes linearly from `first_speed` to `last_speed` (m/s) over
@@ -202,7 +208,7 @@ TEST(MotionHistory, ACentroidMovingAlongTheDisplacementsCorroboratesThem) {
   const auto classify = [&](const Eigen::Vector2d& centroid_velocity, bool corroborates) {
     const Eigen::Vector2d position = centroid_velocity * now;
     return farLegOf(centroid_velocity)
-        .classify(params, now, position, 0.0, 10, ObstacleState::Static, true, corroborates);
+        .classify(params, now, position, 0.0, 10, ObstacleState::Static, RealSupport::ToBecomeAndStay, corroborates);
   };
   // The displacements alone are 2-3 standard deviations from standing: STATIC by themselves.
   const MotionEstimate alone = classify(Eigen::Vector2d(0.8, 0.0), false);

@@ -43,14 +43,15 @@ struct ObjectGroup {
 /// other ends its track and starts a new one when it reappears, so a person would be MOVING only
 /// part of the time. A group track follows the person through those changes: each scan its
 /// displacement is the mean of its members' displacements (the midpoint of the legs), its
-/// motion is classified by the same rules as an object's, and while it is MOVING every member
+/// motion is classified by the same rules as an object's (except that a group of two or more
+/// needs no real displacements: legs hide each other's ends), and while it is MOVING every member
 /// that has itself moved over the last gait cycle is MOVING too, with the group's velocity.
 ///
 /// A group only becomes MOVING while one of its members is MOVING by its own track, or passes the
 /// MOVING test on its own displacements while a member has travelled faster than moving_speed
-/// over at least min_observation_time by its own track, so grouping never makes anything move that its own points do
-/// not show moving; an object that stood still over the whole gait cycle (a chair leg the person
-/// passes) is never carried along.
+/// over at least min_observation_time by its own track, so grouping never makes anything move
+/// that its own track does not show moving; an object that stood still over the whole gait cycle
+/// (a chair leg the person passes) is never carried along.
 class GroupTracker {
  public:
   explicit GroupTracker(const GroupTrackerParams& params = GroupTrackerParams()) : params_(params) {}

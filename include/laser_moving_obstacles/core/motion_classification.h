@@ -61,6 +61,18 @@ struct MotionClassificationParams {
   double lost_track_distance = 0.2;
 };
 
+/// Which MOVING decisions of a track need min_real_fraction of its displacements to be real (from
+/// points that support motion, MotionSupport).
+enum class RealSupport : std::uint8_t {
+  /// Becoming MOVING and staying so: an object, whose apparent ends slide with the shadows.
+  ToBecomeAndStay,
+  /// Becoming MOVING only: once shown moving, apparent displacements keep it so (a group of one).
+  ToBecome,
+  /// Neither: a group of several legs, which hide each other's ends as the person walks; its
+  /// members' own tracks must have shown the motion (GroupTracker).
+  Never,
+};
+
 /// One displacement of a tracked object (or group) between two of its scans.
 struct DisplacementSample {
   double stamp = 0.0;     ///< s, of the later scan
@@ -119,8 +131,7 @@ class MotionHistory {
 
   /// Classifies the track now at `position` (fixed frame, m), first seen at `first_seen` (s),
   /// observed `observations` times, whose state was `previous` (MOVING holds down to the lower
-  /// threshold). `hold_needs_real`: a MOVING track stays MOVING only while min_real_fraction of
-  /// its displacements are real (becoming MOVING always needs them). `centroid_corroborates`: the
+  /// threshold). `real_support`: which decisions need real displacements. `centroid_corroborates`: the
   /// track's centroid is a fair measure of its motion (a small object), so that its own velocity,
   /// significant and along the displacements, lowers the significance they need. Only the
   /// displacements newer than `seen_whole_since` (s) can make a track MOVING that is not yet (its
@@ -128,7 +139,8 @@ class MotionHistory {
   MotionEstimate classify(const MotionClassificationParams& params, double stamp,
                           const Eigen::Vector2d& position, double first_seen,
                           std::uint32_t observations, ObstacleState previous,
-                          bool hold_needs_real = true, bool centroid_corroborates = false,
+                          RealSupport real_support = RealSupport::ToBecomeAndStay,
+                          bool centroid_corroborates = false,
                           double seen_whole_since = -INFINITY) const;
   /// The window's positions fitted by a line in time; `position` the track's at `stamp` (s).
   /// Their scatter is taken as no less than half of `position_sigma` (m).
@@ -139,7 +151,7 @@ class MotionHistory {
   /// classify() over the samples newer than `since` (s).
   MotionEstimate classifySince(const MotionClassificationParams& params, double since, double stamp,
                                const Eigen::Vector2d& position, double first_seen,
-                               std::uint32_t observations, ObstacleState previous, bool hold_needs_real,
+                               std::uint32_t observations, ObstacleState previous, RealSupport real_support,
                                bool centroid_corroborates) const;
   /// A velocity changing linearly over a window: v + acceleration (t - mean_time).
   struct VelocityTrend {

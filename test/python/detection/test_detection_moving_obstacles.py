@@ -18,7 +18,7 @@ WORLDS = {'static_robot': ('lab_static_robot_moving_obstacle', 30.0),
           'moving_robot': ('lab_moving_robot_moving_obstacle', 40.0)}
 
 # What the detector reaches today, as regression bounds that a broken detector fails (measured:
-# latency 0.30 s standing / 1.575 s driving, coverage 0.943 / 0.907).
+# latency 0.30 s standing / 1.0 s driving, coverage 0.943 / 0.969).
 REGRESSION_MAX_LATENCY = {'static_robot': 0.5, 'moving_robot': 2.0}  # s
 REGRESSION_MIN_COVERAGE = 0.75
 
@@ -68,15 +68,15 @@ def test_person_moving_within_half_a_second_seen_from_a_standing_robot_at_other_
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-# Measured 1.575 s at this seed and 0.675-1.6 s at seeds 6-12.
-@pytest.mark.xfail(strict=False, reason='measured 1.575 s from a driving robot: ' + EDGE_OF_VIEW)
+# Measured 1.0 s at this seed and 0.675-1.6 s at seeds 6-12.
+@pytest.mark.xfail(strict=False, reason='measured 1.0 s from a driving robot: ' + EDGE_OF_VIEW)
 def test_person_moving_within_half_a_second_seen_from_a_driving_robot(evaluations):
     _, latency, _ = evaluations['moving_robot']
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-# Measured 0.943 (standing robot) and 0.907 (driving robot) at this seed; 0.919-0.949 and
-# 0.919-0.974 at seeds 6-12. A leg seen alone is rightly STATIC while it stands between two steps;
+# Measured 0.943 (standing robot) and 0.969 (driving robot) at this seed; 0.919-0.949 and
+# 0.932-0.988 at seeds 6-12. A leg seen alone is rightly STATIC while it stands between two steps;
 # the other leg, hidden behind it, is reported where it is expected (HiddenObstacles).
 @pytest.mark.parametrize('scene', sorted(WORLDS))
 def test_person_stays_moving_while_walking(evaluations, scene):
