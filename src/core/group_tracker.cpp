@@ -146,9 +146,9 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
     const TrackedObject& object = objects[i];
     member_ids_.push_back(object.id);
     any_moving |= object.state == ObstacleState::Moving;
-    fast_member |= object.gait_duration >= motion.min_observation_time && object.gait_speed > motion.moving_speed;
-    supported |= object.state == ObstacleState::Moving ||
-                 (object.gait_duration >= motion.min_observation_time && object.gait_speed > static_speed);
+    const bool tracked_long_enough = object.gait_duration >= motion.min_observation_time;
+    fast_member |= tracked_long_enough && object.gait_speed > motion.moving_speed;
+    supported |= object.state == ObstacleState::Moving || (tracked_long_enough && object.gait_speed > static_speed);
     if (object.latest_sample.stamp != stamp) continue;
     step += object.latest_sample.displacement;
     duration += object.latest_sample.duration;

@@ -134,9 +134,9 @@ class MotionHistory {
   /// threshold). `real_support`: which decisions need real displacements.
   /// `centroid_corroborates`: the track's centroid is a fair measure of its motion (a small
   /// object), so that its own velocity, significant and along the displacements, lowers the
-  /// significance they need. Only the
-  /// displacements newer than `seen_whole_since` (s) can make a track MOVING that is not yet (its
-  /// object was seen in part before); the estimate is still that of the whole window.
+  /// significance they need. Only the displacements newer than `seen_whole_since` (s) can make a
+  /// track MOVING that is not yet (its object was seen in part before); the estimate is still
+  /// that of the whole window.
   MotionEstimate classify(const MotionClassificationParams& params, double stamp,
                           const Eigen::Vector2d& position, double first_seen,
                           std::uint32_t observations, ObstacleState previous,
