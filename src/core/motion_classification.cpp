@@ -161,22 +161,22 @@ MotionEstimate MotionHistory::classify(const MotionClassificationParams& params,
                                        const Eigen::Vector2d& position, double first_seen,
                                        std::uint32_t observations, ObstacleState previous,
                                        RealSupport real_support, bool centroid_corroborates,
-                                       double seen_whole_since) const {
+                                       double intact_since) const {
   // The paper's window is a count of scans, which expire() keeps.
   const bool paper_mode = params.mode == ClassificationMode::PaperFaithful;
   const double window_start = paper_mode ? -INFINITY : stamp - params.window_duration;
   MotionEstimate estimate = classifySince(params, window_start, stamp, position, first_seen, observations,
                                           previous, real_support, centroid_corroborates);
   if (paper_mode || estimate.state != ObstacleState::Moving || previous == ObstacleState::Moving ||
-      seen_whole_since <= window_start)
+      intact_since <= window_start)
     return estimate;
-  // The object was seen in part early in the window: the displacements since it is seen whole
+  // The object was seen in part early in the window: the displacements since it is seen intact
   // must show the motion on their own.
-  const MotionEstimate seen_whole = classifySince(params, seen_whole_since, stamp, position, first_seen,
-                                                  observations, previous, real_support, centroid_corroborates);
-  if (seen_whole.state != ObstacleState::Moving) {
+  const MotionEstimate intact = classifySince(params, intact_since, stamp, position, first_seen, observations,
+                                              previous, real_support, centroid_corroborates);
+  if (intact.state != ObstacleState::Moving) {
     estimate.state = ObstacleState::Static;
-    estimate.confidence = seen_whole.state == ObstacleState::Static ? seen_whole.confidence : 0.5f;
+    estimate.confidence = intact.state == ObstacleState::Static ? intact.confidence : 0.5f;
   }
   return estimate;
 }

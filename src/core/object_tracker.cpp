@@ -167,7 +167,7 @@ const std::vector<TrackedObject>& ObjectTracker::update(
       track = tracks_[origin->track];
     } else {
       track.history.clear();
-      track.seen_whole_since = -INFINITY;
+      track.intact_since = -INFINITY;
       track.object = TrackedObject();
       track.object.first_seen = stamp;
       track.last_stamp = stamp;
@@ -242,11 +242,13 @@ const std::vector<TrackedObject>& ObjectTracker::update(
     }
     // An object cut by an edge of the scan is seen in part, and a turning sensor shows more or less
     // of it: a static object coming into view would move. Its displacements then do not count
-    // towards MOVING; those from the scan after the first in which it is seen whole do.
+    // towards MOVING; those from the scan after the first in which it is seen whole do. Nor do
+    // those from before a merge: they are the motion of one part (the pieces of a near waste bin,
+    // whose noisy outline breaks up and joins again as the robot passes, slide as they do).
     if (current.cutByScanEdge(current.objects[object]))
-      track.seen_whole_since = INFINITY;
-    else if (track.seen_whole_since == INFINITY)
-      track.seen_whole_since = stamp;
+      track.intact_since = INFINITY;
+    else if (track.intact_since == INFINITY || (has_history && object_votes_[object] > 1))
+      track.intact_since = stamp;
     // Only a track not yet MOVING can use the corroboration: the extent is measured for those.
     const bool small = track.object.state != ObstacleState::Moving &&
                        current.extent(current.objects[object]) <= params_.corroboration_max_extent;
@@ -264,7 +266,7 @@ void ObjectTracker::classify(Track& track, double stamp, bool centroid_corrobora
   const MotionEstimate estimate =
       track.history.classify(params_, stamp, object.position, object.first_seen, object.observations,
                              object.state, RealSupport::ToBecomeAndStay, centroid_corroborates,
-                             track.seen_whole_since);
+                             track.intact_since);
   object.state = estimate.state;
   object.confidence = estimate.confidence;
   object.velocity = estimate.velocity;

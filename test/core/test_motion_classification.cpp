@@ -80,9 +80,9 @@ TEST(MotionHistory, OnlyDisplacementsSinceTheObjectIsSeenWholeMakeItMoving) {
   const MotionClassificationParams params;
   const double now = 20 * kScanPeriod;
   const Eigen::Vector2d position(0.2, 0.0);
-  const auto classify = [&](double seen_whole_since, ObstacleState previous) {
+  const auto classify = [&](double intact_since, ObstacleState previous) {
     return history.classify(params, now, position, now - 1.0, 40, previous, RealSupport::ToBecomeAndStay, false,
-                            seen_whole_since);
+                            intact_since);
   };
   const MotionEstimate always_whole = classify(-INFINITY, ObstacleState::Static);
   EXPECT_EQ(always_whole.state, ObstacleState::Moving);

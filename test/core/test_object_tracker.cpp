@@ -328,6 +328,37 @@ TEST(ObjectTracker, MergeKeepsTheIdWithMostPairs) {
   EXPECT_EQ(objects[0].observations, 6u);
 }
 
+TEST(ObjectTracker, AMergedObjectBecomesMovingOnItsDisplacementsSinceTheMerge) {
+  // Two posts 0.12 m apart walk along y at 1 m/s, 40 scans/s. Apart, each is MOVING once tracked
+  // for min_observation_time (0.2 s). Seen as one object from 0.1 s on, the merged track carries
+  // the history of one post, but only its displacements after the merge can make it MOVING: from
+  // 0.2 s after it. Its velocity is measured all along.
+  const WorldObject left = realObject({{3.0, -0.02}, {3.0, 0.02}});
+  const WorldObject right = translated(left, {0.0, 0.12});
+  WorldObject together = left;
+  together.insert(together.end(), right.begin(), right.end());
+  constexpr double kPeriod = 0.025;
+  constexpr int kMergeScan = 4;
+  TrackingRun apart, merging;
+  int apart_moving_from = -1, merged_moving_from = -1;
+  for (int scan = 0; scan < 20; ++scan) {
+    const double stamp = kPeriod * scan;
+    const Eigen::Vector2d walked(0.0, stamp);
+    const auto& separate = apart.step(stamp, {translated(left, walked), translated(right, walked)});
+    ASSERT_EQ(separate.size(), 2u);
+    if (apart_moving_from < 0 && separate[0].state == ObstacleState::Moving) apart_moving_from = scan;
+    const auto& seen = scan < kMergeScan
+                           ? merging.step(stamp, {translated(left, walked), translated(right, walked)})
+                           : merging.step(stamp, {translated(together, walked)});
+    ASSERT_EQ(seen.size(), scan < kMergeScan ? 2u : 1u);
+    if (merged_moving_from < 0 && seen[0].state == ObstacleState::Moving) merged_moving_from = scan;
+    if (scan > kMergeScan + 1) EXPECT_NEAR(seen[0].velocity.y(), 1.0, 0.05) << "scan " << scan;
+  }
+  EXPECT_EQ(apart_moving_from, 8);  // 0.2 s tracked
+  // The merge scan adds no displacement (a change of shape); 0.2 s of them after it.
+  EXPECT_EQ(merged_moving_from, kMergeScan + 8);
+}
+
 TEST(ObjectTracker, ObjectsAppearAndDisappear) {
   TrackingRun run;
   const WorldObject other = translated(kBox, {-4.0, 0.0});

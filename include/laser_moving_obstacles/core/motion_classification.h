@@ -134,15 +134,15 @@ class MotionHistory {
   /// threshold). `real_support`: which decisions need real displacements.
   /// `centroid_corroborates`: the track's centroid is a fair measure of its motion (a small
   /// object), so that its own velocity, significant and along the displacements, lowers the
-  /// significance they need. Only the displacements newer than `seen_whole_since` (s) can make a
-  /// track MOVING that is not yet (its object was seen in part before); the estimate is still
-  /// that of the whole window.
+  /// significance they need. Only the displacements newer than `intact_since` (s) can make a
+  /// track MOVING that is not yet (its object was seen in part, or as part of another, before);
+  /// the estimate is still that of the whole window.
   MotionEstimate classify(const MotionClassificationParams& params, double stamp,
                           const Eigen::Vector2d& position, double first_seen,
                           std::uint32_t observations, ObstacleState previous,
                           RealSupport real_support = RealSupport::ToBecomeAndStay,
                           bool centroid_corroborates = false,
-                          double seen_whole_since = -INFINITY) const;
+                          double intact_since = -INFINITY) const;
   /// The window's positions fitted by a line in time; `position` the track's at `stamp` (s).
   /// Their scatter is taken as no less than half of `position_sigma` (m).
   CentroidFit fitCentroid(const WindowMotion& window, const Eigen::Vector2d& position, double stamp,

@@ -79,9 +79,10 @@ class ObjectTracker {
     TrackedObject object;
     double last_stamp = 0.0;
     MotionHistory history;
-    /// s, stamp of the first scan of those since which its object has not been cut by an edge of
-    /// the scan; +inf while it is.
-    double seen_whole_since = -INFINITY;
+    /// s, stamp of the first scan of those since which its object has been seen intact: not cut
+    /// by an edge of the scan (+inf while it is), nor merged with another object, whose history
+    /// was then that of a part.
+    double intact_since = -INFINITY;
   };
   struct Vote {
     std::uint32_t object = 0;  ///< current object

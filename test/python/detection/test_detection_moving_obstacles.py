@@ -29,7 +29,7 @@ REGRESSION_MIN_COVERAGE = 0.75
 # of the legs' displacements are then not real.
 EDGE_OF_VIEW = ('the person comes into view at the edge of the scan while the robot turns, behind table and '
                 'chair legs (issue 4)')
-# The standing robot's slowest start at the other seeds: 0.725 s at seed 6, where a leg comes out
+# The standing robot's slowest start at the other seeds: 0.775 s at seed 6, where a leg comes out
 # from behind a box 6 m away seen by 2-4 beams.
 @pytest.fixture(scope='module')
 def evaluations(tmp_path_factory):
@@ -58,7 +58,7 @@ def test_person_moving_within_half_a_second_seen_from_a_standing_robot(evaluatio
 
 
 @pytest.mark.parametrize('seed', [pytest.param(seed, marks=pytest.mark.xfail(
-    strict=False, reason='measured 0.725 s: a leg comes out from behind a box 6 m away (issue 4)'))
+    strict=False, reason='measured 0.775 s: a leg comes out from behind a box 6 m away (issue 4)'))
     if seed == 6 else seed for seed in OTHER_SEEDS])
 def test_person_moving_within_half_a_second_seen_from_a_standing_robot_at_other_seeds(tmp_path, seed):
     from laser_moving_obstacles.evaluation.detection import onset_latencies
