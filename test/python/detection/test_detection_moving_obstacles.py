@@ -24,9 +24,10 @@ REGRESSION_MIN_COVERAGE = 0.75
 
 # Why the driving robot's latency target is not met yet. The slowest start: the robot turns in
 # place at 0.6 rad/s while the person, 6.5 m away, comes into view at the edge of its field of
-# view, where the legs' displacements cannot count (an object cut by the scan's edge), and walks
-# on behind table and chair legs 2.3 m nearer, whose shadow edges the turning scanner moves: most
-# of the legs' displacements are then not real.
+# view and walks on behind table and chair legs about 3 m nearer, whose 2-beam returns lie beside
+# the legs' 2-4 beams. Each leg mostly has one end hidden, and the turning scanner moves those
+# shadow edges: most of the legs' displacements are not real (1 of 8 and 3 of 9 in the windows at
+# seed 5), and the person's group reaches 3 standard deviations 1.0 s after they came into view.
 EDGE_OF_VIEW = ('the person comes into view at the edge of the scan while the robot turns, behind table and '
                 'chair legs (issue 4)')
 # The standing robot's slowest start at the other seeds: 0.775 s at seed 6, where a leg comes out
