@@ -141,11 +141,12 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
   std::size_t measured = 0, real = 0;
   member_ids_.clear();
   const double static_speed = motion.moving_speed * motion.static_speed_ratio;
-  bool any_moving = false, supported = false, fast_member = false;
+  bool any_moving = false, supported = false, fast_member = false, member_corroborated = false;
   for (const std::uint32_t i : group.members) {
     const TrackedObject& object = objects[i];
     member_ids_.push_back(object.id);
     any_moving |= object.state == ObstacleState::Moving;
+    member_corroborated |= object.centroid_corroborated;
     const bool tracked_long_enough = object.gait_duration >= motion.min_observation_time;
     fast_member |= tracked_long_enough && object.gait_speed > motion.moving_speed;
     supported |= object.state == ObstacleState::Moving || (tracked_long_enough && object.gait_speed > static_speed);
@@ -186,12 +187,16 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
   // walking person's displacements are often apparent (a leg behind the other, or behind a chair
   // leg while the robot drives): a group of two or more needs no real ones, its members' tracks
   // vouching for the motion. A group of one is that object alone: once shown moving, apparent
-  // displacements keep it so.
+  // displacements keep it so. The midpoint of two or more legs corroborates the group's
+  // displacements as a leg's centroid does its own (MotionHistory::classify), but only where a
+  // member's own centroid does: the mean position of a group also moves as pieces of a surface
+  // come and go (the side of a dark sofa at the scan's edge, broken up by its dropouts).
   const ObstacleState previous = group.motion.state;
   ObstacleState evidence = any_moving ? ObstacleState::Moving : previous;
-  const RealSupport real_support = group.members.size() >= 2 ? RealSupport::Never : RealSupport::ToBecome;
-  group.motion = track.history.classify(motion, stamp, group.position, track.first_seen,
-                                        track.observations, evidence, real_support);
+  const bool several = group.members.size() >= 2;
+  const RealSupport real_support = several ? RealSupport::Never : RealSupport::ToBecome;
+  group.motion = track.history.classify(motion, stamp, group.position, track.first_seen, track.observations,
+                                        evidence, real_support, several && member_corroborated);
   if (group.motion.state == ObstacleState::Moving && fast_member) evidence = ObstacleState::Moving;
   // Grouping only carries motion that a member's own points show, now or, through members too
   // young to tell (legs seen again), within the memory.

@@ -266,8 +266,10 @@ MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& pa
     const double centroid_speed = centroid.velocity.norm();
     if (centroid.valid && centroid_speed > threshold &&
         centroid_speed > params.min_speed_significance * centroid.velocity_sigma &&
-        centroid.velocity.dot(sum) > kCorroborationCosine * centroid_speed * estimate.displacement)
+        centroid.velocity.dot(sum) > kCorroborationCosine * centroid_speed * estimate.displacement) {
       significance_needed = std::min(significance_needed, params.corroborated_speed_significance);
+      estimate.centroid_corroborated = true;
+    }
   }
   // Becoming MOVING takes displacements over min_observation_time: scans without one (the object
   // split or merged) do not count, nor do those before it was last seen whole (classify()), so a

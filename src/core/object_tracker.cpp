@@ -272,6 +272,7 @@ void ObjectTracker::classify(Track& track, double stamp, bool centroid_corrobora
   object.velocity = estimate.velocity;
   object.velocity_covariance = estimate.velocity_covariance;
   object.displacement = estimate.displacement;
+  object.centroid_corroborated = estimate.centroid_corroborated;
   const WindowMotion gait = track.history.window(stamp - params_.gait_cycle_duration, object.position);
   // Sliding significant points make displacements without the centroid moving: the smaller.
   object.gait_speed = std::min(gait.speed(), gait.centroid_speed);

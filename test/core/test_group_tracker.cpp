@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "feature_builder.h"
@@ -29,6 +30,7 @@ struct ObjectSays {
   double gait_duration = 1.2;
   std::vector<Eigen::Vector2d> outline;  ///< empty: a leg at `position`
   bool real = true;                      ///< its displacement came from points that support motion
+  bool centroid_corroborated = false;    ///< its own centroid corroborated its displacements
 };
 
 class GroupTrackerTest : public ::testing::Test {
@@ -51,6 +53,7 @@ class GroupTrackerTest : public ::testing::Test {
       object.latest_sample.duration = kScanPeriod;
       object.latest_sample.displacement = says[k].step;
       object.latest_sample.real = says[k].real;
+      object.centroid_corroborated = says[k].centroid_corroborated;
       objects.push_back(object);
     }
     features_ = makeFeatures(world);
@@ -183,6 +186,36 @@ TEST_F(GroupTrackerTest, ApparentDisplacementsMoveAGroupOfLegsButNotAGroupOfOne)
     }
     ASSERT_EQ(groups_.groups().size(), 1u);
     EXPECT_EQ(groups_.groups()[0].motion.state == ObstacleState::Moving, both_legs) << both_legs;
+  }
+}
+
+TEST_F(GroupTrackerTest, AMembersCorroboratingCentroidLowersTheSignificanceTheGroupNeeds) {
+  // Two legs walk side by side at 1 m/s, each having travelled that fast over its own track. Seen
+  // by few beams, their displacements scatter by centimetres, so the group's speed is 2-3 standard
+  // deviations above zero, short of the 3 needed. The legs' midpoint moves steadily, but it
+  // corroborates the group's displacements only where a member's own centroid corroborates its.
+  constexpr double kScatter = 0.06;  // m per scan, along the walk
+  const double signs[] = {1, -1, -1, 1, 1, -1, 1, 1, -1, -1, 1, -1, -1, 1, -1, 1, 1, -1, 1, -1};
+  for (const bool corroborated : {false, true}) {
+    groups_.reset();
+    int moving_from = -1;
+    for (int k = 0; k < 20; ++k) {
+      const double stamp = (k + 1) * kScanPeriod;
+      const Eigen::Vector2d step(kScanPeriod + kScatter * signs[k], 0.0);
+      std::vector<ObjectSays> says = {{1, Eigen::Vector2d(stamp, 0.1), step, ObstacleState::Static, 1.0},
+                                      {2, Eigen::Vector2d(stamp, -0.1), step, ObstacleState::Static, 1.0}};
+      says[0].centroid_corroborated = corroborated;
+      scan(stamp, says);
+      ASSERT_EQ(groups_.groups().size(), 1u);
+      if (moving_from < 0 && groups_.groups()[0].motion.state == ObstacleState::Moving) moving_from = k;
+    }
+    const MotionEstimate& motion = groups_.groups()[0].motion;
+    const double significance = motion.velocity.x() / std::sqrt(motion.velocity_covariance(0, 0));
+    EXPECT_GT(significance, rules_.corroborated_speed_significance) << corroborated;
+    EXPECT_LT(significance, rules_.min_speed_significance) << corroborated;
+    // Corroborated, it is MOVING once the window's displacements pass 2 standard deviations.
+    EXPECT_EQ(moving_from >= 0, corroborated) << moving_from;
+    EXPECT_EQ(motion.state == ObstacleState::Moving, corroborated);
   }
 }
 

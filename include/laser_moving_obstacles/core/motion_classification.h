@@ -111,6 +111,9 @@ struct MotionEstimate {
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();             ///< m/s, fixed frame
   Eigen::Matrix2d velocity_covariance = Eigen::Matrix2d::Zero();  ///< (m/s)^2
   double displacement = 0.0;  ///< m, norm of the displacement summed over the window
+  /// The centroid's own velocity corroborated the displacements (MotionHistory::classify), so
+  /// they needed only corroborated_speed_significance.
+  bool centroid_corroborated = false;
 };
 
 /// The displacements of one track, oldest first, and the classification of its motion (eq. 16

@@ -37,6 +37,9 @@ struct TrackedObject {
   double gait_duration = 0.0;
   /// MOVING as a member of a MOVING group (GroupTracker), not by its own displacements.
   bool moving_with_group = false;
+  /// Not yet MOVING, its centroid's own velocity corroborated its displacements this scan
+  /// (MotionEstimate::centroid_corroborated): a small object moving steadily.
+  bool centroid_corroborated = false;
 
   /// m, fixed frame: where it is `seconds` after this estimate, moving on at its velocity.
   Eigen::Vector2d expectedPosition(double seconds) const { return position + velocity * seconds; }

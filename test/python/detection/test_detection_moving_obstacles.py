@@ -18,18 +18,10 @@ WORLDS = {'static_robot': ('lab_static_robot_moving_obstacle', 30.0),
           'moving_robot': ('lab_moving_robot_moving_obstacle', 40.0)}
 
 # What the detector reaches today, as regression bounds that a broken detector fails (measured:
-# latency 0.30 s standing / 1.0 s driving, coverage 0.943 / 0.969).
+# latency 0.30 s standing / 0.425 s driving, coverage 0.943 / 1.0).
 REGRESSION_MAX_LATENCY = {'static_robot': 0.5, 'moving_robot': 2.0}  # s
 REGRESSION_MIN_COVERAGE = 0.75
 
-# Why the driving robot's latency target is not met yet. The slowest start: the robot turns in
-# place at 0.6 rad/s while the person, 6.5 m away, comes into view at the edge of its field of
-# view and walks on behind table and chair legs about 3 m nearer, whose 2-beam returns lie beside
-# the legs' 2-4 beams. Each leg mostly has one end hidden, and the turning scanner moves those
-# shadow edges: most of the legs' displacements are not real (1 of 8 and 3 of 9 in the windows at
-# seed 5), and the person's group reaches 3 standard deviations 1.0 s after they came into view.
-EDGE_OF_VIEW = ('the person comes into view at the edge of the scan while the robot turns, behind table and '
-                'chair legs (issue 4)')
 # The standing robot's slowest start at the other seeds: 0.775 s at seed 6, where a leg comes out
 # from behind a box 6 m away seen by 2-4 beams.
 @pytest.fixture(scope='module')
@@ -69,15 +61,19 @@ def test_person_moving_within_half_a_second_seen_from_a_standing_robot_at_other_
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-# Measured 1.0 s at this seed and 0.675-1.6 s at seeds 6-12.
-@pytest.mark.xfail(strict=False, reason='measured 1.0 s from a driving robot: ' + EDGE_OF_VIEW)
+# Measured 0.425 s at this seed; 0.525-1.6 s at seeds 6-12. The slowest start there: the robot turns
+# in place at 0.6 rad/s while the person, 6.5 m away, comes into view at the edge of its field of
+# view and walks on behind table and chair legs about 3 m nearer, whose 2-beam returns lie beside
+# the legs' 2-4 beams. Each leg mostly has one end hidden, and the turning scanner moves those
+# shadow edges, so few of the legs' displacements are real; the person's group of legs, whose
+# midpoint corroborates its displacements, shows the motion (0.225 s at this seed).
 def test_person_moving_within_half_a_second_seen_from_a_driving_robot(evaluations):
     _, latency, _ = evaluations['moving_robot']
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-# Measured 0.943 (standing robot) and 0.969 (driving robot) at this seed; 0.919-0.949 and
-# 0.932-0.988 at seeds 6-12. A leg seen alone is rightly STATIC while it stands between two steps;
+# Measured 0.943 (standing robot) and 1.0 (driving robot) at this seed; 0.912-0.949 and
+# 0.932-0.997 at seeds 6-12. A leg seen alone is rightly STATIC while it stands between two steps;
 # the other leg, hidden behind it, is reported where it is expected (HiddenObstacles).
 @pytest.mark.parametrize('scene', sorted(WORLDS))
 def test_person_stays_moving_while_walking(evaluations, scene):
