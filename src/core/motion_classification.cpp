@@ -272,7 +272,7 @@ MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& pa
     }
   }
   // Becoming MOVING takes displacements over min_observation_time: scans without one (the object
-  // split or merged) do not count, nor do those before it was last seen whole (classify()), so a
+  // split or merged) do not count, nor do those before it was last seen intact (classify()), so a
   // track is not MOVING on a couple of displacements.
   const bool observed_long_enough = was_moving || duration >= params.min_observation_time;
   const bool moving = speed > threshold && supported && observed_long_enough &&
