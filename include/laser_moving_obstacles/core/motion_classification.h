@@ -41,7 +41,8 @@ struct MotionClassificationParams {
   double moving_speed = 0.3;           ///< m/s, an object faster than this becomes MOVING
   double static_speed_ratio = 0.6;     ///< a MOVING object becomes STATIC below ratio * moving_speed
   double min_speed_significance = 3.0; ///< speed / its standard deviation needed to become MOVING
-  /// The same where the object's centroid corroborates the motion (MotionHistory::classify).
+  /// The same where the object's centroid corroborates the motion (MotionHistory::classify), or a
+  /// group's midpoint where a member's centroid does (GroupTracker).
   double corroborated_speed_significance = 2.0;
   /// m, widest object whose centroid can corroborate its motion: a leg, not a surface seen in part.
   double corroboration_max_extent = 0.45;
