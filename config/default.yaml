@@ -13,14 +13,14 @@ noise_sigma_far: 0.030         # m
 noise_far_range: 30.0          # m
 
 # Segmentation (Figs. 1-5, eq. 1)
-break_grazing_angle: 0.1745    # rad (10 deg): surfaces seen more obliquely break into segments
+break_grazing_angle: 0.174532925 # rad (10 deg): surfaces seen more obliquely break into segments
 break_noise_sigmas: 3.0        # noise allowance of the breakpoint threshold, in sigmas
 max_gap_beams: 3               # the paper's small gap: at most 3 beams
 gap_ellipse_sigmas: 1.5        # semi-axes of eq. 1's ellipse, in sigmas (paper: 1.5)
 min_object_beams: 2            # smaller objects (isolated returns) are dropped
 
 # Simplification (eqs. 2-5)
-simplify_angle_threshold: 0.4363  # rad, p (paper: 25 deg)
+simplify_angle_threshold: 0.436332313  # rad, p (paper: 25 deg)
 simplify_max_skipped: 5           # M (paper: 5)
 simplify_angle_beams: 1           # m (paper: 1)
 simplify_min_leg_length: 0.08     # m; 0 measures each leg over exactly m beams, as the paper
@@ -28,8 +28,8 @@ simplify_min_leg_length: 0.08     # m; 0 measures each leg over exactly m beams,
 # Significant points (eqs. 6-10, eccentricity test)
 outline_neighbourhood: 5       # beams (paper: 5)
 corner_min_leg_length: 0.10    # m, mLen
-corner_min_angle: 0.6981       # rad, delta_m (paper: 40 deg)
-corner_max_angle: 2.4435       # rad, delta_M (paper: 140 deg)
+corner_min_angle: 0.698131701 # rad, delta_m (paper: 40 deg)
+corner_max_angle: 2.443460953 # rad, delta_M (paper: 140 deg)
 eccentricity_ratio: 0.2        # of the chord (paper: 1/5)
 
 # Output
@@ -83,14 +83,14 @@ group_memory: 0.3              # s, a lost group waits this long to be continued
 # Laser odometry (MRPT CICP against a key scan)
 icp_max_iterations: 100
 icp_initial_match_distance: 0.75  # m
-icp_initial_match_angle: 0.0026   # rad
+icp_initial_match_angle: 0.002617994 # rad
 icp_threshold_decay: 0.5
 icp_final_match_distance: 0.03    # m
 icp_decimation: 1
 icp_max_points: 250            # decimation grows so that at most this many points search (0: off)
 use_key_scan: true
 key_scan_distance: 0.1         # m
-key_scan_angle: 0.1745         # rad
+key_scan_angle: 0.174532925 # rad
 odometry_min_points: 20
 odometry_min_goodness: 0.3
 odometry_max_prior_difference_distance: 0.2  # m per scan

@@ -30,8 +30,9 @@ TEST(DefaultParameters, ConfigFileMatchesTheCodesDefaults) {
   forEachParameter(defaults, collect(code_values));
   ASSERT_EQ(file_values.size(), code_values.size());
   for (const auto& [name, code_value] : code_values) {
-    // Angles are written in the file with 4 decimals.
-    EXPECT_NEAR(file_values[name], code_value, 1e-4 * std::max(1.0, std::fabs(code_value))) << name;
+    // Angles are written in the file with 9 decimals: a rounder value changes the runs (a scan
+    // near a segmentation threshold breaks up differently, and tracks follow).
+    EXPECT_NEAR(file_values[name], code_value, 1e-9 * std::max(1.0, std::fabs(code_value))) << name;
   }
 }
 

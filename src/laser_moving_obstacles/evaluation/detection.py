@@ -247,3 +247,39 @@ def evaluate_detection(pairs, gates=DEFAULT_GATES, mot_gate=DEFAULT_MOT_GATE, th
     if thresholds is not None and all(detected.score is not None for detected, _ in pairs):
         result['precision_recall_curve'] = precision_recall_curve(pairs, thresholds, gates[0])
     return result
+
+
+def moving_reports_on_static_things(pairs, clearance, settle):
+    """Per scan, (MOVING detections farther than `clearance` (m) from every object that moves at
+    some time of the run: structure reported as moving; MOVING detections within `clearance` of
+    such an object while it has stood still for at least `settle` s and farther than `clearance`
+    from every object moving now: a person reported moving after they stopped). A person is two
+    leg objects, so the evaluation's one-to-one matching would count the second leg as a false
+    alarm; this does not."""
+    movers = {int(i) for _, truth in pairs for i, moving in zip(truth.ids, truth.moving) if moving}
+    still_since = {}
+    structure, standing = [], []
+    for detected, truth in pairs:
+        is_mover = np.array([int(i) in movers for i in truth.ids], dtype=bool)
+        for true_id, moving in zip(truth.ids[is_mover], truth.moving[is_mover]):
+            if moving:
+                still_since.pop(int(true_id), None)
+            else:
+                still_since.setdefault(int(true_id), truth.stamp)
+        moving = detected.positions[detected.moving]
+        if len(moving) == 0:
+            structure.append(0)
+            standing.append(0)
+            continue
+        distances = (distance_matrix(moving, truth.positions[is_mover]) if is_mover.any()
+                     else np.full((len(moving), 0), np.inf))
+        near_mover = distances.min(axis=1, initial=np.inf) <= clearance
+        structure.append(int((~near_mover).sum()))
+        mover_ids = truth.ids[is_mover]
+        moving_now = truth.moving[is_mover]
+        stood = np.array([not m and truth.stamp - still_since.get(int(i), truth.stamp) >= settle
+                          for i, m in zip(mover_ids, moving_now)], dtype=bool)
+        near_moving_now = (distances[:, moving_now] <= clearance).any(axis=1)
+        near_stood = (distances[:, stood] <= clearance).any(axis=1)
+        standing.append(int((near_stood & ~near_moving_now).sum()))
+    return np.array(structure), np.array(standing)

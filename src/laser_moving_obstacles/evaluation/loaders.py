@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 
-from .objects import ScanObjects
+from .objects import ScanObjects, pair_scans
 from .trajectory import Trajectory
 
 MOVING_STATE = 2
@@ -121,3 +121,12 @@ def bag_topics(path):
     import rosbag
     with rosbag.Bag(str(path)) as bag:
         return set(bag.get_type_and_topic_info().topics)
+
+
+def run_and_truth_pairs(run_bag, truth_bag, max_time_difference):
+    """A detector run's scans paired with the ground truth of the simulated bag it ran over
+    (``objects.pair_scans``), both in the sensor frame."""
+    arrays = read_bag_topics(str(run_bag), ['/moving_obstacles'])['/moving_obstacles']
+    truth = read_bag_topics(str(truth_bag), ['/ground_truth/obstacles'])['/ground_truth/obstacles']
+    return pair_scans([sensor_frame_objects(array) for array in arrays],
+                      [sensor_frame_objects(message, truth=True) for message in truth], max_time_difference)

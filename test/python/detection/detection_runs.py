@@ -5,7 +5,6 @@ import pathlib
 import re
 import subprocess
 
-import numpy as np
 import pytest
 
 REPO = pathlib.Path(__file__).resolve().parents[3]
@@ -66,57 +65,12 @@ def detections_of(run_bag):
     return arrays, [sensor_frame_objects(array) for array in arrays]
 
 
-def truth_of(simulated_bag):
-    """Ground-truth ScanObjects of a simulated bag."""
-    from laser_moving_obstacles.evaluation.loaders import read_bag_topics, sensor_frame_objects
-    messages = read_bag_topics(simulated_bag, ['/ground_truth/obstacles'])['/ground_truth/obstacles']
-    return [sensor_frame_objects(message, truth=True) for message in messages]
-
-
 def simulated_run_pairs(world_name, folder, duration, seed, scan_rate=40.0):
     """Simulates `duration` s of a shipped world into `folder`, runs the detector over it and
     returns its scans paired with the ground truth; every scan must have been evaluated."""
-    from laser_moving_obstacles.evaluation.objects import pair_scans
+    from laser_moving_obstacles.evaluation.loaders import run_and_truth_pairs
     simulated = simulate(world_name, pathlib.Path(folder) / 'sim.bag', duration, seed)
     run_detector(simulated, pathlib.Path(folder) / 'run.bag')
-    _, detections = detections_of(pathlib.Path(folder) / 'run.bag')
-    pairs = pair_scans(detections, truth_of(simulated), MAX_TIME_DIFFERENCE)
+    pairs = run_and_truth_pairs(pathlib.Path(folder) / 'run.bag', simulated, MAX_TIME_DIFFERENCE)
     assert len(pairs) == pytest.approx(duration * scan_rate, abs=2), 'not every scan was evaluated'
     return pairs
-
-
-def moving_reports_on_static_things(pairs, clearance, settle):
-    """Per scan, (MOVING detections farther than `clearance` (m) from every object that moves at
-    some time of the run: structure reported as moving; MOVING detections within `clearance` of
-    such an object while it has stood still for at least `settle` s and farther than `clearance`
-    from every object moving now: a person reported moving after they stopped). A person is two
-    leg objects, so the evaluation's one-to-one matching would count the second leg as a false
-    alarm; this does not."""
-    from laser_moving_obstacles.evaluation.matching import distance_matrix
-    movers = {int(i) for _, truth in pairs for i, moving in zip(truth.ids, truth.moving) if moving}
-    still_since = {}
-    structure, standing = [], []
-    for detected, truth in pairs:
-        is_mover = np.array([int(i) in movers for i in truth.ids], dtype=bool)
-        for true_id, moving in zip(truth.ids[is_mover], truth.moving[is_mover]):
-            if moving:
-                still_since.pop(int(true_id), None)
-            else:
-                still_since.setdefault(int(true_id), truth.stamp)
-        moving = detected.positions[detected.moving]
-        if len(moving) == 0:
-            structure.append(0)
-            standing.append(0)
-            continue
-        distances = (distance_matrix(moving, truth.positions[is_mover]) if is_mover.any()
-                     else np.full((len(moving), 0), np.inf))
-        near_mover = distances.min(axis=1, initial=np.inf) <= clearance
-        structure.append(int((~near_mover).sum()))
-        mover_ids = truth.ids[is_mover]
-        moving_now = truth.moving[is_mover]
-        stood = np.array([not m and truth.stamp - still_since.get(int(i), truth.stamp) >= settle
-                          for i, m in zip(mover_ids, moving_now)], dtype=bool)
-        near_moving_now = (distances[:, moving_now] <= clearance).any(axis=1)
-        near_stood = (distances[:, stood] <= clearance).any(axis=1)
-        standing.append(int((near_stood & ~near_moving_now).sum()))
-    return np.array(structure), np.array(standing)

@@ -4,7 +4,7 @@ starting to move and stays so while moving; walls and furniture are never MOVING
 the person once they have stood still for as long."""
 import pytest
 
-from detection_runs import moving_reports_on_static_things, simulated_run_pairs
+from detection_runs import simulated_run_pairs
 
 MAX_ONSET_LATENCY = 0.5   # s
 MIN_COVERAGE = 0.9        # of the scans the person is visible and was seen moving MAX_ONSET_LATENCY ago
@@ -87,6 +87,7 @@ def test_person_stays_moving_while_walking(evaluations, scene):
 # now reports the person instead.
 @pytest.mark.parametrize('scene', sorted(WORLDS))
 def test_structure_is_never_moving(evaluations, scene):
+    from laser_moving_obstacles.evaluation.detection import moving_reports_on_static_things
     pairs, _, _ = evaluations[scene]
     structure, _ = moving_reports_on_static_things(pairs, STRUCTURE_CLEARANCE, MAX_ONSET_LATENCY)
     assert structure.sum() == 0, 'static structure MOVING in %d scans' % (structure > 0).sum()
@@ -94,6 +95,7 @@ def test_structure_is_never_moving(evaluations, scene):
 
 @pytest.mark.parametrize('scene', sorted(WORLDS))
 def test_a_person_who_stopped_is_not_moving_half_a_second_later(evaluations, scene):
+    from laser_moving_obstacles.evaluation.detection import moving_reports_on_static_things
     pairs, _, _ = evaluations[scene]
     _, standing = moving_reports_on_static_things(pairs, STRUCTURE_CLEARANCE, MAX_ONSET_LATENCY)
     stamps = [detected.stamp for (detected, _), n in zip(pairs, standing) if n]

@@ -17,4 +17,4 @@ def test_reconfigure_defaults_match_the_config_file():
         if name == 'groups':
             continue
         assert name in defaults, '%s is reconfigurable but not in config/default.yaml' % name
-        assert value == pytest.approx(defaults[name], rel=1e-4, abs=1e-9), name
+        assert value == pytest.approx(defaults[name], rel=1e-9, abs=1e-9), name

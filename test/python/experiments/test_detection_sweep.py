@@ -1,0 +1,58 @@
+"""detection_sweep: its seed lists, its report of hand-made results, and one short run through the
+real process_bag, judged as the detection tests judge a run. The run skips when process_bag is not
+built."""
+import pytest
+
+from laser_moving_obstacles.experiments.detection_sweep import _seed_list, format_report, main, sweep
+from laser_moving_obstacles.experiments.pipeline_runs import ProcessBagError, find_process_bag
+from laser_moving_obstacles.experiments.reproduce import default_params_file
+
+
+def test_seed_lists():
+    assert _seed_list('5-8') == [5, 6, 7, 8]
+    assert _seed_list('5,7,13-15') == [5, 7, 13, 14, 15]
+    assert _seed_list('9') == [9]
+
+
+def test_report_of_hand_made_results():
+    results = {'walks': [
+        {'robot': 'driving', 'seed': 5, 'onsets': [0.375, 0.2], 'worst_latency_s': 0.375, 'coverage': 0.9,
+         'furniture_scans': 2, 'standing_person_scans': 0},
+        {'robot': 'driving', 'seed': 6, 'onsets': [0.5, None], 'worst_latency_s': None, 'coverage': 0.7,
+         'furniture_scans': 1, 'standing_person_scans': 3}],
+        'static': [{'robot': 'driving', 'seed': 2, 'per_1000_scans': 0.625, 'scans': 1600}]}
+    lines = format_report(results).splitlines()
+    assert lines[0].startswith('driving  seed   5  worst latency 0.375 s (onsets 0.375 0.200)')
+    assert 'onsets 0.500 missed' in lines[1] and 'standing person 3' in lines[1]
+    assert 'false MOVING 0.62 per 1000 scans (1600 scans)' in lines[2]
+    # The summary keeps the missed start apart from the latencies, and sums the furniture scans.
+    assert lines[3] == ('driving robot, 2 walks: worst latency 0.375-0.375 s, 1 with a start missed, '
+                        'mean coverage 0.800, furniture MOVING in 3 scans')
+    assert len(lines) == 4  # no standing walk, no standing summary
+
+
+def test_a_short_sweep_judges_the_standing_robot_as_the_tests_do(tmp_path):
+    try:
+        find_process_bag()
+    except ProcessBagError as error:
+        pytest.skip(str(error))
+    # 6 s of the standing robot's walk hold the person setting off from the door at 3.0 s.
+    results = sweep([5], str(tmp_path), default_params_file(), static_scenes=False, duration=6.0)
+    standing = [walk for walk in results['walks'] if walk['robot'] == 'standing']
+    assert len(standing) == 1 and standing[0]['seed'] == 5
+    assert standing[0]['worst_latency_s'] is not None and standing[0]['worst_latency_s'] <= 0.5, standing
+    assert standing[0]['furniture_scans'] == 0
+    assert results['static'] == []
+
+
+def test_a_bad_parameter_file_is_an_error_not_a_traceback(tmp_path, capsys):
+    try:
+        find_process_bag()
+    except ProcessBagError as error:
+        pytest.skip(str(error))
+    broken = tmp_path / 'broken.yaml'
+    broken.write_text('moving_speed: [not, a, number]\n')
+    status = main(['detection_sweep', '--seeds', '5', '--no-static', '--duration', '1.0',
+                   '--params', str(broken), '--work', str(tmp_path / 'work')])
+    assert status == 2
+    assert 'detection_sweep: error:' in capsys.readouterr().err
