@@ -16,6 +16,10 @@ constexpr std::size_t kMinCentroidFitPositions = 6;
 /// cos 45 deg: the centroid's velocity corroborates the displacements' within this angle.
 constexpr double kCorroborationCosine = 0.70710678118654752;
 
+/// A centroid moves steadily when its fit's speed is this many times min_speed_significance
+/// standard deviations of it.
+constexpr double kSteadyCentroidFactor = 2.0;
+
 /// Standard normal cumulative distribution.
 double normalCdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
@@ -34,8 +38,8 @@ MotionEstimate unobserved() {
 
 }  // namespace
 
-MotionHistory::VelocityTrend MotionHistory::velocityTrend(const WindowMotion& window,
-                                                         double min_significance) const {
+MotionHistory::VelocityTrend MotionHistory::velocityTrend(const WindowMotion& window, double min_significance,
+                                                         bool slowing_is_motion) const {
   // Least squares of the samples' velocities, weighted by their durations, on a line in time:
   // d_i = (v + a (t_i - t_mean)) dt_i. The line keeps the window's mean velocity v = sum / duration.
   VelocityTrend trend;
@@ -56,7 +60,7 @@ MotionHistory::VelocityTrend MotionHistory::velocityTrend(const WindowMotion& wi
   if (denominator <= 0.0) return trend;
   const Eigen::Vector2d velocity = window.sum / window.duration;
   const Eigen::Vector2d acceleration = numerator / denominator;
-  if (acceleration.dot(velocity) <= 0.0) return trend;
+  if (acceleration.dot(velocity) <= 0.0 && !slowing_is_motion) return trend;
   // Its standard deviation from the scatter about the line (two components, two parameters).
   double residual_squares = 0.0;
   for (std::size_t i = window.first; i < samples_.size(); ++i) {
@@ -157,6 +161,22 @@ CentroidFit MotionHistory::fitCentroid(const WindowMotion& window, const Eigen::
   return fit;
 }
 
+MotionHistory::CentroidAgreement MotionHistory::centroidAgreement(const MotionClassificationParams& params,
+                                                                 const WindowMotion& window,
+                                                                 const Eigen::Vector2d& sum, double stamp,
+                                                                 const Eigen::Vector2d& position) const {
+  if (sum.norm() <= 0.0) return CentroidAgreement::None;
+  const CentroidFit centroid = fitCentroid(window, position, stamp, params.position_sigma);
+  const double centroid_speed = centroid.velocity.norm();
+  if (!centroid.valid || centroid_speed <= params.moving_speed ||
+      centroid.velocity.dot(sum) <= kCorroborationCosine * centroid_speed * sum.norm())
+    return CentroidAgreement::None;
+  if (centroid_speed > kSteadyCentroidFactor * params.min_speed_significance * centroid.velocity_sigma)
+    return CentroidAgreement::Steady;
+  if (centroid_speed > params.min_speed_significance * centroid.velocity_sigma) return CentroidAgreement::Significant;
+  return CentroidAgreement::None;
+}
+
 MotionEstimate MotionHistory::classify(const MotionClassificationParams& params, double stamp,
                                        const Eigen::Vector2d& position, double first_seen,
                                        std::uint32_t observations, ObstacleState previous,
@@ -202,10 +222,20 @@ MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& pa
   // The residuals are taken about a velocity that grows linearly over the window where the track
   // speeds up significantly (a person setting off, a leg starting its swing): that change of
   // speed is motion, not noise. A centroid that slides while an occluded object is revealed slows
-  // down instead, and a trend that the scatter does not show is left out.
+  // down instead, and a trend that the scatter does not show is left out. Slowing down is motion
+  // too where the object's centroid moves steadily all the while (centroidAgreement): a far leg
+  // coming out from behind an occluder, whose swing ends in a stance. The centroid of a revealed
+  // object jumps while it shows and then stands, which a straight line fits poorly.
   const Eigen::Vector2d velocity = sum / duration;
+  const bool was_moving = previous == ObstacleState::Moving;
+  const CentroidAgreement centroid =
+      centroid_corroborates && !paper_mode && !was_moving
+          ? centroidAgreement(params, window, sum, stamp, position)
+          : CentroidAgreement::None;
   // (Eq. 16 as printed has no trend: a zero acceleration makes mean_time irrelevant.)
-  const VelocityTrend trend = paper_mode ? VelocityTrend() : velocityTrend(window, params.min_speed_significance);
+  const VelocityTrend trend = paper_mode ? VelocityTrend()
+                                         : velocityTrend(window, params.min_speed_significance,
+                                                         centroid == CentroidAgreement::Steady);
   Eigen::Matrix2d lag0 = Eigen::Matrix2d::Zero(), lag1 = Eigen::Matrix2d::Zero();
   Eigen::Vector2d previous_residual = Eigen::Vector2d::Zero();
   for (std::size_t i = window.first; i < samples_.size(); ++i) {
@@ -247,7 +277,6 @@ MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& pa
   if (stamp - first_seen < params.min_observation_time) return estimate;
   const double speed = estimate.displacement / duration;
   const double speed_sigma = sum_sigma / duration;
-  const bool was_moving = previous == ObstacleState::Moving;
   const double threshold =
       was_moving ? params.moving_speed * params.static_speed_ratio : params.moving_speed;
   const double real_fraction = static_cast<double>(window.real_samples) / static_cast<double>(window.count);
@@ -261,15 +290,9 @@ MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& pa
   // Where the centroid's own velocity is significant, fast enough and along the displacements,
   // the two measures agree, and the displacements need a lower significance.
   double significance_needed = params.min_speed_significance;
-  if (centroid_corroborates && !was_moving && estimate.displacement > 0.0) {
-    const CentroidFit centroid = fitCentroid(window, position, stamp, params.position_sigma);
-    const double centroid_speed = centroid.velocity.norm();
-    if (centroid.valid && centroid_speed > threshold &&
-        centroid_speed > params.min_speed_significance * centroid.velocity_sigma &&
-        centroid.velocity.dot(sum) > kCorroborationCosine * centroid_speed * estimate.displacement) {
-      significance_needed = std::min(significance_needed, params.corroborated_speed_significance);
-      estimate.centroid_corroborated = true;
-    }
+  if (centroid != CentroidAgreement::None) {
+    significance_needed = std::min(significance_needed, params.corroborated_speed_significance);
+    estimate.centroid_corroborated = true;
   }
   // Becoming MOVING takes displacements over min_observation_time: scans without one (the object
   // split or merged) do not count, nor do those before it was last seen intact (classify()), so a

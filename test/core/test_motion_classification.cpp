@@ -226,6 +226,60 @@ TEST(MotionHistory, ACentroidMovingAlongTheDisplacementsCorroboratesThem) {
   EXPECT_EQ(classify(Eigen::Vector2d(0.25, 0.0), true).state, ObstacleState::Static);
 }
 
+/// A far leg coming out from behind an occluder: its points' displacements show a swing at
+/// 1.6 m/s for 4 scans, then a stance at 0.1 m/s for 6 (2 mm of scatter). `centroid_at(k)`: the
+/// centroid's position before sample k, and now (k = 10).
+template <typename CentroidAt>
+MotionHistory swingThenStanceOf(CentroidAt centroid_at) {
+  MotionHistory history;
+  for (int k = 0; k < 10; ++k) {
+    DisplacementSample sample;
+    sample.stamp = (k + 1) * kScanPeriod;
+    sample.duration = kScanPeriod;
+    const double speed = k < 4 ? 1.6 : 0.1;
+    sample.displacement = Eigen::Vector2d(speed * kScanPeriod + (k % 2 ? 0.002 : -0.002), 0.0);
+    sample.real = true;
+    sample.start_position = centroid_at(k);
+    history.add(sample);
+  }
+  return history;
+}
+
+TEST(MotionHistory, ASteadyCentroidMakesSlowingDownMotion) {
+  const MotionClassificationParams params;
+  const double now = 10 * kScanPeriod;
+  // The leg's centroid moves steadily at 0.7 m/s (5 mm of scatter), the centroid of a revealed
+  // object jumps 0.175 m in 3 scans while it shows and then stands.
+  const auto steady = [](int k) {
+    return Eigen::Vector2d(0.7 * k * kScanPeriod + (k % 3 == 1 ? 0.005 : -0.0025), 0.0);
+  };
+  const auto jumping = [](int k) {
+    return Eigen::Vector2d(0.0583 * std::min(k, 3) + (k % 3 == 1 ? 0.005 : -0.0025), 0.0);
+  };
+  const auto classify = [&](const MotionHistory& history, const Eigen::Vector2d& position, bool corroborates) {
+    return history.classify(params, now, position, 0.0, 10, ObstacleState::Static, RealSupport::ToBecomeAndStay,
+                            corroborates);
+  };
+  const MotionHistory leg = swingThenStanceOf(steady), revealed = swingThenStanceOf(jumping);
+  const auto significance = [](const MotionEstimate& estimate) {
+    const Eigen::Vector2d direction = estimate.velocity.normalized();
+    return estimate.velocity.norm() / std::sqrt(direction.dot(estimate.velocity_covariance * direction));
+  };
+  // Counted as noise, the slowing down leaves the displacements short of even the corroborated
+  // significance; the revealed object's centroid still corroborates them.
+  const MotionEstimate alone = classify(leg, steady(10), false);
+  EXPECT_NEAR(alone.velocity.x(), 0.7, 0.01);
+  ASSERT_LT(significance(alone), params.corroborated_speed_significance);
+  EXPECT_EQ(alone.state, ObstacleState::Static);
+  const MotionEstimate revealed_estimate = classify(revealed, jumping(10), true);
+  EXPECT_TRUE(revealed_estimate.centroid_corroborated);
+  EXPECT_EQ(revealed_estimate.state, ObstacleState::Static);
+  // Along a steady centroid the slowing down is motion: MOVING.
+  const MotionEstimate leg_estimate = classify(leg, steady(10), true);
+  EXPECT_GT(significance(leg_estimate), params.min_speed_significance);
+  EXPECT_EQ(leg_estimate.state, ObstacleState::Moving);
+}
+
 TEST(MotionHistory, TheCentroidFitMeasuresTheCentroidsOwnVelocity) {
   const MotionHistory history = farLegOf(Eigen::Vector2d(0.6, -0.2));
   const double now = 10 * kScanPeriod;

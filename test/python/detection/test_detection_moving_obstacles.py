@@ -22,8 +22,9 @@ WORLDS = {'static_robot': ('lab_static_robot_moving_obstacle', 30.0),
 REGRESSION_MAX_LATENCY = {'static_robot': 0.5, 'moving_robot': 2.0}  # s
 REGRESSION_MIN_COVERAGE = 0.75
 
-# The standing robot's slowest start at the other seeds: 0.775 s at seed 6, where a leg comes out
-# from behind a box 6 m away seen by 2-4 beams.
+# The standing robot's slowest start at the other seeds was 0.775 s at seed 6, where a leg comes out
+# from behind a box 6 m away seen by 2-4 beams, its swing ending in a stance; 0.30 s since a
+# centroid moving steadily makes the slowing down motion (MotionHistory::classify).
 @pytest.fixture(scope='module')
 def evaluations(tmp_path_factory):
     """(pairs, onset latencies, coverage) per scene, computed once for the module."""
@@ -50,9 +51,7 @@ def test_person_moving_within_half_a_second_seen_from_a_standing_robot(evaluatio
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-@pytest.mark.parametrize('seed', [pytest.param(seed, marks=pytest.mark.xfail(
-    strict=False, reason='measured 0.775 s: a leg comes out from behind a box 6 m away (issue 4)'))
-    if seed == 6 else seed for seed in OTHER_SEEDS])
+@pytest.mark.parametrize('seed', OTHER_SEEDS)
 def test_person_moving_within_half_a_second_seen_from_a_standing_robot_at_other_seeds(tmp_path, seed):
     from laser_moving_obstacles.evaluation.detection import onset_latencies
     world, duration = WORLDS['static_robot']
@@ -72,7 +71,7 @@ def test_person_moving_within_half_a_second_seen_from_a_driving_robot(evaluation
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-# Measured 0.943 (standing robot) and 1.0 (driving robot) at this seed; 0.912-0.949 and
+# Measured 0.943 (standing robot) and 1.0 (driving robot) at this seed; 0.929-0.949 and
 # 0.932-0.997 at seeds 6-12. A leg seen alone is rightly STATIC while it stands between two steps;
 # the other leg, hidden behind it, is reported where it is expected (HiddenObstacles).
 @pytest.mark.parametrize('scene', sorted(WORLDS))
