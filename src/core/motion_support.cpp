@@ -29,23 +29,34 @@ const std::vector<std::uint8_t>& MotionSupport::update(const ScanFeatures& curre
   const bool comparable = span > 0.0 && span >= still_window && previous_beams_.size() == current.points.size();
   const Pose2 motion = comparable ? poses_.front().pose.inverse() * sensor_pose : Pose2();
   const double translation = std::hypot(motion.x, motion.y);
-  const double rotation = std::abs(motion.yaw);
+  // The previous scan's beam that looked the way a current beam looks: the sensor turned since.
+  long beam_shift = 0;
+  if (comparable && current.geometry.angle_increment > 0.f)
+    beam_shift = std::lround((poses_.back().pose.inverse() * sensor_pose).yaw / current.geometry.angle_increment);
+  const auto previous_beam = [&](std::uint32_t beam) -> const Point2* {
+    const long before = static_cast<long>(beam) + beam_shift;
+    if (before < 0 || before >= static_cast<long>(previous_beams_.size())) return nullptr;
+    return &previous_beams_[static_cast<std::size_t>(before)];
+  };
   for (std::size_t k = 0; k < points.size(); ++k) {
     const SignificantPoint& point = points[k];
     current_[k] = !point.apparent;
     if (!point.apparent || !comparable || point.occluder_beam >= current.points.size()) continue;
-    // The sensor's own motion moves a shadow edge at range r by up to |t| + |yaw| r.
-    const double range = point.position.norm();
-    if (translation + rotation * range > max_shadow_speed * span) continue;
     const Point2& occluder_now = current.points[point.occluder_beam];
-    const Point2& occluder_before = previous_beams_[point.occluder_beam];
-    if (!occluder_now.allFinite() || !occluder_before.allFinite()) continue;
+    if (!occluder_now.allFinite()) continue;
+    // The sensor's own motion moves the shadow that an edge at range r_o casts at range r: a
+    // translation t by t (r - r_o) / r_o, turning about the scanner not at all.
     const double occluder_range = occluder_now.norm();
+    const double range = point.position.norm();
+    if (translation * std::max(0.0, range - occluder_range) > max_shadow_speed * span * occluder_range) continue;
+    const Point2* occluder_before = previous_beam(point.occluder_beam);
+    if (occluder_before == nullptr || !occluder_before->allFinite()) continue;
     const double allowance = 3.0 * std::sqrt(2.0) * noise.sigma(occluder_range);
-    if (std::abs(occluder_before.norm() - occluder_range) > allowance) continue;
+    if (std::abs(occluder_before->norm() - occluder_range) > allowance) continue;
     // The beam next to the edge, now on the object, saw past the occluder before too.
-    const Point2& end_before = previous_beams_[point.beam];
-    if (end_before.allFinite() && end_before.norm() <= occluder_before.norm() + allowance) continue;
+    const Point2* end_before = previous_beam(point.beam);
+    if (end_before == nullptr) continue;
+    if (end_before->allFinite() && end_before->norm() <= occluder_before->norm() + allowance) continue;
     current_[k] = 1;
   }
   // An object cut by an edge of the scan is seen in part, and the sensor turning shows more or

@@ -15,27 +15,34 @@ namespace {
 
 constexpr double kScanPeriod = 0.025;   // s, 40 Hz
 constexpr double kWindow = 0.5;         // s
-constexpr double kMaxShadowSpeed = 0.045;  // m/s
+constexpr double kMaxShadowSpeed = 0.09;  // m/s
 
-/// A wall 3 m ahead, partly hidden by a post 1.5 m ahead at lateral offset `post_y`.
-ScanFeatures wallBehindPost(double post_y, unsigned seed) {
+/// A wall 3 m ahead, partly hidden by a post 1.5 m ahead at lateral offset `post_y`, seen from
+/// the sensor at `sensor` (in the frame of that scene).
+ScanFeatures wallBehindPost(double post_y, unsigned seed, const Pose2& sensor = Pose2()) {
   SyntheticScanner scanner;
   scanner.noise_sigma = 0.005;
   scanner.seed = seed;
+  const Pose2 sensor_from_scene = sensor.inverse();
+  const auto seen = [&](double x, double y) { return sensor_from_scene.transform(Eigen::Vector2d(x, y)); };
   const std::vector<float> ranges =
-      scanner.scan({Shape::segment({3.0, -1.0}, {3.0, 1.0}), Shape::circle({1.5, post_y}, 0.1)});
+      scanner.scan({Shape::segment(seen(3.0, -1.0), seen(3.0, 1.0)), Shape::circle(seen(1.5, post_y), 0.1)});
   ScanPerception perception;
   return perception.process(ScanView(ranges, scanner.geometry));
 }
 
-/// Support flags of the last of `scans` scans, the post at post_y(k) and the sensor at pose(k).
+/// Support flags of the last of `scans` scans, the post at post_y(k) and the sensor at pose(k),
+/// as its odometry says. `scene_moves_along`: the scene is fixed in the sensor's frame (it moves
+/// with the sensor) rather than in the fixed frame.
 template <typename PostY, typename SensorPose>
-std::vector<std::uint8_t> lastSupport(int scans, PostY post_y, SensorPose pose, ScanFeatures* last = nullptr) {
+std::vector<std::uint8_t> lastSupport(int scans, PostY post_y, SensorPose pose, ScanFeatures* last = nullptr,
+                                      bool scene_moves_along = true) {
   MotionSupport support;
   RangeNoiseModel noise;
   std::vector<std::uint8_t> flags;
   for (int k = 0; k < scans; ++k) {
-    const ScanFeatures features = wallBehindPost(post_y(k), static_cast<unsigned>(k + 1));
+    const ScanFeatures features =
+        wallBehindPost(post_y(k), static_cast<unsigned>(k + 1), scene_moves_along ? Pose2() : pose(k));
     flags = support.update(features, 100.0 + k * kScanPeriod, pose(k), kWindow, kMaxShadowSpeed, noise);
     if (last) *last = features;
   }
@@ -80,15 +87,30 @@ TEST(MotionSupport, AMovingOccluderCastsAShadowThatSupportsNothing) {
   expectSupport(flags, features, false);
 }
 
-TEST(MotionSupport, AMovingSensorMovesEveryShadowEdge) {
+TEST(MotionSupport, ATravellingSensorMovesEveryShadowEdge) {
   // The scene is the same in the sensor frame, but the odometry says the sensor drives at
-  // 0.2 m/s (or turns at 0.05 rad/s): the shadow edges on the wall move with it.
-  for (const auto& pose : {std::function<Pose2(int)>([](int k) { return Pose2(0.2 * kScanPeriod * k, 0.0, 0.0); }),
-                           std::function<Pose2(int)>([](int k) { return Pose2(0.0, 0.0, 0.05 * kScanPeriod * k); })}) {
-    ScanFeatures features;
-    const std::vector<std::uint8_t> flags = lastSupport(30, kPostStill, pose, &features);
-    expectSupport(flags, features, false);
-  }
+  // 0.2 m/s: the post and its shadow edges on the wall move with it.
+  ScanFeatures features;
+  const auto driving = [](int k) { return Pose2(0.2 * kScanPeriod * k, 0.0, 0.0); };
+  expectSupport(lastSupport(30, kPostStill, driving, &features), features, false);
+  // The sensor drives sideways at 0.1 m/s past the still post: the post's shadow edges on the
+  // wall, twice as far away, slide at 0.1 m/s, more than kMaxShadowSpeed.
+  const auto sideways = [](int k) { return Pose2(0.0, 0.1 * kScanPeriod * k, 0.0); };
+  expectSupport(lastSupport(30, kPostStill, sideways, &features, false), features, false);
+}
+
+TEST(MotionSupport, ASensorTurningAboutItselfMovesNoShadowEdge) {
+  // The sensor turns at 0.7 rad/s (4 beams per scan) in front of the still post and wall: the
+  // shadow edges stay where they are, and the apparent ends support motion as for a still sensor.
+  // (The previous scan's beam nearest to the same direction is compared: turning by a fraction
+  // of a beam more, an edge between the two may fail the check, and support nothing.)
+  ScanFeatures features;
+  const double beams_per_scan = 4.0;
+  const auto turning = [&](int k) { return Pose2(0.0, 0.0, beams_per_scan * degrees(0.25) * k); };
+  expectSupport(lastSupport(30, kPostStill, turning, &features, false), features, true);
+  // Turning with the post walking sideways at 0.5 m/s, they slide with the post.
+  expectSupport(lastSupport(30, [](int k) { return 0.3 - 0.5 * kScanPeriod * k; }, turning, &features, false),
+                features, false);
 }
 
 TEST(MotionSupport, PreviousFlagsAreThoseOfThePreviousScanAndResetForgetsThem) {
