@@ -8,6 +8,11 @@ namespace laser_moving_obstacles {
 
 namespace {
 
+/// A member vouches for its group's own motion once its track has travelled faster than
+/// moving_speed over this fraction of min_observation_time: a far leg's track restarts every
+/// 0.1-0.25 s as the legs hide each other.
+constexpr double kFastMemberObservationFraction = 0.5;
+
 std::uint32_t findRoot(std::vector<std::uint32_t>& parent, std::uint32_t i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
   return i;
@@ -148,7 +153,8 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
     any_moving |= object.state == ObstacleState::Moving;
     member_corroborated |= object.centroid_corroborated;
     const bool tracked_long_enough = object.gait_duration >= motion.min_observation_time;
-    fast_member |= tracked_long_enough && object.gait_speed > motion.moving_speed;
+    fast_member |= object.gait_duration >= kFastMemberObservationFraction * motion.min_observation_time &&
+                   object.gait_speed > motion.moving_speed;
     supported |= object.state == ObstacleState::Moving || (tracked_long_enough && object.gait_speed > static_speed);
     if (object.latest_sample.stamp != stamp) continue;
     step += object.latest_sample.displacement;
@@ -182,8 +188,8 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
   // only has to move at all (the lower, holding threshold). Without such a member the group must
   // pass the whole test on its own displacements (the midpoint of the legs scatters less than
   // either leg, whose swing and stance the significance test counts as noise), and a member must
-  // have travelled faster than moving_speed by its own track, over min_observation_time at least:
-  // legs hide each other, so a leg's track seldom lasts a whole window. For the same reason a
+  // have travelled faster than moving_speed by its own track, over half of min_observation_time at
+  // least: legs hide each other, so a leg's track seldom lasts a whole window. For the same reason a
   // walking person's displacements are often apparent (a leg behind the other, or behind a chair
   // leg while the robot drives): a group of two or more needs no real ones, its members' tracks
   // vouching for the motion. A group of one is that object alone: once shown moving, apparent

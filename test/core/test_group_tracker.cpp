@@ -171,6 +171,26 @@ TEST_F(GroupTrackerTest, AGroupMovesByItsOwnDisplacementsWhenAMemberTravelledFas
   }
 }
 
+TEST_F(GroupTrackerTest, ARestartedLegTrackVouchesForItsGroupAfterHalfTheMinimumObservationTime) {
+  // A far leg's track restarts every 0.1-0.25 s as the legs hide each other. One leg's track is
+  // long but has moved slowly over its gait cycle (0.25 m/s: enough to keep its group MOVING, not
+  // to vouch for it becoming so); the other's restarted `fast_duration` s ago and has travelled at
+  // 1 m/s since. The group is MOVING once that track covers half of min_observation_time.
+  for (const double fast_duration : {0.1, 0.05}) {
+    groups_.reset();
+    Walker walker;
+    for (int k = 0; k < 40; ++k) {
+      std::vector<ObjectSays> says = walker.step(false);
+      says[0].gait_speed = 0.25;
+      says[1].gait_duration = fast_duration;
+      scan((k + 1) * kScanPeriod, says);
+    }
+    ASSERT_EQ(groups_.groups().size(), 1u);
+    const bool long_enough = fast_duration >= 0.5 * rules_.min_observation_time;
+    EXPECT_EQ(groups_.groups()[0].motion.state == ObstacleState::Moving, long_enough) << fast_duration;
+  }
+}
+
 TEST_F(GroupTrackerTest, ApparentDisplacementsMoveAGroupOfLegsButNotAGroupOfOne) {
   // Seen from a driving robot, the legs' ends are hidden by each other and by furniture: none of
   // their displacements is real. Each leg has travelled at 1 m/s by its own track. The person,

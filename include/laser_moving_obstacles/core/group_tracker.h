@@ -49,7 +49,7 @@ struct ObjectGroup {
 ///
 /// A group only becomes MOVING while one of its members is MOVING by its own track, or passes the
 /// MOVING test on its own displacements while a member has travelled faster than moving_speed
-/// over at least min_observation_time by its own track, so grouping never makes anything move
+/// over at least half of min_observation_time by its own track, so grouping never makes anything move
 /// that its own track does not show moving; an object that stood still over the whole gait cycle
 /// (a chair leg the person passes) is never carried along.
 class GroupTracker {
