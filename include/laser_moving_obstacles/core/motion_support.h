@@ -10,16 +10,6 @@
 
 namespace laser_moving_obstacles {
 
-/// Which significant points can show that their object moves. A real point is where its object
-/// ends. An apparent point is where an occluder's edge cuts the object off, and it slides with
-/// that edge when the occluder moves or the sensor travels: the shadow a passing person casts on
-/// a wall would be MOVING. When neither does (the sensor may turn about itself), the cut stays where it is and an apparent end moves only
-/// as its object does (a leg walking out from behind a chair leg, seen by a standing robot): it
-/// then supports motion as a real point does. Its displacement is still the projection of
-/// eqs. 12-14; only its support changes. No point of an object cut by an edge of the scan (one
-/// that takes its first or last beam) supports motion: the object is seen in part, and a turning
-/// sensor shows more or less of it.
-///
 /// m/s, the drift of a shadow edge the sensor's own motion may cause for an apparent point still
 /// to support motion: half of the speed that keeps an object MOVING, so that it cannot make
 /// anything MOVING.
@@ -27,6 +17,15 @@ inline double maxShadowSpeed(const MotionClassificationParams& rules) {
   return 0.5 * rules.moving_speed * rules.static_speed_ratio;
 }
 
+/// Which significant points can show that their object moves. A real point is where its object
+/// ends. An apparent point is where an occluder's edge cuts the object off, and it slides with
+/// that edge when the occluder moves or the sensor travels: the shadow a passing person casts on
+/// a wall would be MOVING. When neither does (the sensor may turn about itself), the cut stays
+/// where it is and an apparent end moves only as its object does (a leg walking out from behind a
+/// chair leg, seen by a standing robot): it then supports motion as a real point does. Its
+/// displacement is still the projection of eqs. 12-14; only its support changes. No point of an
+/// object cut by an edge of the scan (one that takes its first or last beam) supports motion: the
+/// object is seen in part, and a turning sensor shows more or less of it.
 class MotionSupport {
  public:
   /// Per significant point of `current` (scan at `stamp`, s, from the sensor at `sensor_pose` in
