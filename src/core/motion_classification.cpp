@@ -162,9 +162,9 @@ CentroidFit MotionHistory::fitCentroid(const WindowMotion& window, const Eigen::
 }
 
 MotionHistory::CentroidAgreement MotionHistory::centroidAgreement(const MotionClassificationParams& params,
-                                                                 const WindowMotion& window,
-                                                                 const Eigen::Vector2d& sum, double stamp,
+                                                                 const WindowMotion& window, double stamp,
                                                                  const Eigen::Vector2d& position) const {
+  const Eigen::Vector2d& sum = window.sum;
   if (sum.norm() <= 0.0) return CentroidAgreement::None;
   const CentroidFit centroid = fitCentroid(window, position, stamp, params.position_sigma);
   const double centroid_speed = centroid.velocity.norm();
@@ -230,7 +230,7 @@ MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& pa
   const bool was_moving = previous == ObstacleState::Moving;
   const CentroidAgreement centroid =
       centroid_corroborates && !paper_mode && !was_moving
-          ? centroidAgreement(params, window, sum, stamp, position)
+          ? centroidAgreement(params, window, stamp, position)
           : CentroidAgreement::None;
   // (Eq. 16 as printed has no trend: a zero acceleration makes mean_time irrelevant.)
   const VelocityTrend trend = paper_mode ? VelocityTrend()

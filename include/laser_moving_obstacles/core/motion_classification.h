@@ -167,14 +167,13 @@ class MotionHistory {
   /// more than `min_significance` standard deviations of the fit, or (`slowing_is_motion`) changes
   /// its speed either way by as much (zero elsewhere).
   VelocityTrend velocityTrend(const WindowMotion& window, double min_significance, bool slowing_is_motion) const;
-  /// How the centroid's own velocity (fitCentroid) agrees with the window's summed displacement
-  /// `sum` (m): not at all; faster than moving_speed, within 45 degrees of it and significant
-  /// beyond min_speed_significance (corroborating the displacements); or beyond twice that (a
-  /// centroid moving steadily).
+  /// How the centroid's own velocity (fitCentroid; `position` the track's at `stamp`) agrees with
+  /// the window's summed displacement: not at all; faster than moving_speed, within 45 degrees of
+  /// it and significant beyond min_speed_significance (corroborating the displacements); or beyond
+  /// twice that (a centroid moving steadily).
   enum class CentroidAgreement : std::uint8_t { None, Significant, Steady };
   CentroidAgreement centroidAgreement(const MotionClassificationParams& params, const WindowMotion& window,
-                                      const Eigen::Vector2d& sum, double stamp,
-                                      const Eigen::Vector2d& position) const;
+                                      double stamp, const Eigen::Vector2d& position) const;
 
   std::vector<DisplacementSample> samples_;
 };
