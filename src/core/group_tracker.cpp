@@ -13,6 +13,17 @@ namespace {
 /// 0.1-0.25 s as the legs hide each other.
 constexpr double kFastMemberObservationFraction = 0.5;
 
+/// An object has stood still once its track has stayed below the holding speed over this fraction
+/// of the gait cycle or more: a leg of a walking person swings within any such stretch of its track,
+/// unless its track began as it came to stand (then it is still for a moment at the end of its stance).
+constexpr double kStillObservationFraction = 0.5;
+
+bool stoodStill(const TrackedObject& object, const MotionClassificationParams& motion) {
+  return object.state != ObstacleState::Moving &&
+         object.gait_duration >= kStillObservationFraction * motion.gait_cycle_duration &&
+         object.gait_speed <= motion.moving_speed * motion.static_speed_ratio;
+}
+
 std::uint32_t findRoot(std::vector<std::uint32_t>& parent, std::uint32_t i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
   return i;
@@ -26,7 +37,8 @@ void GroupTracker::reset() {
   groups_.clear();
 }
 
-void GroupTracker::formGroups(const ScanFeatures& features, const std::vector<TrackedObject>& objects) {
+void GroupTracker::formGroups(const ScanFeatures& features, const MotionClassificationParams& motion,
+                              const std::vector<TrackedObject>& objects) {
   groups_.clear();
   small_objects_.clear();
   for (std::uint32_t i = 0; i < objects.size(); ++i) {
@@ -71,17 +83,30 @@ void GroupTracker::formGroups(const ScanFeatures& features, const std::vector<Tr
     group.position.setZero();
     for (const std::uint32_t i : group.members) group.position += objects[i].position;
     group.position /= static_cast<double>(group.members.size());
+    group.all_still = std::all_of(group.members.begin(), group.members.end(),
+                                  [&](std::uint32_t i) { return stoodStill(objects[i], motion); });
   }
 }
 
-void GroupTracker::associate(double stamp) {
+bool GroupTracker::sharesMember(const GroupTrack& track, const ObjectGroup& group,
+                                const std::vector<TrackedObject>& objects) {
+  return std::any_of(group.members.begin(), group.members.end(), [&](std::uint32_t i) {
+    return std::binary_search(track.member_ids.begin(), track.member_ids.end(), objects[i].id);
+  });
+}
+
+void GroupTracker::associate(double stamp, const std::vector<TrackedObject>& objects) {
   // Each previous group (or one lost within the memory), moved on by its velocity, continues in
-  // the nearest current group.
+  // the nearest current group. Not in one whose members have all stood still unless it held one
+  // of them, or had stood still itself: when a walking person's legs are not seen for a scan, the
+  // pieces of a wall beside them (seen between table legs) would take over their track, which
+  // the legs then find too far away. The track waits in the memory instead.
   candidates_.clear();
   const double gate_squared = params_.association_distance * params_.association_distance;
   for (std::uint32_t g = 0; g < groups_.size(); ++g) {
     for (std::uint32_t t = 0; t < tracks_.size(); ++t) {
       const GroupTrack& track = tracks_[t];
+      if (groups_[g].all_still && !track.group.all_still && !sharesMember(track, groups_[g], objects)) continue;
       const Eigen::Vector2d predicted =
           track.group.position + track.group.motion.velocity * (stamp - track.last_stamp);
       const double distance_squared = (groups_[g].position - predicted).squaredNorm();
@@ -105,8 +130,8 @@ void GroupTracker::update(double stamp, const ScanFeatures& features,
     reset();
     return;
   }
-  formGroups(features, objects);
-  associate(stamp);
+  formGroups(features, motion, objects);
+  associate(stamp, objects);
   next_tracks_.resize(groups_.size());
   for (std::uint32_t g = 0; g < groups_.size(); ++g) {
     GroupTrack& track = next_tracks_[g];
@@ -123,6 +148,7 @@ void GroupTracker::update(double stamp, const ScanFeatures& features,
     track.group.members.swap(groups_[g].members);
     const Eigen::Vector2d previous_position = track.group.position;
     track.group.position = groups_[g].position;
+    track.group.all_still = groups_[g].all_still;
     advance(track, previous_position, stamp, motion, objects);
     groups_[g] = track.group;
   }

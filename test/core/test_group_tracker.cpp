@@ -304,6 +304,50 @@ TEST_F(GroupTrackerTest, AGroupLostForAMomentContinuesWhereItWasHeading) {
   EXPECT_NE(groups_.groups()[0].motion.state, ObstacleState::Moving);
 }
 
+TEST_F(GroupTrackerTest, AWalkingPersonsGroupDoesNotContinueIntoStillObjectsItDidNotHold) {
+  // The person walks beside a wall seen in pieces. For one scan neither leg is seen, but a piece
+  // of the wall, still for a long while, is, within the association distance of where the person
+  // is expected.
+  const GroupTrackerParams params;
+  Walker walker;
+  int k = 0;
+  for (; k < 40; ++k) {
+    const Eigen::Vector2d left = walker.left, right = walker.right;
+    walker.advance(kScanPeriod);
+    scan((k + 1) * kScanPeriod, {{1, walker.left, walker.left - left, ObstacleState::Moving, 1.0},
+                                 {2, walker.right, walker.right - right, ObstacleState::Static, 1.0}});
+  }
+  ASSERT_EQ(groups_.groups().size(), 1u);
+  const std::uint32_t person = groups_.groups()[0].id;
+  ASSERT_EQ(groups_.groups()[0].motion.state, ObstacleState::Moving);
+  const Eigen::Vector2d expected = 0.5 * (walker.left + walker.right) + Eigen::Vector2d(kScanPeriod, 0.0);
+  const Eigen::Vector2d wall_piece = expected + Eigen::Vector2d(-0.3, 0.45);
+  ASSERT_LT((wall_piece - expected).norm(), params.association_distance);
+  walker.advance(kScanPeriod);
+  ++k;
+  scan(k * kScanPeriod, {{9, wall_piece, Eigen::Vector2d::Zero(), ObstacleState::Static, 0.0}});
+  ASSERT_EQ(groups_.groups().size(), 1u);
+  EXPECT_NE(groups_.groups()[0].id, person);
+  EXPECT_NE(groups_.groups()[0].motion.state, ObstacleState::Moving);
+  // The legs seen again, as new tracks, continue the person.
+  const Eigen::Vector2d left = walker.left, right = walker.right;
+  walker.advance(kScanPeriod);
+  ++k;
+  scan(k * kScanPeriod, {{3, walker.left, walker.left - left, ObstacleState::Unknown, 1.0, 0.025},
+                         {4, walker.right, walker.right - right, ObstacleState::Unknown, 1.0, 0.025}});
+  ASSERT_EQ(groups_.groups().size(), 1u);
+  EXPECT_EQ(groups_.groups()[0].id, person);
+  EXPECT_EQ(groups_.groups()[0].motion.state, ObstacleState::Moving);
+  // A person who stops keeps their group: its legs, still now, were its members.
+  for (int stopped = 0; stopped < 8; ++stopped) {
+    ++k;
+    scan(k * kScanPeriod, {{3, walker.left, Eigen::Vector2d::Zero(), ObstacleState::Static, 0.0, 0.7},
+                           {4, walker.right, Eigen::Vector2d::Zero(), ObstacleState::Static, 0.0, 0.7}});
+    ASSERT_EQ(groups_.groups().size(), 1u);
+    EXPECT_EQ(groups_.groups()[0].id, person) << "scan " << stopped;
+  }
+}
+
 TEST_F(GroupTrackerTest, LargeObjectsAndFarApartObjectsAreNotGrouped) {
   const std::vector<Eigen::Vector2d> wall = {Eigen::Vector2d(0.3, -1.0), Eigen::Vector2d(0.3, 1.0)};
   scan(kScanPeriod, {{1, Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d::Zero(), ObstacleState::Static, 0.0},

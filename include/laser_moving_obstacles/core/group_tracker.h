@@ -36,6 +36,9 @@ struct ObjectGroup {
   std::vector<std::uint32_t> members;  ///< indices into the scan's TrackedObjects
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< m, fixed frame: mean of the members
   MotionEstimate motion;
+  /// Every member has stood still over half a gait cycle or more: a person standing, or pieces of
+  /// a wall.
+  bool all_still = false;
 };
 
 /// Small objects close together move as one: the two legs of a walking person. Tracked leg by
@@ -86,8 +89,12 @@ class GroupTracker {
     double distance = 0.0;    ///< m
   };
 
-  void formGroups(const ScanFeatures& features, const std::vector<TrackedObject>& objects);
-  void associate(double stamp);
+  void formGroups(const ScanFeatures& features, const MotionClassificationParams& motion,
+                  const std::vector<TrackedObject>& objects);
+  void associate(double stamp, const std::vector<TrackedObject>& objects);
+  /// Whether one of `group`'s members (indices into `objects`) was a member of `track`.
+  static bool sharesMember(const GroupTrack& track, const ObjectGroup& group,
+                           const std::vector<TrackedObject>& objects);
   /// Adds the scan to a continued or new track whose group now stands at group.position and
   /// stood at `previous_position` (unused for a new track), classifies it and raises its members.
   void advance(GroupTrack& track, const Eigen::Vector2d& previous_position, double stamp,
