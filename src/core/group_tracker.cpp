@@ -8,11 +8,6 @@ namespace laser_moving_obstacles {
 
 namespace {
 
-/// A member vouches for its group's own motion once its track has travelled faster than
-/// moving_speed over this fraction of min_observation_time: a far leg's track restarts every
-/// 0.1-0.25 s as the legs hide each other.
-constexpr double kFastMemberObservationFraction = 0.5;
-
 /// An object has stood still once its track has stayed below the holding speed over this fraction
 /// of the gait cycle or more: a leg of a walking person swings within any such stretch of its track,
 /// unless its track began as it came to stand (then it is still for a moment at the end of its stance).
@@ -179,8 +174,7 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
     any_moving |= object.state == ObstacleState::Moving;
     member_corroborated |= object.centroid_corroborated;
     const bool tracked_long_enough = object.gait_duration >= motion.min_observation_time;
-    fast_member |= object.gait_duration >= kFastMemberObservationFraction * motion.min_observation_time &&
-                   object.gait_speed > motion.moving_speed;
+    fast_member |= movesFastWhileYoung(motion, object.gait_duration, object.gait_speed);
     supported |= object.state == ObstacleState::Moving || (tracked_long_enough && object.gait_speed > static_speed);
     if (object.latest_sample.stamp != stamp) continue;
     step += object.latest_sample.displacement;

@@ -20,6 +20,10 @@ constexpr double kCorroborationCosine = 0.70710678118654752;
 /// standard deviations of it.
 constexpr double kSteadyCentroidFactor = 2.0;
 
+/// A young track moves fast once it has moved faster than moving_speed over this fraction of
+/// min_observation_time.
+constexpr double kFastYoungObservationFraction = 0.5;
+
 /// Standard normal cumulative distribution.
 double normalCdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
 
@@ -37,6 +41,10 @@ MotionEstimate unobserved() {
 }
 
 }  // namespace
+
+bool movesFastWhileYoung(const MotionClassificationParams& params, double duration, double speed) {
+  return duration >= kFastYoungObservationFraction * params.min_observation_time && speed > params.moving_speed;
+}
 
 MotionHistory::VelocityTrend MotionHistory::velocityTrend(const WindowMotion& window, double min_significance,
                                                          bool slowing_is_motion) const {
@@ -120,6 +128,15 @@ WindowMotion MotionHistory::window(double since, const Eigen::Vector2d& position
     motion.centroid_speed = duration > 0.0 ? (end - start).norm() / duration : 0.0;
   }
   return motion;
+}
+
+double MotionHistory::speedWithoutLargest(const WindowMotion& window) const {
+  if (window.count < 2) return 0.0;
+  std::size_t largest = window.first;
+  for (std::size_t i = window.first + 1; i < samples_.size(); ++i)
+    if (samples_[i].displacement.squaredNorm() > samples_[largest].displacement.squaredNorm()) largest = i;
+  const double duration = window.duration - samples_[largest].duration;
+  return duration > 0.0 ? (window.sum - samples_[largest].displacement).norm() / duration : 0.0;
 }
 
 CentroidFit MotionHistory::fitCentroid(const WindowMotion& window, const Eigen::Vector2d& position,

@@ -78,9 +78,14 @@ void ObjectTracker::keepLostTracks(double stamp) {
     if (!lost_recovered_[k] && stamp - lost_tracks_[k].last_stamp <= params_.lost_track_memory)
       next_lost_tracks_.push_back(std::move(lost_tracks_[k]));
   }
-  // tracks_ holds the previous scan's tracks; those no object continued have ended.
+  // tracks_ holds the previous scan's tracks; those no object continued have ended. A far leg
+  // hidden behind the other for a scan would start its track again, often before the track could
+  // show the motion.
   for (std::size_t t = 0; t < tracks_.size(); ++t) {
-    if (!track_taken_[t] && tracks_[t].object.state == ObstacleState::Moving)
+    const TrackedObject& object = tracks_[t].object;
+    const bool moving_young = object.state == ObstacleState::Unknown &&
+                              movesFastWhileYoung(params_, object.gait_duration, object.gait_steady_speed);
+    if (!track_taken_[t] && (object.state == ObstacleState::Moving || moving_young))
       next_lost_tracks_.push_back(std::move(tracks_[t]));
   }
   lost_tracks_.swap(next_lost_tracks_);
@@ -277,6 +282,7 @@ void ObjectTracker::classify(Track& track, double stamp, bool centroid_corrobora
   // Sliding significant points make displacements without the centroid moving: the smaller.
   object.gait_speed = std::min(gait.speed(), gait.centroid_speed);
   object.gait_duration = gait.duration;
+  object.gait_steady_speed = std::min(object.gait_speed, track.history.speedWithoutLargest(gait));
 }
 
 }  // namespace laser_moving_obstacles

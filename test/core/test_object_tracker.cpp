@@ -284,6 +284,35 @@ TEST(ObjectTracker, ANewObjectFarFromWhereALostTrackWasHeadingStartsItsOwn) {
   EXPECT_NE(forgotten[34][0].id, forgotten[29][0].id);
 }
 
+TEST(ObjectTracker, AYoungTrackMovingFastHiddenForAMomentKeepsItsTrack) {
+  // Hidden from 0.125 s to 0.175 s, before it is old enough to be classified, it had moved at
+  // 1 m/s over half of min_observation_time: seen again where it was heading, it keeps its id.
+  const ObjectTrackerParams params;
+  const auto scans = hiddenWalk(params, 5, 7, 0.0);
+  ASSERT_EQ(scans[4].size(), 1u);
+  ASSERT_EQ(scans[7].size(), 1u);
+  ASSERT_EQ(scans[4][0].state, ObstacleState::Unknown);
+  ASSERT_GE(scans[4][0].gait_duration, 0.5 * params.min_observation_time);
+  EXPECT_EQ(scans[7][0].id, scans[4][0].id);
+  EXPECT_FALSE(scans[7][0].latest_sample.real);
+  // A young track that moved by one jump (2 m/s for one scan, a new object's outline changing)
+  // and then stood still is not kept: the object seen again in its place starts a new track.
+  const WorldObject post = realObject({{3.0, -0.04}, {2.96, 0.0}, {3.0, 0.04}});
+  TrackingRun jumped(params);
+  std::vector<std::vector<TrackedObject>> steps;
+  for (int scan = 0; scan < 8; ++scan) {
+    const bool hidden = scan >= 5 && scan < 7;
+    const double y = scan >= 1 ? 0.05 : 0.0;
+    steps.push_back(jumped.step(0.025 * scan, hidden ? std::vector<WorldObject>{}
+                                                     : std::vector<WorldObject>{translated(post, {0.0, y})}));
+  }
+  ASSERT_EQ(steps[4].size(), 1u);
+  ASSERT_EQ(steps[7].size(), 1u);
+  ASSERT_GT(steps[4][0].gait_speed, params.moving_speed) << "the jump alone is fast";
+  EXPECT_LT(steps[4][0].gait_steady_speed, params.moving_speed);
+  EXPECT_NE(steps[7][0].id, steps[4][0].id);
+}
+
 TEST(ObjectTracker, SplitKeepsTheIdAndTheHistory) {
   TrackingRun run;
   // Two legs, points farther apart than a scan's motion (0.05 m at 0.5 m/s, 10 Hz).

@@ -55,12 +55,18 @@ struct MotionClassificationParams {
   /// between two steps from an object that stands still (see GroupTracker).
   double gait_cycle_duration = 1.2;
   /// s, a MOVING track whose object is seen no more is kept this long (0: not at all), for a new
-  /// object where it is expected to continue it: a leg hidden for a moment behind the other.
+  /// object where it is expected to continue it: a leg hidden for a moment behind the other. So is
+  /// a track too young to be classified that already moves fast (movesFastWhileYoung).
   double lost_track_memory = 0.2;
   /// m, how near to a kept track's predicted position (its last one moved on at its velocity) a
   /// new object must appear to continue it.
   double lost_track_distance = 0.2;
 };
+
+/// Whether a track that has covered `duration` (s) of displacements at `speed` (m/s) moves fast:
+/// faster than moving_speed over half of min_observation_time or more. A far leg's track restarts
+/// every 0.1-0.25 s as the legs hide each other, often before it could become MOVING.
+bool movesFastWhileYoung(const MotionClassificationParams& params, double duration, double speed);
 
 /// Which MOVING decisions of a track need min_real_fraction of its displacements to be real (from
 /// points that support motion, MotionSupport).
@@ -147,6 +153,9 @@ class MotionHistory {
                           RealSupport real_support = RealSupport::ToBecomeAndStay,
                           bool centroid_corroborates = false,
                           double intact_since = -INFINITY) const;
+  /// m/s, of the window's summed displacement with its largest displacement left out: none for an
+  /// object that moved by one jump (0 for a window of fewer than two).
+  double speedWithoutLargest(const WindowMotion& window) const;
   /// The window's positions fitted by a line in time; `position` the track's at `stamp` (s).
   /// Their scatter is taken as no less than half of `position_sigma` (m).
   CentroidFit fitCentroid(const WindowMotion& window, const Eigen::Vector2d& position, double stamp,

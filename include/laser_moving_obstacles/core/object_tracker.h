@@ -35,6 +35,9 @@ struct TrackedObject {
   double gait_speed = 0.0;
   /// s, covered by the displacements of gait_speed.
   double gait_duration = 0.0;
+  /// m/s, gait_speed with the largest displacement of its window left out, if smaller: an object
+  /// that moved by one jump (its outline changing as it comes into view) has none.
+  double gait_steady_speed = 0.0;
   /// MOVING as a member of a MOVING group (GroupTracker), not by its own displacements.
   bool moving_with_group = false;
   /// Not yet MOVING, its centroid's own velocity corroborated its displacements this scan
@@ -53,9 +56,11 @@ struct TrackedObject {
 /// track's history (observations, first_seen, displacements), so a person whose legs separate is
 /// still known to move. When objects merge, the merged object keeps the id with most pairs.
 /// Objects without pairs start new tracks; tracks without a current object end. In the
-/// rate-independent mode a MOVING track that ends is kept for lost_track_memory: a new object
-/// within lost_track_distance of where it is expected continues it (a leg seen again after the
-/// other hid it), with the centroid's move over the gap as a displacement that is not real.
+/// rate-independent mode a MOVING track that ends is kept for lost_track_memory, and so is one too
+/// young to be classified that moves fast all the while (movesFastWhileYoung of its steady
+/// speed): a new object within lost_track_distance of where it is expected continues it (a leg
+/// seen again after the other hid it), with the centroid's move over the gap as a displacement
+/// that is not real.
 class ObjectTracker {
  public:
   explicit ObjectTracker(const ObjectTrackerParams& params = ObjectTrackerParams());
