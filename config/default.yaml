@@ -65,7 +65,7 @@ corroborated_speed_significance: 2.0  # the same where the object's centroid cor
 corroboration_max_extent: 0.45 # m, widest object whose centroid can corroborate (a leg, not a surface seen in part)
 min_real_fraction: 0.5         # share of displacements from real (not apparent) points
 position_sigma: 0.02           # m, per-scan position noise of an object
-lost_track_memory: 0.2         # s, a MOVING track whose object is seen no more is kept this long (0: not at all)
+lost_track_memory: 0.2         # s, a MOVING track (or a young one moving fast) whose object is seen no more is kept this long (0: not at all)
 lost_track_distance: 0.2       # m, a new object this near to where it is expected continues it
 hidden_obstacle_memory: 0.5    # s, a MOVING object seen no more is still reported this long at most (0: never)
 hidden_obstacle_reach: 0.2     # m, a hidden object is moved on at its velocity this far at most

@@ -60,7 +60,7 @@ def test_person_moving_within_half_a_second_seen_from_a_standing_robot_at_other_
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-# Measured 0.425 s at this seed; 0.525-1.6 s at seeds 6-12. The slowest start there: the robot turns
+# Measured 0.425 s at this seed; 0.525-0.95 s at seeds 6-12. The slowest start there: the robot turns
 # in place at 0.6 rad/s while the person, 6.5 m away, comes into view at the edge of its field of
 # view and walks on behind table and chair legs about 3 m nearer, whose 2-beam returns lie beside
 # the legs' 2-4 beams. Each leg mostly has one end hidden by the other leg, which moves, or by a
@@ -72,7 +72,7 @@ def test_person_moving_within_half_a_second_seen_from_a_driving_robot(evaluation
 
 
 # Measured 0.943 (standing robot) and 1.0 (driving robot) at this seed; 0.929-0.949 and
-# 0.932-0.995 at seeds 6-12. A leg seen alone is rightly STATIC while it stands between two steps;
+# 0.963-0.995 at seeds 6-12. A leg seen alone is rightly STATIC while it stands between two steps;
 # the other leg, hidden behind it, is reported where it is expected (HiddenObstacles).
 @pytest.mark.parametrize('scene', sorted(WORLDS))
 def test_person_stays_moving_while_walking(evaluations, scene):
