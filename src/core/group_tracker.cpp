@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "laser_moving_obstacles/core/durations.h"
+
 namespace laser_moving_obstacles {
 
 namespace {
@@ -15,7 +17,7 @@ constexpr double kStillObservationFraction = 0.5;
 
 bool stoodStill(const TrackedObject& object, const MotionClassificationParams& motion) {
   return object.state != ObstacleState::Moving &&
-         object.gait_duration >= kStillObservationFraction * motion.gait_cycle_duration &&
+         reaches(object.gait_duration, kStillObservationFraction * motion.gait_cycle_duration) &&
          object.gait_speed <= motion.moving_speed * motion.static_speed_ratio;
 }
 
@@ -150,7 +152,7 @@ void GroupTracker::update(double stamp, const ScanFeatures& features,
   // A person whose legs are hidden for a moment, or merged with something larger, is expected
   // back near where they were heading.
   for (std::size_t t = 0; t < tracks_.size(); ++t) {
-    if (!track_continued_[t] && stamp - tracks_[t].last_stamp <= params_.memory)
+    if (!track_continued_[t] && within(stamp - tracks_[t].last_stamp, params_.memory))
       next_tracks_.push_back(std::move(tracks_[t]));
   }
   tracks_.swap(next_tracks_);
@@ -173,7 +175,7 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
     member_ids_.push_back(object.id);
     any_moving |= object.state == ObstacleState::Moving;
     member_corroborated |= object.centroid_corroborated;
-    const bool tracked_long_enough = object.gait_duration >= motion.min_observation_time;
+    const bool tracked_long_enough = reaches(object.gait_duration, motion.min_observation_time);
     fast_member |= movesFastWhileYoung(motion, object.gait_duration, object.gait_speed);
     supported |= object.state == ObstacleState::Moving || (tracked_long_enough && object.gait_speed > static_speed);
     if (object.latest_sample.stamp != stamp) continue;
@@ -228,7 +230,7 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
   // young to tell (legs seen again), within the memory.
   if (supported) track.last_supported = stamp;
   if (group.motion.state == ObstacleState::Moving &&
-      (evidence != ObstacleState::Moving || stamp - track.last_supported > params_.memory))
+      (evidence != ObstacleState::Moving || !within(stamp - track.last_supported, params_.memory)))
     group.motion.state = ObstacleState::Static;
   if (group.motion.state != ObstacleState::Moving) return;
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "laser_moving_obstacles/core/durations.h"
+
 namespace laser_moving_obstacles {
 
 void HiddenObstacles::reset() {
@@ -22,7 +24,7 @@ const std::vector<TrackedObject>& HiddenObstacles::update(double stamp,
   next_remembered_.clear();
   for (Remembered& remembered : remembered_) {
     const double hidden_for = stamp - remembered.last_seen;
-    if (hidden_for > params.memory || hidden_for < 0.0) continue;
+    if (!within(hidden_for, params.memory) || hidden_for < 0.0) continue;
     if (std::binary_search(seen_ids_.begin(), seen_ids_.end(), remembered.object.id)) continue;
     TrackedObject predicted = remembered.object;
     const double speed = predicted.velocity.norm();

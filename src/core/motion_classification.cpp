@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "laser_moving_obstacles/core/durations.h"
+
 namespace laser_moving_obstacles {
 
 namespace {
@@ -43,7 +45,8 @@ MotionEstimate unobserved() {
 }  // namespace
 
 bool movesFastWhileYoung(const MotionClassificationParams& params, double duration, double speed) {
-  return duration >= kFastYoungObservationFraction * params.min_observation_time && speed > params.moving_speed;
+  return reaches(duration, kFastYoungObservationFraction * params.min_observation_time) &&
+         speed > params.moving_speed;
 }
 
 MotionHistory::VelocityTrend MotionHistory::velocityTrend(const WindowMotion& window, double min_significance,
@@ -93,7 +96,7 @@ void MotionHistory::expire(double stamp, const MotionClassificationParams& param
     if (samples_.size() > window) expired = samples_.size() - window;
   } else {
     const double kept = std::max(params.window_duration, params.gait_cycle_duration);
-    while (expired < samples_.size() && samples_[expired].stamp <= stamp - kept) ++expired;
+    while (expired < samples_.size() && reaches(stamp - samples_[expired].stamp, kept)) ++expired;
   }
   samples_.erase(samples_.begin(), samples_.begin() + static_cast<long>(expired));
 }
@@ -101,7 +104,7 @@ void MotionHistory::expire(double stamp, const MotionClassificationParams& param
 WindowMotion MotionHistory::window(double since, const Eigen::Vector2d& position) const {
   WindowMotion motion;
   motion.first = samples_.size();
-  while (motion.first > 0 && samples_[motion.first - 1].stamp > since) --motion.first;
+  while (motion.first > 0 && samples_[motion.first - 1].stamp > since + kDurationTolerance) --motion.first;
   for (std::size_t i = motion.first; i < samples_.size(); ++i) {
     motion.sum += samples_[i].displacement;
     motion.duration += samples_[i].duration;
@@ -291,7 +294,7 @@ MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& pa
     return estimate;
   }
 
-  if (stamp - first_seen < params.min_observation_time) return estimate;
+  if (!reaches(stamp - first_seen, params.min_observation_time)) return estimate;
   const double speed = estimate.displacement / duration;
   const double speed_sigma = sum_sigma / duration;
   const double threshold =
@@ -314,7 +317,7 @@ MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& pa
   // Becoming MOVING takes displacements over min_observation_time: scans without one (the object
   // split or merged) do not count, nor do those before it was last seen intact (classify()), so a
   // track is not MOVING on a couple of displacements.
-  const bool observed_long_enough = was_moving || duration >= params.min_observation_time;
+  const bool observed_long_enough = was_moving || reaches(duration, params.min_observation_time);
   const bool moving = speed > threshold && supported && observed_long_enough &&
                       window.centroid_speed > threshold &&
                       (was_moving || speed > significance_needed * speed_sigma);

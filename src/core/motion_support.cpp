@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "laser_moving_obstacles/core/durations.h"
+
 namespace laser_moving_obstacles {
 
 void MotionSupport::reset() {
@@ -21,12 +23,13 @@ const std::vector<std::uint8_t>& MotionSupport::update(const ScanFeatures& curre
   current_.resize(points.size());
   if (!poses_.empty() && stamp < poses_.back().stamp) poses_.clear();
   std::size_t expired = 0;
-  while (expired + 1 < poses_.size() && poses_[expired + 1].stamp <= stamp - still_window) ++expired;
+  while (expired + 1 < poses_.size() && reaches(stamp - poses_[expired + 1].stamp, still_window)) ++expired;
   poses_.erase(poses_.begin(), poses_.begin() + static_cast<long>(expired));
   // The sensor's motion over the last still_window at least: until the history is that long,
   // nothing tells a still sensor from a slow one.
   const double span = poses_.empty() ? 0.0 : stamp - poses_.front().stamp;
-  const bool comparable = span > 0.0 && span >= still_window && previous_beams_.size() == current.points.size();
+  const bool comparable =
+      span > 0.0 && reaches(span, still_window) && previous_beams_.size() == current.points.size();
   const Pose2 motion = comparable ? poses_.front().pose.inverse() * sensor_pose : Pose2();
   const double translation = std::hypot(motion.x, motion.y);
   // The previous scan's beam that looked the way a current beam looks: the sensor turned since.

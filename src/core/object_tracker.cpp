@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "laser_moving_obstacles/core/durations.h"
+
 namespace laser_moving_obstacles {
 
 namespace {
@@ -75,7 +77,7 @@ void ObjectTracker::recoverLostTrack(std::size_t lost, const Eigen::Vector2d& po
 void ObjectTracker::keepLostTracks(double stamp) {
   next_lost_tracks_.clear();
   for (std::size_t k = 0; k < lost_tracks_.size(); ++k) {
-    if (!lost_recovered_[k] && stamp - lost_tracks_[k].last_stamp <= params_.lost_track_memory)
+    if (!lost_recovered_[k] && within(stamp - lost_tracks_[k].last_stamp, params_.lost_track_memory))
       next_lost_tracks_.push_back(std::move(lost_tracks_[k]));
   }
   // tracks_ holds the previous scan's tracks; those no object continued have ended. A far leg

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "laser_moving_obstacles/core/durations.h"
+
 namespace laser_moving_obstacles {
 
 void StaticSurfaceCheck::reset() {
@@ -14,7 +16,7 @@ void StaticSurfaceCheck::reset() {
 void StaticSurfaceCheck::remember(double stamp, const Pose2& sensor_pose, const ScanFeatures& features,
                                   double keep) {
   // Forget what is older than needed, but keep one scan beyond `keep` to compare with.
-  while (count_ >= 2 && stamp - scans_[(head_ + 1) % scans_.size()].stamp >= keep) {
+  while (count_ >= 2 && exceeds(stamp - scans_[(head_ + 1) % scans_.size()].stamp, keep)) {
     head_ = (head_ + 1) % scans_.size();
     --count_;
   }
@@ -41,7 +43,7 @@ double StaticSurfaceCheck::seenBeforeFraction(const ScanFeatures& features, cons
   const RememberedScan* older = nullptr;
   for (std::size_t k = count_; k-- > 0;) {
     const RememberedScan& candidate = scans_[(head_ + k) % scans_.size()];
-    if (stamp - candidate.stamp >= age) {
+    if (exceeds(stamp - candidate.stamp, age)) {
       older = &candidate;
       break;
     }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "laser_moving_obstacles/core/motion_detector.h"
 #include "laser_moving_obstacles/core/scan_perception.h"
@@ -100,6 +102,39 @@ void expectScenario(const Scenario& scenario) {
   } else {
     EXPECT_TRUE(std::isinf(result.latency));
   }
+}
+
+/// (id, state) of every object, scan by scan, of the moving robot and obstacle with the scans
+/// stamped from `clock_start` (s).
+std::vector<std::vector<std::pair<std::uint32_t, ObstacleState>>> statesWithTheClockFrom(double clock_start) {
+  const Scenario scenario{true, true};
+  SyntheticScanner scanner;
+  scanner.noise_sigma = 0.01;
+  ScanPerception perception;
+  MotionDetector detector;
+  std::vector<std::vector<std::pair<std::uint32_t, ObstacleState>>> states;
+  for (int scan = 0; scan <= static_cast<int>(kDuration * kRate); ++scan) {
+    const double t = scan / kRate;
+    std::vector<Shape> world = furnishedRoom();
+    world.push_back(Shape::circle(obstacleAt(scenario, t), kObstacleRadius));
+    scanner.seed = static_cast<unsigned>(scan + 1);
+    const std::vector<float> ranges = scanner.scan(seenFrom(world, robotAt(scenario, t)));
+    const DetectionResult& detection =
+        detector.process(perception.process(ScanView(ranges, scanner.geometry)), clock_start + t);
+    states.emplace_back();
+    for (const TrackedObject& object : detection.objects) states.back().emplace_back(object.id, object.state);
+  }
+  return states;
+}
+
+TEST(MotionDetectorScenario, WhatTheClockReadsChangesNoState) {
+  // A robot's clock reads about 1.7e9 s, where a double resolves 2.4e-7 s: a duration that should
+  // equal a rule's threshold (eight 25 ms scans for min_observation_time) falls on either side.
+  const auto from_zero = statesWithTheClockFrom(0.0);
+  const auto from_robot_clock = statesWithTheClockFrom(1.7e9);
+  ASSERT_EQ(from_robot_clock.size(), from_zero.size());
+  for (std::size_t scan = 0; scan < from_zero.size(); ++scan)
+    EXPECT_EQ(from_robot_clock[scan], from_zero[scan]) << "scan " << scan;
 }
 
 TEST(MotionDetectorScenario, StaticRobotStaticScene) { expectScenario({false, false}); }

@@ -53,7 +53,7 @@ TEST(StaticSurfaceCheck, AWallWhoseVisibleEndSlidesWasSeenBefore) {
   const Observation now = observe(world, now_pose, 2);
   const int wall = objectAt(now.features, M_PI / 2);
   ASSERT_GE(wall, 0);
-  EXPECT_GT(check.seenBeforeFraction(now.features, now.features.objects[wall], now_pose, 0.5, 0.5, 0.03, kNoise), 0.9);
+  EXPECT_GT(check.seenBeforeFraction(now.features, now.features.objects[wall], now_pose, 0.5, 0.4, 0.03, kNoise), 0.9);
 }
 
 TEST(StaticSurfaceCheck, AMovedObjectWasNotThereBefore) {
@@ -68,11 +68,11 @@ TEST(StaticSurfaceCheck, AMovedObjectWasNotThereBefore) {
   const Observation now = observe(now_world, Pose2(), 2);
   const int person = objectAt(now.features, 0.0);
   ASSERT_GE(person, 0);
-  EXPECT_LT(check.seenBeforeFraction(now.features, now.features.objects[person], Pose2(), 0.5, 0.5, 0.03, kNoise), 0.1);
+  EXPECT_LT(check.seenBeforeFraction(now.features, now.features.objects[person], Pose2(), 0.5, 0.4, 0.03, kNoise), 0.1);
   // The wall behind it was seen before.
   const int wall_object = objectAt(now.features, 0.6);
   ASSERT_GE(wall_object, 0);
-  EXPECT_GT(check.seenBeforeFraction(now.features, now.features.objects[wall_object], Pose2(), 0.5, 0.5, 0.03, kNoise), 0.9);
+  EXPECT_GT(check.seenBeforeFraction(now.features, now.features.objects[wall_object], Pose2(), 0.5, 0.4, 0.03, kNoise), 0.9);
 }
 
 TEST(StaticSurfaceCheck, UsesAScanOldEnoughAndForgetsOlderOnes) {
@@ -89,6 +89,9 @@ TEST(StaticSurfaceCheck, UsesAScanOldEnoughAndForgetsOlderOnes) {
   EXPECT_LT(check.seenBeforeFraction(observation.features, object, Pose2(), 1.0, 0.5, 0.03, kNoise), 0.0);
   check.remember(0.8, Pose2(), observation.features, 0.5);
   EXPECT_LT(check.seenBeforeFraction(observation.features, object, Pose2(), 1.0, 0.5, 0.03, kNoise), 0.0);
+  // A scan exactly `age` older is not older than `age`, whatever the clock reads; one scan later it is.
+  EXPECT_LT(check.seenBeforeFraction(observation.features, object, Pose2(), 1.3, 0.5, 0.03, kNoise), 0.0);
+  EXPECT_GT(check.seenBeforeFraction(observation.features, object, Pose2(), 1.325, 0.5, 0.03, kNoise), 0.9);
   // Many scans later the ring keeps what one window needs and still answers.
   for (int k = 0; k < 200; ++k) check.remember(1.0 + 0.025 * k, Pose2(), observation.features, 0.5);
   EXPECT_GT(check.seenBeforeFraction(observation.features, object, Pose2(), 6.0, 0.5, 0.03, kNoise), 0.9);
@@ -107,7 +110,7 @@ TEST(StaticSurfaceCheck, ABeamThatReturnedNothingSawThePlaceFree) {
   const int person = objectAt(now.features, 0.0);
   ASSERT_GE(person, 0);
   const ScanObject& object = now.features.objects[person];
-  EXPECT_EQ(check.seenBeforeFraction(now.features, object, Pose2(), 0.5, 0.5, 0.03, kNoise), 0.0);
+  EXPECT_EQ(check.seenBeforeFraction(now.features, object, Pose2(), 0.5, 0.4, 0.03, kNoise), 0.0);
 
   // The same beams invalid (NaN) instead: nothing is known of the place.
   Observation invalid = before;
@@ -118,5 +121,5 @@ TEST(StaticSurfaceCheck, ABeamThatReturnedNothingSawThePlaceFree) {
   const ScanFeatures& invalid_features = perception.process(ScanView(invalid.ranges, SyntheticScanner().geometry));
   check.reset();
   check.remember(0.0, Pose2(), invalid_features, 1.0);
-  EXPECT_LT(check.seenBeforeFraction(now.features, object, Pose2(), 0.5, 0.5, 0.03, kNoise), 0.0);
+  EXPECT_LT(check.seenBeforeFraction(now.features, object, Pose2(), 0.5, 0.4, 0.03, kNoise), 0.0);
 }

@@ -26,7 +26,8 @@ class StaticSurfaceCheck {
   void remember(double stamp, const Pose2& sensor_pose, const ScanFeatures& features, double keep);
 
   /// Fraction of the object's points (of the current scan, seen from `sensor_pose`) that the
-  /// newest remembered scan at least `age` seconds older than `stamp` saw at the same place,
+  /// newest remembered scan more than `age` seconds older than `stamp` (beyond the tolerance of
+  /// durations.h, so the same scan whatever the clock reads) saw at the same place,
   /// within `tolerance` metres plus 3 sigmas of the difference of two ranges. At most
   /// `max_checks` points are checked. A beam of the older scan that returned nothing saw the
   /// place free, up to its range_max. Returns a negative value when no remembered scan is old
