@@ -18,7 +18,7 @@ WORLDS = {'static_robot': ('lab_static_robot_moving_obstacle', 30.0),
           'moving_robot': ('lab_moving_robot_moving_obstacle', 40.0)}
 
 # What the detector reaches today, as regression bounds that a broken detector fails (measured:
-# latency 0.30 s standing / 0.425 s driving, coverage 0.943 / 1.0).
+# latency 0.30 s standing / 0.425 s driving, coverage 0.946 / 1.0).
 REGRESSION_MAX_LATENCY = {'static_robot': 0.5, 'moving_robot': 2.0}  # s
 REGRESSION_MIN_COVERAGE = 0.75
 
@@ -60,7 +60,7 @@ def test_person_moving_within_half_a_second_seen_from_a_standing_robot_at_other_
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-# Measured 0.425 s at this seed; 0.525-0.95 s at seeds 6-12. The slowest start there: the robot turns
+# Measured 0.425 s at this seed; 0.40-0.80 s at seeds 6-12. The slowest start there: the robot turns
 # in place at 0.6 rad/s while the person, 6.5 m away, comes into view at the edge of its field of
 # view and walks on behind table and chair legs about 3 m nearer, whose 2-beam returns lie beside
 # the legs' 2-4 beams. Each leg mostly has one end hidden by the other leg, which moves, or by a
@@ -71,8 +71,8 @@ def test_person_moving_within_half_a_second_seen_from_a_driving_robot(evaluation
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-# Measured 0.943 (standing robot) and 1.0 (driving robot) at this seed; 0.929-0.949 and
-# 0.963-0.995 at seeds 6-12. A leg seen alone is rightly STATIC while it stands between two steps;
+# Measured 0.946 (standing robot) and 1.0 (driving robot) at this seed; 0.929-0.949 and
+# 0.963-1.0 at seeds 6-12. A leg seen alone is rightly STATIC while it stands between two steps;
 # the other leg, hidden behind it, is reported where it is expected (HiddenObstacles).
 @pytest.mark.parametrize('scene', sorted(WORLDS))
 def test_person_stays_moving_while_walking(evaluations, scene):
