@@ -94,6 +94,15 @@ struct Walker {
     return {{1, left, left - left_before, left_swings ? swinging : ObstacleState::Static, 1.0, gait_duration},
             {2, right, right - right_before, left_swings ? ObstacleState::Static : swinging, 1.0, gait_duration}};
   }
+
+  /// Advances one scan and says the left leg (id 1) is MOVING by its own points and the right one
+  /// (id 2) STATIC, whichever swings.
+  std::vector<ObjectSays> stepLeftMoving() {
+    const Eigen::Vector2d left_before = left, right_before = right;
+    advance(kScanPeriod);
+    return {{1, left, left - left_before, ObstacleState::Moving, 1.0},
+            {2, right, right - right_before, ObstacleState::Static, 1.0}};
+  }
 };
 
 TEST_F(GroupTrackerTest, StandingLegOfAWalkingPersonIsMovingWithItsGroup) {
@@ -268,12 +277,7 @@ TEST_F(GroupTrackerTest, AGroupLostForAMomentContinuesWhereItWasHeading) {
   std::uint32_t group_id = 0;
   std::vector<TrackedObject> objects;
   int k = 0;
-  for (; k < 40; ++k) {
-    const Eigen::Vector2d left = walker.left, right = walker.right;
-    walker.advance(kScanPeriod);
-    scan((k + 1) * kScanPeriod, {{1, walker.left, walker.left - left, ObstacleState::Moving, 1.0},
-                                 {2, walker.right, walker.right - right, ObstacleState::Static, 1.0}});
-  }
+  for (; k < 40; ++k) scan((k + 1) * kScanPeriod, walker.stepLeftMoving());
   ASSERT_EQ(groups_.groups().size(), 1u);
   group_id = groups_.groups()[0].id;
   for (; k < 48; ++k) {
@@ -311,12 +315,7 @@ TEST_F(GroupTrackerTest, AWalkingPersonsGroupDoesNotContinueIntoStillObjectsItDi
   const GroupTrackerParams params;
   Walker walker;
   int k = 0;
-  for (; k < 40; ++k) {
-    const Eigen::Vector2d left = walker.left, right = walker.right;
-    walker.advance(kScanPeriod);
-    scan((k + 1) * kScanPeriod, {{1, walker.left, walker.left - left, ObstacleState::Moving, 1.0},
-                                 {2, walker.right, walker.right - right, ObstacleState::Static, 1.0}});
-  }
+  for (; k < 40; ++k) scan((k + 1) * kScanPeriod, walker.stepLeftMoving());
   ASSERT_EQ(groups_.groups().size(), 1u);
   const std::uint32_t person = groups_.groups()[0].id;
   ASSERT_EQ(groups_.groups()[0].motion.state, ObstacleState::Moving);
