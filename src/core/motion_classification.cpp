@@ -104,6 +104,8 @@ void MotionHistory::expire(double stamp, const MotionClassificationParams& param
 WindowMotion MotionHistory::window(double since, const Eigen::Vector2d& position) const {
   WindowMotion motion;
   motion.first = samples_.size();
+  // The samples after `since`; one stamped at `since` (to within the tolerance) covers the time
+  // before it.
   while (motion.first > 0 && samples_[motion.first - 1].stamp > since + kDurationTolerance) --motion.first;
   for (std::size_t i = motion.first; i < samples_.size(); ++i) {
     motion.sum += samples_[i].displacement;
