@@ -170,9 +170,11 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
   member_ids_.clear();
   const double static_speed = motion.moving_speed * motion.static_speed_ratio;
   bool any_moving = false, supported = false, fast_member = false, member_corroborated = false;
+  std::size_t not_still = 0;
   for (const std::uint32_t i : group.members) {
     const TrackedObject& object = objects[i];
     member_ids_.push_back(object.id);
+    not_still += !stoodStill(object, motion);
     any_moving |= object.state == ObstacleState::Moving;
     member_corroborated |= object.centroid_corroborated;
     const bool tracked_long_enough = reaches(object.gait_duration, motion.min_observation_time);
@@ -185,6 +187,7 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
     ++measured;
   }
   std::sort(member_ids_.begin(), member_ids_.end());
+  if (not_still >= 2) track.last_pair = stamp;
   const bool first_scan = track.observations == 0;
   if (!first_scan && measured > 0) {
     DisplacementSample sample;
@@ -214,14 +217,16 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
   // least: legs hide each other, so a leg's track seldom lasts a whole window. For the same reason a
   // walking person's displacements are often apparent (a leg behind the other, or behind a chair
   // leg while the robot drives): a group of two or more needs no real ones, its members' tracks
-  // vouching for the motion. A group of one is that object alone: once shown moving, apparent
-  // displacements keep it so. The midpoint of two or more legs corroborates the group's
+  // vouching for the motion. A group of one is that object alone (unless it held two legs over the
+  // last gait cycle: one hides the other for a moment): once shown moving, apparent displacements
+  // keep it so. The midpoint of two or more legs corroborates the group's
   // displacements as a leg's centroid does its own (MotionHistory::classify), but only where a
   // member's own centroid does: the mean position of a group also moves as pieces of a surface
   // come and go (the side of a dark sofa at the scan's edge, broken up by its dropouts).
   const ObstacleState previous = group.motion.state;
   ObstacleState evidence = any_moving ? ObstacleState::Moving : previous;
-  const bool several = group.members.size() >= 2;
+  const bool several =
+      group.members.size() >= 2 || within(stamp - track.last_pair, motion.gait_cycle_duration);
   const RealSupport real_support = several ? RealSupport::Never : RealSupport::ToBecome;
   group.motion = track.history.classify(motion, stamp, group.position, track.first_seen, track.observations,
                                         evidence, real_support, several && member_corroborated);

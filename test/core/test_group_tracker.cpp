@@ -218,6 +218,21 @@ TEST_F(GroupTrackerTest, ApparentDisplacementsMoveAGroupOfLegsButNotAGroupOfOne)
   }
 }
 
+TEST_F(GroupTrackerTest, ALegAloneAfterBothWereSeenIsStillAPerson) {
+  // As above, but both legs are seen for the first 0.1 s only, then the right one is hidden behind
+  // the left: the group that held them both within the gait cycle needs no real displacements.
+  Walker walker;
+  for (int k = 0; k < 40; ++k) {
+    std::vector<ObjectSays> says = walker.step(false);
+    for (ObjectSays& object : says) object.real = false;
+    if (k >= 4) says.resize(1);
+    scan((k + 1) * kScanPeriod, says);
+    ASSERT_EQ(groups_.groups().size(), 1u);
+    if (k == 4) EXPECT_NE(groups_.groups()[0].motion.state, ObstacleState::Moving);
+  }
+  EXPECT_EQ(groups_.groups()[0].motion.state, ObstacleState::Moving);
+}
+
 TEST_F(GroupTrackerTest, AMembersCorroboratingCentroidLowersTheSignificanceTheGroupNeeds) {
   // Two legs walk side by side at 1 m/s, each having travelled that fast over its own track. Seen
   // by few beams, their displacements scatter by centimetres, so the group's speed is 2-3 standard
