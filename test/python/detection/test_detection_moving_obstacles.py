@@ -18,12 +18,12 @@ WORLDS = {'static_robot': ('lab_static_robot_moving_obstacle', 30.0),
           'moving_robot': ('lab_moving_robot_moving_obstacle', 40.0)}
 
 # What the detector reaches today, as regression bounds that a broken detector fails (measured:
-# latency 0.30 s standing / 0.425 s driving, coverage 0.946 / 1.0).
+# latency 0.25 s standing / 0.425 s driving, coverage 0.946 / 1.0).
 REGRESSION_MAX_LATENCY = {'static_robot': 0.5, 'moving_robot': 2.0}  # s
 REGRESSION_MIN_COVERAGE = 0.75
 
 # The standing robot's slowest start at the other seeds was 0.775 s at seed 6, where a leg comes out
-# from behind a box 6 m away seen by 2-4 beams, its swing ending in a stance; 0.30 s since a
+# from behind a box 6 m away seen by 2-4 beams, its swing ending in a stance; at most 0.35 s since a
 # centroid moving steadily makes the slowing down motion (MotionHistory::classify).
 @pytest.fixture(scope='module')
 def evaluations(tmp_path_factory):
