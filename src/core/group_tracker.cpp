@@ -170,11 +170,11 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
   member_ids_.clear();
   const double static_speed = motion.moving_speed * motion.static_speed_ratio;
   bool any_moving = false, supported = false, fast_member = false, member_corroborated = false;
-  std::size_t not_still = 0;
+  std::size_t moved = 0;  // members that have moved by their own track: legs
   for (const std::uint32_t i : group.members) {
     const TrackedObject& object = objects[i];
     member_ids_.push_back(object.id);
-    not_still += !stoodStill(object, motion);
+    moved += object.gait_duration > 0.0 && object.gait_speed > static_speed;
     any_moving |= object.state == ObstacleState::Moving;
     member_corroborated |= object.centroid_corroborated;
     const bool tracked_long_enough = reaches(object.gait_duration, motion.min_observation_time);
@@ -187,7 +187,7 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
     ++measured;
   }
   std::sort(member_ids_.begin(), member_ids_.end());
-  if (not_still >= 2) track.last_pair = stamp;
+  if (moved >= 2) track.last_pair = stamp;
   const bool first_scan = track.observations == 0;
   if (!first_scan && measured > 0) {
     DisplacementSample sample;

@@ -80,7 +80,7 @@ class GroupTracker {
     double last_stamp = 0.0;
     /// s, when a member last moved by its own track (MOVING, or over the gait cycle).
     double last_supported = 0.0;
-    /// s, when it last held two members that had not stood still: a person's two legs.
+    /// s, when it last held two members that had moved by their own tracks: a person's two legs.
     double last_pair = -INFINITY;
     std::uint32_t observations = 0;
     MotionHistory history;

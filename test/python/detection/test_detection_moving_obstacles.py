@@ -18,7 +18,7 @@ WORLDS = {'static_robot': ('lab_static_robot_moving_obstacle', 30.0),
           'moving_robot': ('lab_moving_robot_moving_obstacle', 40.0)}
 
 # What the detector reaches today, as regression bounds that a broken detector fails (measured:
-# latency 0.25 s standing / 0.425 s driving, coverage 0.946 / 1.0).
+# latency 0.30 s standing / 0.425 s driving, coverage 0.946 / 1.0).
 REGRESSION_MAX_LATENCY = {'static_robot': 0.5, 'moving_robot': 2.0}  # s
 REGRESSION_MIN_COVERAGE = 0.75
 
