@@ -18,7 +18,13 @@ constexpr double kStillObservationFraction = 0.5;
 bool stoodStill(const TrackedObject& object, const MotionClassificationParams& motion) {
   return object.state != ObstacleState::Moving &&
          reaches(object.gait_duration, kStillObservationFraction * motion.gait_cycle_duration) &&
-         object.gait_speed <= motion.moving_speed * motion.static_speed_ratio;
+         object.gait_speed <= holdingSpeed(motion);
+}
+
+/// Whether the object has moved over its gait cycle, as far as its track tells: a leg, the one
+/// that stands between two steps too. An object first seen in this scan tells nothing yet.
+bool movedByItsTrack(const TrackedObject& object, const MotionClassificationParams& motion) {
+  return object.gait_duration > 0.0 && object.gait_speed > holdingSpeed(motion);
 }
 
 std::uint32_t findRoot(std::vector<std::uint32_t>& parent, std::uint32_t i) {
@@ -168,13 +174,13 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
   double duration = 0.0;
   std::size_t measured = 0, real = 0;
   member_ids_.clear();
-  const double static_speed = motion.moving_speed * motion.static_speed_ratio;
+  const double static_speed = holdingSpeed(motion);
   bool any_moving = false, supported = false, fast_member = false, member_corroborated = false;
-  std::size_t moved = 0;  // members that have moved by their own track: legs
+  std::size_t moved = 0;  // members that have moved by their own tracks: legs
   for (const std::uint32_t i : group.members) {
     const TrackedObject& object = objects[i];
     member_ids_.push_back(object.id);
-    moved += object.gait_duration > 0.0 && object.gait_speed > static_speed;
+    moved += movedByItsTrack(object, motion);
     any_moving |= object.state == ObstacleState::Moving;
     member_corroborated |= object.centroid_corroborated;
     const bool tracked_long_enough = reaches(object.gait_duration, motion.min_observation_time);
@@ -243,9 +249,8 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
     TrackedObject& object = objects[i];
     if (object.state == ObstacleState::Moving) continue;
     // The stance leg has moved over the gait cycle, and so has, as far as its short track tells,
-    // a leg seen again after it was hidden; a chair leg the person passes has stood still, and an
-    // object first seen in this scan tells nothing yet.
-    if (object.gait_duration <= 0.0 || object.gait_speed <= static_speed) continue;
+    // a leg seen again after it was hidden; a chair leg the person passes has stood still.
+    if (!movedByItsTrack(object, motion)) continue;
     object.state = ObstacleState::Moving;
     object.moving_with_group = true;
     object.confidence = group.motion.confidence;

@@ -299,8 +299,7 @@ MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& pa
   if (!reaches(stamp - first_seen, params.min_observation_time)) return estimate;
   const double speed = estimate.displacement / duration;
   const double speed_sigma = sum_sigma / duration;
-  const double threshold =
-      was_moving ? params.moving_speed * params.static_speed_ratio : params.moving_speed;
+  const double threshold = was_moving ? holdingSpeed(params) : params.moving_speed;
   const double real_fraction = static_cast<double>(window.real_samples) / static_cast<double>(window.count);
   // Significant points of a static object can slide along its outline (the ends of a wall seen
   // between table legs, the eccentric point of a pillar) while its centroid stays: the centroid

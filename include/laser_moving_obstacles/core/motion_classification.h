@@ -63,6 +63,11 @@ struct MotionClassificationParams {
   double lost_track_distance = 0.2;
 };
 
+/// m/s, the speed that keeps a MOVING object so: below it an object holds still.
+inline double holdingSpeed(const MotionClassificationParams& params) {
+  return params.moving_speed * params.static_speed_ratio;
+}
+
 /// Whether a track that has covered `duration` (s) of displacements at `speed` (m/s) moves fast:
 /// faster than moving_speed over half of min_observation_time or more. A far leg's track restarts
 /// every 0.1-0.25 s as the legs hide each other, often before it could become MOVING.

@@ -14,7 +14,7 @@ namespace laser_moving_obstacles {
 /// to support motion: half of the speed that keeps an object MOVING, so that it cannot make
 /// anything MOVING.
 inline double maxShadowSpeed(const MotionClassificationParams& rules) {
-  return 0.5 * rules.moving_speed * rules.static_speed_ratio;
+  return 0.5 * holdingSpeed(rules);
 }
 
 /// Which significant points can show that their object moves. A real point is where its object
