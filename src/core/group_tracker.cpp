@@ -47,7 +47,7 @@ void GroupTracker::formGroups(const ScanFeatures& features, const MotionClassifi
   for (std::uint32_t i = 0; i < objects.size(); ++i) {
     const std::uint32_t object = objects[i].object;
     if (object < features.objects.size() &&
-        features.extent(features.objects[object]) <= params_.member_max_extent)
+        features.extentWithin(features.objects[object], params_.member_max_extent))
       small_objects_.push_back(i);
   }
   // Single-link clusters of the small objects' centroids.

@@ -258,7 +258,7 @@ const std::vector<TrackedObject>& ObjectTracker::update(
       track.intact_since = stamp;
     // Only a track not yet MOVING can use the corroboration: the extent is measured for those.
     const bool small = track.object.state != ObstacleState::Moving &&
-                       current.extent(current.objects[object]) <= params_.corroboration_max_extent;
+                       current.extentWithin(current.objects[object], params_.corroboration_max_extent);
     classify(track, stamp, small);
     objects_[object] = track.object;
   }

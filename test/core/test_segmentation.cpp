@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <set>
 
@@ -132,4 +133,23 @@ TEST(Segmentation, BreakpointThresholdGrowsWithRangeAndAngle) {
   EXPECT_DOUBLE_EQ(noise.sigma(5.0), 0.010);
   EXPECT_DOUBLE_EQ(noise.sigma(20.0), 0.020);
   EXPECT_DOUBLE_EQ(noise.sigma(40.0), 0.030);
+}
+
+// The group tracker and the centroid's corroboration ask only whether an object is small; the
+// answer must be extent()'s, for a large object (left early) as for one at the limit.
+TEST(ScanFeaturesExtent, ExtentWithinAgreesWithTheExtentAtEveryLimit) {
+  WallScene wall(0.01, 3);
+  ScanPerception perception;
+  const ScanFeatures& features = perception.process(wall.view());
+  const std::set<std::size_t> covering = objectsCovering(features, wall.first, wall.last);
+  ASSERT_EQ(covering.size(), 1u);
+  const ScanObject& object = features.objects[*covering.begin()];
+  const double extent = features.extent(object);
+  EXPECT_NEAR(extent, 1.58, 0.05);
+  EXPECT_TRUE(features.extentWithin(object, extent));
+  EXPECT_FALSE(features.extentWithin(object, std::nextafter(extent, 0.0)));
+  EXPECT_FALSE(features.extentWithin(object, 0.45));
+  EXPECT_TRUE(features.extentWithin(object, 2.0));
+  for (double limit = 0.0; limit < 2.0; limit += 0.01)
+    EXPECT_EQ(features.extentWithin(object, limit), extent <= limit) << limit;
 }

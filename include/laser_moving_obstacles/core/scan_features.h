@@ -111,6 +111,26 @@ struct ScanFeatures {
     }
     return any ? static_cast<double>((high - low).norm()) : 0.0;
   }
+  /// extent(object) <= limit, without walking the rest of a large object's beams once its box is
+  /// clearly wider (the box only grows).
+  bool extentWithin(const ScanObject& object, double limit) const {
+    // Beyond this the float norm of extent() exceeds `limit` whatever its rounding.
+    const double clearly_wider_squared = limit * limit * (1.0 + 1e-5);
+    Eigen::Vector2f low = Eigen::Vector2f::Constant(std::numeric_limits<float>::infinity());
+    Eigen::Vector2f high = -low;
+    bool any = false;
+    for (std::uint32_t k = object.beams.begin; k < object.beams.end; ++k) {
+      const std::uint32_t beam = segment_beams[k];
+      if (beam >= points.size() || !points[beam].allFinite()) continue;
+      low = low.cwiseMin(points[beam]);
+      high = high.cwiseMax(points[beam]);
+      any = true;
+      if (static_cast<double>((high - low).squaredNorm()) > clearly_wider_squared) return false;
+    }
+    // The same arithmetic as extent(); without beam points, extent() falls back on the
+    // significant points.
+    return any ? static_cast<double>((high - low).norm()) <= limit : extent(object) <= limit;
+  }
 };
 
 }  // namespace laser_moving_obstacles
