@@ -2,8 +2,11 @@
 test/python/detection judge one: per seed of each moving-obstacle world, the latency of every
 start of a motion, the share of scans with the person MOVING, and the scans with furniture or a
 standing person MOVING; per static scene, the false MOVING reports per 1000 scans. The figures of
-the README's "What it reaches" come from it."""
+the README's "What it reaches" come from it. With --json the figures are also written to a file, and
+with --compare an earlier such file is set against this run, run by run: how a parameter file or a
+change of the code moves them."""
 import argparse
+import json
 import multiprocessing
 import os
 import sys
@@ -86,32 +89,93 @@ def _seconds(value):
     return 'missed' if value is None else '%.3f' % value
 
 
+def _walk_figures(walk):
+    return 'worst latency %s s (onsets %s)  coverage %.3f  furniture %d  standing person %d' % (
+        _seconds(walk['worst_latency_s']), ' '.join(_seconds(onset) for onset in walk['onsets']), walk['coverage'],
+        walk['furniture_scans'], walk['standing_person_scans'])
+
+
 def format_report(results):
     """One line per walk and static scene, then per robot the worst latencies, the mean coverage
     and the scans with furniture MOVING."""
     lines = []
     for walk in results['walks']:
-        lines.append('%-8s seed %3d  worst latency %s s (onsets %s)  coverage %.3f  furniture %d  '
-                     'standing person %d' % (
-                         walk['robot'], walk['seed'], _seconds(walk['worst_latency_s']),
-                         ' '.join(_seconds(onset) for onset in walk['onsets']), walk['coverage'],
-                         walk['furniture_scans'], walk['standing_person_scans']))
+        lines.append('%-8s seed %3d  %s' % (walk['robot'], walk['seed'], _walk_figures(walk)))
     for scene in results['static']:
         lines.append('%-8s static scene seed %3d  false MOVING %.2f per 1000 scans (%d scans)' % (
             scene['robot'], scene['seed'], scene['per_1000_scans'], scene['scans']))
     for label, _, _ in MOVING_WORLDS:
-        walks = [walk for walk in results['walks'] if walk['robot'] == label]
-        if not walks:
+        figures = _summary(results, label)
+        if figures is None:
             continue
-        latencies = [walk['worst_latency_s'] for walk in walks]
-        missed = sum(latency is None for latency in latencies)
-        found = [latency for latency in latencies if latency is not None]
+        found = figures['best'] is not None
         lines.append('%s robot, %d walks: worst latency %s-%s s%s, mean coverage %.3f, furniture MOVING in %d '
-                     'scans' % (label, len(walks), _seconds(min(found)) if found else '-',
-                                _seconds(max(found)) if found else '-',
-                                ', %d with a start missed' % missed if missed else '',
-                                float(np.mean([walk['coverage'] for walk in walks])),
-                                sum(walk['furniture_scans'] for walk in walks)))
+                     'scans' % (label, figures['walks'], _seconds(figures['best']) if found else '-',
+                                _seconds(figures['worst']) if found else '-',
+                                ', %d with a start missed' % figures['missed'] if figures['missed'] else '',
+                                figures['coverage'], figures['furniture']))
+    return '\n'.join(lines)
+
+
+def _run_key(result, static):
+    return ('static' if static else 'walk', result['robot'], result['seed'])
+
+
+def _summary(results, label):
+    """The per-robot figures the comparison sets side by side; None when the robot has no walk."""
+    walks = [walk for walk in results['walks'] if walk['robot'] == label]
+    if not walks:
+        return None
+    found = [walk['worst_latency_s'] for walk in walks if walk['worst_latency_s'] is not None]
+    return {'walks': len(walks), 'missed': len(walks) - len(found),
+            'best': min(found) if found else None, 'worst': max(found) if found else None,
+            'above_0.5': sum(latency > GATE for latency in found),
+            'coverage': float(np.mean([walk['coverage'] for walk in walks])),
+            'furniture': sum(walk['furniture_scans'] for walk in walks),
+            'standing_person': sum(walk['standing_person_scans'] for walk in walks)}
+
+
+def _summary_line(figures):
+    if figures is None:
+        return 'no walks'
+    return ('worst latency %s s%s, %d above %.1f s, mean coverage %.3f, furniture %d, standing person %d' % (
+        _seconds(figures['worst']), ', %d missed' % figures['missed'] if figures['missed'] else '',
+        figures['above_0.5'], GATE, figures['coverage'], figures['furniture'], figures['standing_person']))
+
+
+def format_comparison(before, after):
+    """The runs whose figures differ between two sweeps (before -> after), the runs only one of them
+    has, and per robot the worst latency, the walks above 0.5 s, the mean coverage and the scans with
+    furniture or a standing person MOVING; then the static scenes' false MOVING per 1000 scans."""
+    def indexed(results):
+        runs = {_run_key(walk, False): walk for walk in results['walks']}
+        runs.update({_run_key(scene, True): scene for scene in results['static']})
+        return runs
+
+    def figures(key, run):
+        return '%.2f per 1000 scans' % run['per_1000_scans'] if key[0] == 'static' else _walk_figures(run)
+
+    old, new = indexed(before), indexed(after)
+    lines = []
+    for key in sorted(set(old) | set(new), key=lambda key: (key[0] == 'static', key[1], key[2])):
+        name = '%-8s %sseed %3d' % (key[1], 'static scene ' if key[0] == 'static' else '', key[2])
+        if key not in old or key not in new:
+            lines.append('%s: only %s: %s' % (name, 'after' if key in new else 'before',
+                                              figures(key, new.get(key) or old.get(key))))
+        elif figures(key, old[key]) != figures(key, new[key]):
+            lines.append('%s: %s -> %s' % (name, figures(key, old[key]), figures(key, new[key])))
+    if not lines:
+        lines.append('no run changed')
+    for label, _, _ in MOVING_WORLDS:
+        first, second = _summary(before, label), _summary(after, label)
+        if first is None and second is None:
+            continue
+        lines.append('%s robot: %s -> %s' % (label, _summary_line(first), _summary_line(second)))
+    for results, when in ((before, 'before'), (after, 'after')):
+        scenes = results['static']
+        if scenes:
+            lines.append('static scenes %s: %s false MOVING per 1000 scans in all' % (
+                when, '%.2f' % sum(scene['per_1000_scans'] for scene in scenes)))
     return '\n'.join(lines)
 
 
@@ -139,12 +203,25 @@ def build_parser():
     parser.add_argument('--no-static', action='store_true', help='leave out the static scenes')
     parser.add_argument('--duration', type=float, help='s of every run, shorter for a quick look (default: '
                                                        'each world\'s, 30 s or 40 s; static scenes 20 s or 40 s)')
+    parser.add_argument('--json', help='also write the figures of every run to this file, for --compare')
+    parser.add_argument('--compare', help='a file written by --json: print, after the report, what changed '
+                                          'from those runs to these')
     return parser
 
 
 def main(argv=None):
     arguments = build_parser().parse_args(sys.argv[1:] if argv is None else argv[1:])
     params = arguments.params or default_params_file()
+    before = None
+    if arguments.compare:
+        try:
+            with open(arguments.compare) as stream:
+                before = json.load(stream)
+            if not isinstance(before, dict) or 'walks' not in before or 'static' not in before:
+                raise ValueError('not a detection_sweep --json file')
+        except (OSError, ValueError) as error:
+            sys.stderr.write('detection_sweep: error: --compare %s: %s\n' % (arguments.compare, error))
+            return 2
     try:
         if arguments.work:
             os.makedirs(arguments.work, exist_ok=True)
@@ -158,4 +235,14 @@ def main(argv=None):
         sys.stderr.write('detection_sweep: error: %s\n' % error)
         return 2
     print(format_report(results))
+    if arguments.json:
+        try:
+            with open(arguments.json, 'w') as stream:
+                json.dump(results, stream, indent=1, default=lambda value: value.item())  # numpy scalars
+        except OSError as error:
+            sys.stderr.write('detection_sweep: error: --json %s: %s\n' % (arguments.json, error))
+            return 2
+    if before is not None:
+        print('\nCompared with %s:' % arguments.compare)
+        print(format_comparison(before, results))
     return 0
