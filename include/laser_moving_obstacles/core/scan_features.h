@@ -92,44 +92,49 @@ struct ScanFeatures {
   /// m, diagonal of the bounding box of an object's valid beam points (of its significant points
   /// for hand-made features without beams).
   double extent(const ScanObject& object) const {
-    Eigen::Vector2f low = Eigen::Vector2f::Constant(std::numeric_limits<float>::infinity());
-    Eigen::Vector2f high = -low;
-    bool any = false;
-    for (std::uint32_t k = object.beams.begin; k < object.beams.end; ++k) {
-      const std::uint32_t beam = segment_beams[k];
-      if (beam >= points.size() || !points[beam].allFinite()) continue;
-      low = low.cwiseMin(points[beam]);
-      high = high.cwiseMax(points[beam]);
-      any = true;
-    }
-    if (!any) {
+    BoundingBox box = beamBox(object, std::numeric_limits<double>::infinity());
+    if (!box.any) {
       for (std::uint32_t k = object.significant_points.begin; k < object.significant_points.end; ++k) {
-        low = low.cwiseMin(significant_points[k].position);
-        high = high.cwiseMax(significant_points[k].position);
-        any = true;
+        box.low = box.low.cwiseMin(significant_points[k].position);
+        box.high = box.high.cwiseMax(significant_points[k].position);
+        box.any = true;
       }
     }
-    return any ? static_cast<double>((high - low).norm()) : 0.0;
+    return box.any ? box.diagonal() : 0.0;
   }
   /// extent(object) <= limit, without walking the rest of a large object's beams once its box is
   /// clearly wider (the box only grows).
   bool extentWithin(const ScanObject& object, double limit) const {
-    // Beyond this the float norm of extent() exceeds `limit` whatever its rounding.
-    const double clearly_wider_squared = limit * limit * (1.0 + 1e-5);
+    // Beyond this the float norm of the diagonal exceeds `limit` whatever its rounding.
+    const BoundingBox box = beamBox(object, limit * limit * (1.0 + 1e-5));
+    if (box.wider) return false;
+    return box.any ? box.diagonal() <= limit : extent(object) <= limit;
+  }
+
+ private:
+  struct BoundingBox {
     Eigen::Vector2f low = Eigen::Vector2f::Constant(std::numeric_limits<float>::infinity());
-    Eigen::Vector2f high = -low;
-    bool any = false;
+    Eigen::Vector2f high = Eigen::Vector2f::Constant(-std::numeric_limits<float>::infinity());
+    bool any = false;    ///< it holds a point
+    bool wider = false;  ///< left early: its squared diagonal passed the bound
+    double diagonal() const { return static_cast<double>((high - low).norm()); }
+  };
+  /// The box of an object's valid beam points, left as soon as its squared diagonal (m^2) passes
+  /// `wider_squared`.
+  BoundingBox beamBox(const ScanObject& object, double wider_squared) const {
+    BoundingBox box;
     for (std::uint32_t k = object.beams.begin; k < object.beams.end; ++k) {
       const std::uint32_t beam = segment_beams[k];
       if (beam >= points.size() || !points[beam].allFinite()) continue;
-      low = low.cwiseMin(points[beam]);
-      high = high.cwiseMax(points[beam]);
-      any = true;
-      if (static_cast<double>((high - low).squaredNorm()) > clearly_wider_squared) return false;
+      box.low = box.low.cwiseMin(points[beam]);
+      box.high = box.high.cwiseMax(points[beam]);
+      box.any = true;
+      if (static_cast<double>((box.high - box.low).squaredNorm()) > wider_squared) {
+        box.wider = true;
+        break;
+      }
     }
-    // The same arithmetic as extent(); without beam points, extent() falls back on the
-    // significant points.
-    return any ? static_cast<double>((high - low).norm()) <= limit : extent(object) <= limit;
+    return box;
   }
 };
 
