@@ -174,18 +174,18 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
   double duration = 0.0;
   std::size_t measured = 0, real = 0;
   member_ids_.clear();
-  const double static_speed = holdingSpeed(motion);
   bool any_moving = false, supported = false, fast_member = false, member_corroborated = false;
   std::size_t moved = 0;  // members that have moved by their own tracks: legs
   for (const std::uint32_t i : group.members) {
     const TrackedObject& object = objects[i];
     member_ids_.push_back(object.id);
-    moved += movedByItsTrack(object, motion);
+    const bool moved_by_its_track = movedByItsTrack(object, motion);
+    moved += moved_by_its_track;
     any_moving |= object.state == ObstacleState::Moving;
     member_corroborated |= object.centroid_corroborated;
     const bool tracked_long_enough = reaches(object.gait_duration, motion.min_observation_time);
     fast_member |= movesFastWhileYoung(motion, object.gait_duration, object.gait_speed);
-    supported |= object.state == ObstacleState::Moving || (tracked_long_enough && object.gait_speed > static_speed);
+    supported |= object.state == ObstacleState::Moving || (tracked_long_enough && moved_by_its_track);
     if (object.latest_sample.stamp != stamp) continue;
     step += object.latest_sample.displacement;
     duration += object.latest_sample.duration;
