@@ -55,9 +55,7 @@ MotionHistory::VelocityTrend MotionHistory::velocityTrend(const WindowMotion& wi
   // d_i = (v + a (t_i - t_mean)) dt_i. The line keeps the window's mean velocity v = sum / duration.
   VelocityTrend trend;
   if (window.count == 0 || window.duration <= 0.0) return trend;
-  for (std::size_t i = window.first; i < samples_.size(); ++i)
-    trend.mean_time += samples_[i].duration * samples_[i].stamp;
-  trend.mean_time /= window.duration;
+  trend.mean_time = window.duration_weighted_stamps / window.duration;
   if (window.count < 4) return trend;
   const double mean_time = trend.mean_time;
   Eigen::Vector2d numerator = Eigen::Vector2d::Zero();
@@ -103,14 +101,28 @@ void MotionHistory::expire(double stamp, const MotionClassificationParams& param
 
 WindowMotion MotionHistory::window(double since, const Eigen::Vector2d& position) const {
   WindowMotion motion;
-  motion.first = samples_.size();
   // The samples after `since`; one stamped at `since` (to within the tolerance) covers the time
-  // before it.
-  while (motion.first > 0 && samples_[motion.first - 1].stamp > since + kDurationTolerance) --motion.first;
+  // before it. The stamps only grow (a tracker resets when time goes backwards).
+  const double after = since + kDurationTolerance;
+  motion.first = static_cast<std::size_t>(
+      std::partition_point(samples_.begin(), samples_.end(),
+                           [after](const DisplacementSample& sample) { return sample.stamp <= after; }) -
+      samples_.begin());
+  // One pass over the window; `inner_duration` covers the samples between its first and last.
+  double inner_duration = 0.0, largest_squared = -1.0;
   for (std::size_t i = motion.first; i < samples_.size(); ++i) {
-    motion.sum += samples_[i].displacement;
-    motion.duration += samples_[i].duration;
-    if (samples_[i].real) ++motion.real_samples;
+    const DisplacementSample& sample = samples_[i];
+    motion.sum += sample.displacement;
+    motion.duration += sample.duration;
+    motion.duration_weighted_stamps += sample.duration * sample.stamp;
+    if (sample.real) ++motion.real_samples;
+    const double squared = sample.displacement.squaredNorm();
+    if (squared > largest_squared) {
+      largest_squared = squared;
+      motion.largest_displacement = sample.displacement;
+      motion.largest_duration = sample.duration;
+    }
+    if (i > motion.first && i + 1 < samples_.size()) inner_duration += sample.duration;
   }
   motion.count = samples_.size() - motion.first;
   if (motion.count > 0 && motion.duration > 0.0) {
@@ -127,21 +139,11 @@ WindowMotion MotionHistory::window(double since, const Eigen::Vector2d& position
       // The medians stand for the second and the last but one position.
       start = medianOfThree(at(0), at(1), at(2));
       end = medianOfThree(at(positions - 3), at(positions - 2), at(positions - 1));
-      duration = 0.0;
-      for (std::size_t i = motion.first + 1; i + 1 < samples_.size(); ++i) duration += samples_[i].duration;
+      duration = inner_duration;
     }
     motion.centroid_speed = duration > 0.0 ? (end - start).norm() / duration : 0.0;
   }
   return motion;
-}
-
-double MotionHistory::speedWithoutLargest(const WindowMotion& window) const {
-  if (window.count < 2) return 0.0;
-  std::size_t largest = window.first;
-  for (std::size_t i = window.first + 1; i < samples_.size(); ++i)
-    if (samples_[i].displacement.squaredNorm() > samples_[largest].displacement.squaredNorm()) largest = i;
-  const double duration = window.duration - samples_[largest].duration;
-  return duration > 0.0 ? (window.sum - samples_[largest].displacement).norm() / duration : 0.0;
 }
 
 CentroidFit MotionHistory::fitCentroid(const WindowMotion& window, const Eigen::Vector2d& position,

@@ -11,6 +11,7 @@ namespace {
 
 /// m, centroid of an object's valid beams in the sensor frame.
 Eigen::Vector2d objectCentroid(const ScanFeatures& features, const ScanObject& object) {
+  if (object.centroid.allFinite()) return object.centroid;
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   std::uint32_t count = 0;
   for (std::uint32_t k = object.beams.begin; k < object.beams.end; ++k) {
@@ -284,7 +285,7 @@ void ObjectTracker::classify(Track& track, double stamp, bool centroid_corrobora
   // Sliding significant points make displacements without the centroid moving: the smaller.
   object.gait_speed = std::min(gait.speed(), gait.centroid_speed);
   object.gait_duration = gait.duration;
-  object.gait_steady_speed = std::min(object.gait_speed, track.history.speedWithoutLargest(gait));
+  object.gait_steady_speed = std::min(object.gait_speed, gait.speedWithoutLargest());
 }
 
 }  // namespace laser_moving_obstacles

@@ -38,14 +38,15 @@ bool insideGapEllipse(const Point2& centre, float centre_range, const Point2& ot
   return (along / a) * (along / a) + (across / b) * (across / b) < 1.0;
 }
 
-/// Both conditions of the reconnection of two segments across a small gap.
+/// Both conditions of the reconnection of two segments across a small gap; `threshold` is the
+/// breakpoint threshold for beams that far apart.
 bool canBridgeGap(const ScanView& scan, const ScanFeatures& features, std::uint32_t end_beam,
-                  std::uint32_t start_beam, const SegmentationParams& params,
-                  const RangeNoiseModel& noise) {
+                  std::uint32_t start_beam, const BreakpointThreshold& threshold,
+                  const SegmentationParams& params, const RangeNoiseModel& noise) {
   const double angle = (start_beam - end_beam) * static_cast<double>(scan.geometry().angle_increment);
   const float r_end = scan.range(end_beam);
   const float r_start = scan.range(start_beam);
-  if (std::fabs(r_end - r_start) >= BreakpointThreshold(angle, params, noise)(std::min(r_end, r_start))) {
+  if (std::fabs(r_end - r_start) >= threshold(std::min(r_end, r_start))) {
     return false;
   }
   const Point2& p_end = features.point(end_beam);
@@ -68,9 +69,11 @@ void ScanSegmenter::segment(const ScanView& scan, const SegmentationParams& para
   std::vector<std::uint8_t>& run_used = run_used_;
   runs.clear();
   const BreakpointThreshold neighbour_threshold(scan.geometry().angle_increment, params, noise);
+  // The statuses perception stored, where it did.
+  const bool stored_status = features.beam_status.size() == scan.size();
   bool open = false;
   for (std::uint32_t beam = 0; beam < scan.size(); ++beam) {
-    if (!scan.isValid(beam)) {
+    if (stored_status ? features.beam_status[beam] != BeamStatus::Valid : !scan.isValid(beam)) {
       open = false;
       continue;
     }
@@ -90,6 +93,10 @@ void ScanSegmenter::segment(const ScanView& scan, const SegmentationParams& para
   // Chain runs across gaps of at most max_gap_beams beams (Figs. 3-5, eq. 1). What lies in the
   // gap (a chair leg in front of a wall, or no return) stays an object of its own.
   run_used.assign(runs.size(), 0);
+  // The breakpoint threshold across each gap size, beams gap + 1 apart.
+  gap_thresholds_.clear();
+  for (int gap = 0; gap <= params.max_gap_beams; ++gap)
+    gap_thresholds_.emplace_back((gap + 1) * static_cast<double>(scan.geometry().angle_increment), params, noise);
   for (std::size_t start = 0; start < runs.size(); ++start) {
     if (run_used[start]) continue;
     ScanObject object;
@@ -106,7 +113,7 @@ void ScanSegmenter::segment(const ScanView& scan, const SegmentationParams& para
         const std::uint32_t gap = runs[candidate].first - end_beam - 1;
         if (gap > static_cast<std::uint32_t>(params.max_gap_beams)) break;
         if (gap == 0 || run_used[candidate]) continue;
-        if (canBridgeGap(scan, features, end_beam, runs[candidate].first, params, noise)) {
+        if (canBridgeGap(scan, features, end_beam, runs[candidate].first, gap_thresholds_[gap], params, noise)) {
           next = candidate;
           break;
         }

@@ -166,6 +166,8 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
         vertex_positions.push_back(k);
       }
     }
+    const Eigen::Matrix<double, 5, 1>& total = sums[object.beams.size()];
+    object.centroid = Eigen::Vector2d(total[0], total[1]) / static_cast<double>(object.beams.size());
 
     candidates.clear();
     for (std::size_t i = 1; i + 1 < count; ++i) {

@@ -31,8 +31,8 @@ void StaticSurfaceCheck::remember(double stamp, const Pose2& sensor_pose, const 
   slot.stamp = stamp;
   slot.sensor_pose = sensor_pose;
   slot.geometry = features.geometry;
-  slot.ranges.resize(features.points.size());
-  for (std::size_t beam = 0; beam < features.points.size(); ++beam) slot.ranges[beam] = features.beamRange(beam);
+  slot.points = features.points;
+  slot.beam_status = features.beam_status;
 }
 
 double StaticSurfaceCheck::seenBeforeFraction(const ScanFeatures& features, const ScanObject& object,
@@ -48,7 +48,7 @@ double StaticSurfaceCheck::seenBeforeFraction(const ScanFeatures& features, cons
       break;
     }
   }
-  if (older == nullptr || older->ranges.empty() || !(older->geometry.angle_increment > 0.f)) return -1.0;
+  if (older == nullptr || older->points.empty() || !(older->geometry.angle_increment > 0.f)) return -1.0;
 
   const Pose2 older_from_current = older->sensor_pose.inverse() * sensor_pose;
   const std::size_t count = object.beams.size();
@@ -64,8 +64,8 @@ double StaticSurfaceCheck::seenBeforeFraction(const ScanFeatures& features, cons
     double nearest_difference = std::numeric_limits<double>::infinity();
     bool observed = false;
     for (long b = beam - 1; b <= beam + 1; ++b) {
-      if (b < 0 || b >= static_cast<long>(older->ranges.size())) continue;
-      const float older_range = older->ranges[static_cast<std::size_t>(b)];
+      if (b < 0 || b >= static_cast<long>(older->points.size())) continue;
+      const float older_range = rangeOfBeam(older->points, older->beam_status, static_cast<std::size_t>(b));
       // No return: the beam passed the point's place and found nothing up to range_max.
       if (older_range == std::numeric_limits<float>::infinity()) {
         observed = observed || range < older->geometry.range_max;

@@ -153,3 +153,52 @@ TEST(ScanFeaturesExtent, ExtentWithinAgreesWithTheExtentAtEveryLimit) {
   for (double limit = 0.0; limit < 2.0; limit += 0.01)
     EXPECT_EQ(features.extentWithin(object, limit), extent <= limit) << limit;
 }
+
+// The tracker takes an object's position from the centroid perception leaves in it: the mean of
+// the object's beam points.
+TEST(ScanFeaturesCentroid, PerceptionLeavesTheMeanOfEachObjectsPoints) {
+  SyntheticScanner scanner;
+  scanner.noise_sigma = 0.01;
+  scanner.seed = 4;
+  const std::vector<float> ranges =
+      scanner.scan({Shape::segment({2.0, -0.8}, {2.0, 0.8}), Shape::circle({1.0, 1.2}, 0.15)});
+  ScanPerception perception;
+  const ScanFeatures& features = perception.process(ScanView(ranges, scanner.geometry));
+  ASSERT_GE(features.objects.size(), 2u);
+  bool wall_found = false;
+  for (const ScanObject& object : features.objects) {
+    ASSERT_TRUE(object.centroid.allFinite());
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (std::uint32_t k = object.beams.begin; k < object.beams.end; ++k)
+      sum += features.point(features.segment_beams[k]).cast<double>();
+    const Eigen::Vector2d mean = sum / static_cast<double>(object.beams.size());
+    EXPECT_NEAR((object.centroid - mean).norm(), 0.0, 1e-9);
+    if (object.beams.size() > 100) {
+      wall_found = true;
+      EXPECT_NEAR(object.centroid.x(), 2.0, 0.01);
+      EXPECT_NEAR(object.centroid.y(), 0.0, 0.05);
+    }
+  }
+  EXPECT_TRUE(wall_found);
+}
+
+// Segmentation reads the beam statuses perception stored, and works them out from the ranges
+// where there are none (features made by hand): the same objects either way.
+TEST(Segmentation, SameObjectsWithAndWithoutStoredStatuses) {
+  WallScene scene(0.01, 5);
+  scene.ranges[scene.gap_start] = kNaN;
+  scene.ranges[scene.first + 10] = std::numeric_limits<float>::infinity();
+  ScanPerception perception;
+  const ScanFeatures& stored = perception.process(scene.view());
+  ScanFeatures without = stored;
+  without.beam_status.clear();
+  ScanSegmenter segmenter;
+  segmenter.segment(scene.view(), SegmentationParams(), RangeNoiseModel(), without);
+  ASSERT_EQ(without.objects.size(), stored.objects.size());
+  for (std::size_t i = 0; i < stored.objects.size(); ++i) {
+    EXPECT_EQ(without.objects[i].beams.begin, stored.objects[i].beams.begin);
+    EXPECT_EQ(without.objects[i].beams.end, stored.objects[i].beams.end);
+    EXPECT_EQ(without.objects[i].merged_gaps, stored.objects[i].merged_gaps);
+  }
+  EXPECT_EQ(without.segment_beams, stored.segment_beams);
+}

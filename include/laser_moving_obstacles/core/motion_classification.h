@@ -105,7 +105,20 @@ struct WindowMotion {
   /// m/s, of the position from the window's start to now (each end a median of three positions
   /// once the window holds six).
   double centroid_speed = 0.0;
+  /// s^2, the samples' stamps weighted by their durations, summed (their mean stamp times duration).
+  double duration_weighted_stamps = 0.0;
+  /// The largest of the samples' displacements (the oldest among equals), and its duration.
+  Eigen::Vector2d largest_displacement = Eigen::Vector2d::Zero();
+  double largest_duration = 0.0;
+
   double speed() const { return duration > 0.0 ? sum.norm() / duration : 0.0; }
+  /// m/s, of the summed displacement with the largest displacement left out: none for an object
+  /// that moved by one jump (0 for a window of fewer than two samples).
+  double speedWithoutLargest() const {
+    if (count < 2) return 0.0;
+    const double rest = duration - largest_duration;
+    return rest > 0.0 ? (sum - largest_displacement).norm() / rest : 0.0;
+  }
 };
 
 /// A straight line in time through a window's positions (its samples' start positions, then the
@@ -158,9 +171,6 @@ class MotionHistory {
                           RealSupport real_support = RealSupport::ToBecomeAndStay,
                           bool centroid_corroborates = false,
                           double intact_since = -INFINITY) const;
-  /// m/s, of the window's summed displacement with its largest displacement left out: none for an
-  /// object that moved by one jump (0 for a window of fewer than two).
-  double speedWithoutLargest(const WindowMotion& window) const;
   /// The window's positions fitted by a line in time; `position` the track's at `stamp` (s).
   /// Their scatter is taken as no less than half of `position_sigma` (m).
   CentroidFit fitCentroid(const WindowMotion& window, const Eigen::Vector2d& position, double stamp,

@@ -53,7 +53,20 @@ struct ScanObject {
   IndexRange polyline;            ///< into ScanFeatures::polyline_beams: the simplified outline
   IndexRange significant_points;  ///< into ScanFeatures::significant_points
   std::uint32_t merged_gaps = 0;  ///< small gaps bridged by the reconnection of eq. 1
+  /// m, sensor frame: the mean of the object's beam points (SignificantPointFinder, which sums
+  /// them anyway); NaN until it is known.
+  Eigen::Vector2d centroid = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
+
+/// m, what a beam saw, from the points and statuses of a scan's beams: its point's range; +inf
+/// where it returned nothing; NaN where it tells nothing (invalid, too close, or statuses unknown).
+inline float rangeOfBeam(const std::vector<Point2>& points, const std::vector<BeamStatus>& beam_status,
+                         std::size_t beam) {
+  const Point2& p = points[beam];
+  if (p.allFinite()) return p.norm();
+  const bool no_return = beam_status.size() == points.size() && beam_status[beam] == BeamStatus::NoReturn;
+  return no_return ? std::numeric_limits<float>::infinity() : std::numeric_limits<float>::quiet_NaN();
+}
 
 /// Everything the per-scan perception finds in one scan, in the sensor frame. The pools are
 /// reused from scan to scan, so a steady stream of scans allocates nothing.
@@ -77,12 +90,7 @@ struct ScanFeatures {
   const Point2& point(std::uint32_t beam) const { return points[beam]; }
   /// m, what a beam saw: its point's range; +inf where it returned nothing (free up to
   /// geometry.range_max); NaN where it tells nothing (invalid, too close, or statuses unknown).
-  float beamRange(std::size_t beam) const {
-    const Point2& p = points[beam];
-    if (p.allFinite()) return p.norm();
-    const bool no_return = beam_status.size() == points.size() && beam_status[beam] == BeamStatus::NoReturn;
-    return no_return ? std::numeric_limits<float>::infinity() : std::numeric_limits<float>::quiet_NaN();
-  }
+  float beamRange(std::size_t beam) const { return rangeOfBeam(points, beam_status, beam); }
   /// Whether an object takes the scan's first or last beam: it may go on beyond the field of view,
   /// and a turning sensor shows more or less of it.
   bool cutByScanEdge(const ScanObject& object) const {

@@ -55,6 +55,7 @@ class ScanSegmenter {
   };
   std::vector<BeamRun> runs_;
   std::vector<std::uint8_t> run_used_;
+  std::vector<BreakpointThreshold> gap_thresholds_;  // by gap size in beams
 };
 
 }  // namespace laser_moving_obstacles

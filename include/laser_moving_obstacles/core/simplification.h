@@ -2,6 +2,7 @@
 
 #include "laser_moving_obstacles/core/scan_features.h"
 #include <cmath>
+#include <vector>
 
 namespace laser_moving_obstacles {
 
@@ -19,7 +20,15 @@ struct SimplificationParams {
   double min_leg_length = 0.08;
 };
 
-/// Fills features.polyline_beams and features.objects[].polyline from the segments.
-void simplifyObjects(const SimplificationParams& params, ScanFeatures& features);
+/// Reduces each object's beams to the vertices of a polyline. Keeps its working buffer between
+/// scans.
+class PolylineSimplifier {
+ public:
+  /// Fills features.polyline_beams and features.objects[].polyline from the segments.
+  void simplify(const SimplificationParams& params, ScanFeatures& features);
+
+ private:
+  std::vector<Point2> object_points_;
+};
 
 }  // namespace laser_moving_obstacles

@@ -41,7 +41,9 @@ class StaticSurfaceCheck {
     double stamp = 0.0;
     Pose2 sensor_pose;
     ScanGeometry geometry;
-    std::vector<float> ranges;  // per beam, NaN where invalid
+    // Per beam, as in ScanFeatures (copied whole: a range is only worked out where it is checked).
+    std::vector<Point2> points;
+    std::vector<BeamStatus> beam_status;
   };
   std::vector<RememberedScan> scans_;  // ring buffer, oldest at head_
   std::size_t head_ = 0, count_ = 0;
