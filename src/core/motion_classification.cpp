@@ -108,21 +108,31 @@ WindowMotion MotionHistory::window(double since, const Eigen::Vector2d& position
       std::partition_point(samples_.begin(), samples_.end(),
                            [after](const DisplacementSample& sample) { return sample.stamp <= after; }) -
       samples_.begin());
-  // One pass over the window; `inner_duration` covers the samples between its first and last.
-  double inner_duration = 0.0, largest_squared = -1.0;
-  for (std::size_t i = motion.first; i < samples_.size(); ++i) {
-    const DisplacementSample& sample = samples_[i];
-    motion.sum += sample.displacement;
-    motion.duration += sample.duration;
-    motion.duration_weighted_stamps += sample.duration * sample.stamp;
-    if (sample.real) ++motion.real_samples;
+  // One pass over the window, in locals that stay in registers.
+  const DisplacementSample* samples = samples_.data();
+  const std::size_t size = samples_.size();
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  double duration_sum = 0.0, weighted_stamps = 0.0, largest_squared = -1.0;
+  std::size_t real_samples = 0, largest = motion.first;
+  for (std::size_t i = motion.first; i < size; ++i) {
+    const DisplacementSample& sample = samples[i];
+    sum += sample.displacement;
+    duration_sum += sample.duration;
+    weighted_stamps += sample.duration * sample.stamp;
+    real_samples += sample.real ? 1 : 0;
     const double squared = sample.displacement.squaredNorm();
     if (squared > largest_squared) {
       largest_squared = squared;
-      motion.largest_displacement = sample.displacement;
-      motion.largest_duration = sample.duration;
+      largest = i;
     }
-    if (i > motion.first && i + 1 < samples_.size()) inner_duration += sample.duration;
+  }
+  motion.sum = sum;
+  motion.duration = duration_sum;
+  motion.duration_weighted_stamps = weighted_stamps;
+  motion.real_samples = real_samples;
+  if (largest < size) {
+    motion.largest_displacement = samples[largest].displacement;
+    motion.largest_duration = samples[largest].duration;
   }
   motion.count = samples_.size() - motion.first;
   if (motion.count > 0 && motion.duration > 0.0) {
@@ -139,7 +149,8 @@ WindowMotion MotionHistory::window(double since, const Eigen::Vector2d& position
       // The medians stand for the second and the last but one position.
       start = medianOfThree(at(0), at(1), at(2));
       end = medianOfThree(at(positions - 3), at(positions - 2), at(positions - 1));
-      duration = inner_duration;
+      duration = 0.0;
+      for (std::size_t i = motion.first + 1; i + 1 < size; ++i) duration += samples[i].duration;
     }
     motion.centroid_speed = duration > 0.0 ? (end - start).norm() / duration : 0.0;
   }

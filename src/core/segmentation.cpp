@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace laser_moving_obstacles {
 
@@ -80,8 +81,10 @@ void ScanSegmenter::segment(const ScanView& scan, const SegmentationParams& para
     if (open) {
       const std::uint32_t previous = beam - 1;
       const double range = std::min(scan.range(previous), scan.range(beam));
-      const double distance = (features.point(beam) - features.point(previous)).norm();
-      if (distance <= neighbour_threshold(range)) {
+      // Compared squared, without a square root per beam (the threshold is not negative).
+      const double distance_squared = (features.point(beam) - features.point(previous)).squaredNorm();
+      const double threshold = neighbour_threshold(range);
+      if (distance_squared <= threshold * threshold) {
         runs.back().last = beam;
         continue;
       }
@@ -104,9 +107,10 @@ void ScanSegmenter::segment(const ScanView& scan, const SegmentationParams& para
     std::size_t current = start;
     for (;;) {
       run_used[current] = 1;
-      for (std::uint32_t beam = runs[current].first; beam <= runs[current].last; ++beam) {
-        features.segment_beams.push_back(beam);
-      }
+      const std::size_t run_begin = features.segment_beams.size();
+      features.segment_beams.resize(run_begin + runs[current].last - runs[current].first + 1);
+      std::iota(features.segment_beams.begin() + static_cast<long>(run_begin), features.segment_beams.end(),
+                runs[current].first);
       const std::uint32_t end_beam = runs[current].last;
       std::size_t next = runs.size();
       for (std::size_t candidate = current + 1; candidate < runs.size(); ++candidate) {

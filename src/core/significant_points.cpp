@@ -61,15 +61,17 @@ struct FittedLine {
 FittedLine fitLine(const std::vector<Eigen::Matrix<double, 5, 1>>& sums, std::size_t first,
                    std::size_t last, const Point2& from, const Point2& towards) {
   const Eigen::Matrix<double, 5, 1> s = sums[last + 1] - sums[first];
-  const double n = static_cast<double>(last + 1 - first);
-  const double mx = s[0] / n, my = s[1] / n;
-  const double cxx = s[2] / n - mx * mx, cxy = s[3] / n - mx * my, cyy = s[4] / n - my * my;
+  const double inverse_n = 1.0 / static_cast<double>(last + 1 - first);  // one division, not five
+  const double mx = s[0] * inverse_n, my = s[1] * inverse_n;
+  const double cxx = s[2] * inverse_n - mx * mx, cxy = s[3] * inverse_n - mx * my,
+               cyy = s[4] * inverse_n - my * my;
   // Principal axis of the 2x2 covariance, in closed form.
   const double half_difference = 0.5 * (cxx - cyy);
   const double largest = 0.5 * (cxx + cyy) + std::sqrt(half_difference * half_difference + cxy * cxy);
   Eigen::Vector2d direction = (cxx >= cyy) ? Eigen::Vector2d(largest - cyy, cxy) : Eigen::Vector2d(cxy, largest - cxx);
   const double norm = direction.norm();
-  direction = norm > 0.0 ? Eigen::Vector2d(direction / norm) : Eigen::Vector2d((towards - from).cast<double>().normalized());
+  direction = norm > 0.0 ? Eigen::Vector2d(direction * (1.0 / norm))
+                         : Eigen::Vector2d((towards - from).cast<double>().normalized());
   if (direction.dot((towards - from).cast<double>()) < 0.0) direction = -direction;
   return {Eigen::Vector2d(mx, my), direction};
 }
@@ -154,20 +156,26 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
     // Running sums of x, y, xx, xy, yy over the object's beams, and where each vertex lies among
     // them, for the line fits of the legs.
     const std::uint32_t* beams = features.segment_beams.data() + object.beams.begin;
-    sums.resize(object.beams.size() + 1);
-    sums[0].setZero();
-    vertex_positions.clear();
-    for (std::size_t k = 0; k < object.beams.size(); ++k) {
-      const Eigen::Vector2d p = features.point(beams[k]).cast<double>();
-      Eigen::Matrix<double, 5, 1> term;
-      term << p.x(), p.y(), p.x() * p.x(), p.x() * p.y(), p.y() * p.y();
-      sums[k + 1] = sums[k] + term;
-      if (vertex_positions.size() < count && beams[k] == vertices[vertex_positions.size()]) {
-        vertex_positions.push_back(k);
+    // The vertices are some of the object's beams, in the same order.
+    const std::size_t beam_count = object.beams.size();
+    sums.resize(beam_count + 1);
+    vertex_positions.resize(count);
+    {
+      const Point2* points = features.points.data();
+      Eigen::Matrix<double, 5, 1>* sum = sums.data();
+      std::size_t* vertex_position = vertex_positions.data();
+      sum[0].setZero();
+      std::size_t vertex = 0;
+      for (std::size_t k = 0; k < beam_count; ++k) {
+        const double x = points[beams[k]].x(), y = points[beams[k]].y();
+        Eigen::Matrix<double, 5, 1> term;
+        term << x, y, x * x, x * y, y * y;
+        sum[k + 1] = sum[k] + term;
+        if (vertex < count && beams[k] == vertices[vertex]) vertex_position[vertex++] = k;
       }
     }
-    const Eigen::Matrix<double, 5, 1>& total = sums[object.beams.size()];
-    object.centroid = Eigen::Vector2d(total[0], total[1]) / static_cast<double>(object.beams.size());
+    const Eigen::Matrix<double, 5, 1>& total = sums[beam_count];
+    object.centroid = Eigen::Vector2d(total[0], total[1]) / static_cast<double>(beam_count);
 
     candidates.clear();
     for (std::size_t i = 1; i + 1 < count; ++i) {
