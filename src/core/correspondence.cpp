@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <nanoflann.hpp>
 
 namespace laser_moving_obstacles {
@@ -22,13 +23,50 @@ struct PointCloudAdaptor {
   }
 };
 
-// knnSearch(query, k, indices, squared distances) and the constructor flags are the same in
-// nanoflann 1.4 (Debian 12) and 1.7 (Debian 13); only SearchParams/SearchParameters differ, which
-// this file does not use.
+// The constructor flags are the same in nanoflann 1.4 (Debian 12) and 1.7 (Debian 13); the search
+// parameters of findNeighbors are SearchParams in 1.4 and SearchParameters (defaulted) from 1.5.
 using KdTreeIndex = nanoflann::KDTreeSingleIndexAdaptor<
     nanoflann::L2_Simple_Adaptor<float, PointCloudAdaptor>, PointCloudAdaptor, 2, std::uint32_t>;
 
 constexpr std::size_t kNeighbours = 2;  // Fig. 21: the two closest points
+
+/// A nanoflann result set: the kNeighbours nearest points within the gate, nearest first. The
+/// gate bounds the search from the start, so the tree's branches beyond it are never visited.
+/// nanoflann 1.4 and 1.7 ask the same of it (worstDist, addPoint, full; 1.7 also sort).
+class NearestWithinGate {
+ public:
+  using DistanceType = float;
+
+  /// Points at up to `gate_squared` (m^2) count.
+  explicit NearestWithinGate(float gate_squared)
+      : bound_(std::nextafter(gate_squared, std::numeric_limits<float>::infinity())) {}
+
+  std::size_t size() const { return count_; }
+  bool full() const { return count_ == kNeighbours; }
+  /// Only nearer points are offered (nanoflann keeps those strictly below it).
+  DistanceType worstDist() const { return full() ? distances_[kNeighbours - 1] : bound_; }
+  template <typename Index>
+  bool addPoint(DistanceType distance, Index index) {
+    if (!(distance < worstDist())) return true;
+    std::size_t slot = count_ < kNeighbours ? count_++ : kNeighbours - 1;
+    for (; slot > 0 && distances_[slot - 1] > distance; --slot) {
+      distances_[slot] = distances_[slot - 1];
+      indices_[slot] = indices_[slot - 1];
+    }
+    distances_[slot] = distance;
+    indices_[slot] = static_cast<std::uint32_t>(index);
+    return true;  // go on searching
+  }
+  void sort() {}  // kept in order
+  std::uint32_t index(std::size_t k) const { return indices_[k]; }
+  DistanceType distance(std::size_t k) const { return distances_[k]; }
+
+ private:
+  DistanceType bound_;
+  std::size_t count_ = 0;
+  std::uint32_t indices_[kNeighbours] = {};
+  DistanceType distances_[kNeighbours] = {};
+};
 
 /// 0: an object's first end, 1: its last end, 2: a point inside its outline.
 int roleOf(SignificantPointKind kind) {
@@ -74,20 +112,21 @@ const std::vector<SignificantPointPair>& SignificantPointMatcher::match(
   tree_->index.buildIndex();
 
   const float gate_squared = static_cast<float>(gate_distance * gate_distance);
-  std::uint32_t neighbour_index[kNeighbours];
-  float neighbour_distance_squared[kNeighbours];
   for (std::size_t c = 0; c < current.size(); ++c) {
     const Point2& query = current[c].position;
-    const std::size_t found = tree_->index.knnSearch(query.data(), kNeighbours, neighbour_index,
-                                                     neighbour_distance_squared);
-    for (std::size_t k = 0; k < found; ++k) {
-      if (!(neighbour_distance_squared[k] <= gate_squared)) continue;
-      if (roles == PointRoles::Same && roleOf(previous[neighbour_index[k]].kind) != roleOf(current[c].kind))
-        continue;
+    NearestWithinGate nearest(gate_squared);
+#if NANOFLANN_VERSION >= 0x150
+    tree_->index.findNeighbors(nearest, query.data());
+#else
+    tree_->index.findNeighbors(nearest, query.data(), nanoflann::SearchParams());
+#endif
+    for (std::size_t k = 0; k < nearest.size(); ++k) {
+      const std::uint32_t neighbour = nearest.index(k);
+      if (roles == PointRoles::Same && roleOf(previous[neighbour].kind) != roleOf(current[c].kind)) continue;
       SignificantPointPair pair;
-      pair.previous = neighbour_index[k];
+      pair.previous = neighbour;
       pair.current = static_cast<std::uint32_t>(c);
-      pair.distance = std::sqrt(neighbour_distance_squared[k]);
+      pair.distance = std::sqrt(nearest.distance(k));
       candidates_.push_back(pair);
     }
   }

@@ -162,6 +162,20 @@ TEST(SignificantPointMatcher, AgreesWithABruteForceReferenceOnRandomPoints) {
   }
 }
 
+TEST(SignificantPointMatcher, APointRightAtTheGateIsPairedAndOneBeyondIsNot) {
+  // The gate bounds the tree search itself; a pair at exactly the gate distance still counts.
+  const auto previous = pointsAt({{0.0, 0.0}, {5.0, 0.0}});
+  const auto at_gate = pointsAt({{0.25, 0.0}, {5.0, 0.5}});
+  SignificantPointMatcher matcher;
+  const auto& pairs = matcher.match(previous, Pose2(), at_gate, 0.25, PointRoles::Any);
+  ASSERT_EQ(pairs.size(), 1u);
+  EXPECT_EQ(pairs[0].previous, 0u);
+  EXPECT_EQ(pairs[0].current, 0u);
+  EXPECT_FLOAT_EQ(pairs[0].distance, 0.25f);
+  const auto beyond = pointsAt({{0.2501, 0.0}, {5.0, 0.5}});
+  EXPECT_TRUE(matcher.match(previous, Pose2(), beyond, 0.25, PointRoles::Any).empty());
+}
+
 TEST(SignificantPointMatcher, EmptyScansGiveNoPairs) {
   const auto points = pointsAt({{1.0, 0.0}, {2.0, 0.0}});
   SignificantPointMatcher matcher;
