@@ -43,7 +43,7 @@ const ScanFeatures& ScanPerception::process(const ScanView& input) {
   updateBeamDirections(scan);
   computePoints(scan);
   segmenter_.segment(scan, params_.segmentation, params_.noise, features_);
-  simplifier_.simplify(params_.simplification, features_);
+  simplifyObjects(params_.simplification, features_);
   significant_point_finder_.find(scan, params_.significant_points, params_.noise, features_);
   return features_;
 }

@@ -69,7 +69,12 @@ void ScanSegmenter::segment(const ScanView& scan, const SegmentationParams& para
   std::vector<BeamRun>& runs = runs_;
   std::vector<std::uint8_t>& run_used = run_used_;
   runs.clear();
-  const BreakpointThreshold neighbour_threshold(scan.geometry().angle_increment, params, noise);
+  // The breakpoint threshold of beams gap + 1 apart, for every gap size up to max_gap_beams; gap 0
+  // is neighbouring beams.
+  gap_thresholds_.clear();
+  for (int gap = 0; gap <= params.max_gap_beams; ++gap)
+    gap_thresholds_.emplace_back((gap + 1) * static_cast<double>(scan.geometry().angle_increment), params, noise);
+  const BreakpointThreshold& neighbour_threshold = gap_thresholds_[0];
   // The statuses perception stored, where it did.
   const bool stored_status = features.beam_status.size() == scan.size();
   bool open = false;
@@ -96,10 +101,6 @@ void ScanSegmenter::segment(const ScanView& scan, const SegmentationParams& para
   // Chain runs across gaps of at most max_gap_beams beams (Figs. 3-5, eq. 1). What lies in the
   // gap (a chair leg in front of a wall, or no return) stays an object of its own.
   run_used.assign(runs.size(), 0);
-  // The breakpoint threshold across each gap size, beams gap + 1 apart.
-  gap_thresholds_.clear();
-  for (int gap = 0; gap <= params.max_gap_beams; ++gap)
-    gap_thresholds_.emplace_back((gap + 1) * static_cast<double>(scan.geometry().angle_increment), params, noise);
   for (std::size_t start = 0; start < runs.size(); ++start) {
     if (run_used[start]) continue;
     ScanObject object;

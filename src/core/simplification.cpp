@@ -11,9 +11,10 @@ namespace {
 /// forwards as the candidate does, so walking an object costs O(beams).
 class LegTracker {
  public:
-  LegTracker(const Point2* points, std::size_t count, int min_beams, double min_length)
-      : points_(points), count_(count), span_(static_cast<std::size_t>(std::max(min_beams, 1))),
-        min_length_squared_(min_length * min_length) {}
+  LegTracker(const std::uint32_t* beams, std::size_t count, int min_beams, double min_length,
+             const ScanFeatures& features)
+      : beams_(beams), count_(count), span_(static_cast<std::size_t>(std::max(min_beams, 1))),
+        min_length_squared_(min_length * min_length), features_(features) {}
 
   /// Start of the leg that arrives at `to`: the last kept point `anchor` (or `to - span` if
   /// nearer), or the nearest earlier beam from which the leg is at least min_length long.
@@ -35,12 +36,13 @@ class LegTracker {
 
  private:
   bool longEnough(std::size_t a, std::size_t b) const {
-    return (points_[b] - points_[a]).squaredNorm() >= min_length_squared_;
+    return (features_.point(beams_[b]) - features_.point(beams_[a])).squaredNorm() >= min_length_squared_;
   }
 
-  const Point2* points_;
+  const std::uint32_t* beams_;
   std::size_t count_, span_;
   double min_length_squared_;
+  const ScanFeatures& features_;
   std::size_t back_ = 0, ahead_ = 0;
 };
 
@@ -55,7 +57,7 @@ class LegTracker {
 // point is dropped while the turn is below p and fewer than M points have been dropped in a row.
 // Eq. 5 averages the direction over m beams: here each leg spans at least m beams, and at least
 // min_leg_length metres, so that range noise on closely spaced beams does not count as a turn.
-void PolylineSimplifier::simplify(const SimplificationParams& params, ScanFeatures& features) {
+void simplifyObjects(const SimplificationParams& params, ScanFeatures& features) {
   features.polyline_beams.clear();
   const float cos_threshold = static_cast<float>(std::cos(std::min(params.angle_threshold, 0.5 * M_PI)));
   const float cos_threshold_squared = cos_threshold * cos_threshold;
@@ -63,22 +65,18 @@ void PolylineSimplifier::simplify(const SimplificationParams& params, ScanFeatur
     object.polyline.begin = static_cast<std::uint32_t>(features.polyline_beams.size());
     const std::uint32_t* beams = features.segment_beams.data() + object.beams.begin;
     const std::size_t count = object.beams.size();
-    // The object's points side by side: the legs are measured several times per beam.
-    object_points_.resize(count);
-    for (std::size_t i = 0; i < count; ++i) object_points_[i] = features.point(beams[i]);
-    const Point2* points = object_points_.data();
     features.polyline_beams.push_back(beams[0]);
     std::size_t anchor = 0;  // last kept point
     int skipped = 0;
-    LegTracker legs(points, count, params.angle_beams, params.min_leg_length);
+    LegTracker legs(beams, count, params.angle_beams, params.min_leg_length, features);
     for (std::size_t i = 1; i + 1 < count; ++i) {
       bool keep = skipped >= params.max_skipped;
       if (!keep) {
         const std::size_t start = legs.backwardStart(i, anchor);
         const std::size_t end = legs.forwardEnd(i);
-        const Point2& here = points[i];
-        const Point2 arriving = here - points[start];
-        const Point2 leaving = points[end] - here;
+        const Point2& here = features.point(beams[i]);
+        const Point2 arriving = here - features.point(beams[start]);
+        const Point2 leaving = features.point(beams[end]) - here;
         // turn < p  <=>  cos(turn) > cos(p), squared to spare the square roots (p < 90 deg)
         const float dot = arriving.dot(leaving);
         keep = dot <= 0.f || dot * dot <= cos_threshold_squared * arriving.squaredNorm() * leaving.squaredNorm();

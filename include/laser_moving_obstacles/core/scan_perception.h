@@ -42,7 +42,6 @@ class ScanPerception {
 
   PerceptionParams params_;
   ScanSegmenter segmenter_;
-  PolylineSimplifier simplifier_;
   SignificantPointFinder significant_point_finder_;
   ScanFeatures features_;
   std::vector<Point2> beam_directions_;  // unit vectors, one per beam

@@ -2,7 +2,6 @@
 
 #include "laser_moving_obstacles/core/scan_features.h"
 #include <cmath>
-#include <vector>
 
 namespace laser_moving_obstacles {
 
@@ -20,15 +19,7 @@ struct SimplificationParams {
   double min_leg_length = 0.08;
 };
 
-/// Reduces each object's beams to the vertices of a polyline. Keeps its working buffer between
-/// scans.
-class PolylineSimplifier {
- public:
-  /// Fills features.polyline_beams and features.objects[].polyline from the segments.
-  void simplify(const SimplificationParams& params, ScanFeatures& features);
-
- private:
-  std::vector<Point2> object_points_;
-};
+/// Fills features.polyline_beams and features.objects[].polyline from the segments.
+void simplifyObjects(const SimplificationParams& params, ScanFeatures& features);
 
 }  // namespace laser_moving_obstacles
