@@ -85,6 +85,9 @@ std::string describeDetectorParamsProblem(const DetectorParams& params) {
                 "static_surface_fraction", d.static_surface_fraction, "must be in (0, 1] (above 1: never)");
   check.require(nonNegative(d.static_surface_tolerance), "static_surface_tolerance",
                 d.static_surface_tolerance, "must be >= 0 m");
+  check.require(std::isfinite(d.free_space_entry_fraction) && d.free_space_entry_fraction > 0.0,
+                "free_space_entry_fraction", d.free_space_entry_fraction, "must be in (0, 1] (above 1: never)");
+  check.require(positive(d.free_space_entry_age), "free_space_entry_age", d.free_space_entry_age, "must be > 0 s");
 
   const ObjectTrackerParams& t = d.tracker;
   check.require(t.paper_min_observations >= 1, "paper_min_observations", t.paper_min_observations, "must be >= 1");

@@ -4,12 +4,18 @@
 #include <chrono>
 #include <cmath>
 
+#include "laser_moving_obstacles/core/durations.h"
+
 namespace laser_moving_obstacles {
 
 namespace {
 
 /// s, the static-surface check never compares with a scan more recent than this.
 constexpr double kMinStaticSurfaceAge = 0.1;
+
+/// Points of an object whose places the earlier scan must have seen for its free-space entry to
+/// count: a sliver of one or two beams is too easily a mixed pixel.
+constexpr std::size_t kMinFreeSpaceEntryPoints = 3;
 
 using Clock = std::chrono::steady_clock;
 
@@ -77,6 +83,26 @@ void MotionDetector::checkStaticSurfaces(const ScanFeatures& features, double st
   }
 }
 
+// A track that now lies where a scan a moment ago saw through to something farther has moved
+// there: nothing static enters space seen empty. This tells a leg's swing, or a person coming out
+// from the line of the other leg, within free_space_entry_age, before its displacements have
+// covered min_observation_time. The track must be older than that scan, so that it was there to
+// be seen: an object that has just come into view (a panel seen edge-on until then) may lie
+// where that scan looked past it. The report is for this scan; the track's own state is unchanged.
+void MotionDetector::reportFreeSpaceEntries(const ScanFeatures& features, double stamp) {
+  if (!(params_.free_space_entry_fraction <= 1.0)) return;
+  for (TrackedObject& object : result_.objects) {
+    if (object.state == ObstacleState::Moving) continue;
+    if (!exceeds(stamp - object.first_seen, params_.free_space_entry_age)) continue;
+    const ScanObject& scan_object = features.objects[object.object];
+    if (features.cutByScanEdge(scan_object)) continue;  // a turning sensor shows more or less of it
+    const double fraction = static_surfaces_.seenFreeFraction(
+        features, scan_object, result_.odometry.pose, stamp, params_.free_space_entry_age,
+        params_.static_surface_tolerance, params_.range_noise, kMinFreeSpaceEntryPoints);
+    if (fraction >= params_.free_space_entry_fraction) object.state = ObstacleState::Moving;
+  }
+}
+
 const DetectionResult& MotionDetector::process(const ScanFeatures& features, double stamp,
                                                const std::optional<Pose2>& prior_motion) {
   result_.reset = DetectorReset::None;
@@ -121,6 +147,7 @@ const DetectionResult& MotionDetector::process(const ScanFeatures& features, dou
   result_.objects = tracker_.update(stamp, result_.odometry.pose, features, previous_points_, pairs,
                                     displacements);
   if (params_.tracker.mode == ClassificationMode::RateIndependent) {
+    reportFreeSpaceEntries(features, stamp);
     checkStaticSurfaces(features, stamp, false);
     groups_.update(stamp, features, params_.tracker, result_.objects);
     checkStaticSurfaces(features, stamp, true);
@@ -131,7 +158,8 @@ const DetectionResult& MotionDetector::process(const ScanFeatures& features, dou
     hidden_.reset();
     result_.hidden_objects.clear();
   }
-  const double memory = std::max(params_.tracker.window_duration, params_.tracker.gait_cycle_duration);
+  const double memory = std::max({params_.tracker.window_duration, params_.tracker.gait_cycle_duration,
+                                  params_.free_space_entry_age});
   static_surfaces_.remember(stamp, result_.odometry.pose, features, memory);
   result_.moving_beams.clear();
   for (const TrackedObject& object : result_.objects) {

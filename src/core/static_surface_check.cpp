@@ -35,53 +35,103 @@ void StaticSurfaceCheck::remember(double stamp, const Pose2& sensor_pose, const 
   slot.beam_status = features.beam_status;
 }
 
-double StaticSurfaceCheck::seenBeforeFraction(const ScanFeatures& features, const ScanObject& object,
-                                              const Pose2& sensor_pose, double stamp, double age,
-                                              double tolerance, const RangeNoiseModel& noise,
-                                              std::size_t max_checks) const {
-  // The newest scan at least `age` older.
-  const RememberedScan* older = nullptr;
+const StaticSurfaceCheck::RememberedScan* StaticSurfaceCheck::newestOlderThan(double stamp, double age) const {
   for (std::size_t k = count_; k-- > 0;) {
     const RememberedScan& candidate = scans_[(head_ + k) % scans_.size()];
     if (exceeds(stamp - candidate.stamp, age)) {
-      older = &candidate;
-      break;
+      if (candidate.points.empty() || !(candidate.geometry.angle_increment > 0.f)) return nullptr;
+      return &candidate;
     }
   }
-  if (older == nullptr || older->points.empty() || !(older->geometry.angle_increment > 0.f)) return -1.0;
+  return nullptr;
+}
 
-  const Pose2 older_from_current = older->sensor_pose.inverse() * sensor_pose;
+namespace {
+
+/// Whether every beam of a scan that passes within `lateral` (m) of a place at `range` and `bearing`
+/// (its sensor frame) returned from more than `radial` (m) beyond it. No return tells nothing
+/// here: a dark surface, or one seen at a grazing angle, may return nothing and then be seen.
+bool seenEmptyAround(const std::vector<Point2>& points, const std::vector<BeamStatus>& beam_status,
+                     const ScanGeometry& geometry, double range, double bearing, double lateral, double radial) {
+  if (!(range > lateral)) return false;
+  const double half_width = std::asin(lateral / range);
+  const double first = std::floor((bearing - half_width - geometry.angle_min) / geometry.angle_increment);
+  const double last = std::ceil((bearing + half_width - geometry.angle_min) / geometry.angle_increment);
+  if (first < 0.0 || last > static_cast<double>(points.size()) - 1.0) return false;
+  const float beyond = static_cast<float>(range + radial);
+  for (std::size_t b = static_cast<std::size_t>(first); b <= static_cast<std::size_t>(last); ++b) {
+    const float beam_range = rangeOfBeam(points, beam_status, b);
+    if (!(std::isfinite(beam_range) && beam_range > beyond)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+StaticSurfaceCheck::PlaceCounts StaticSurfaceCheck::countPlaces(const RememberedScan& older,
+                                                               const ScanFeatures& features,
+                                                               const ScanObject& object, const Pose2& sensor_pose,
+                                                               double tolerance, const RangeNoiseModel& noise,
+                                                               std::size_t max_checks, bool count_free) {
+  const Pose2 older_from_current = older.sensor_pose.inverse() * sensor_pose;
   const std::size_t count = object.beams.size();
   const std::size_t step = std::max<std::size_t>(1, (count + max_checks - 1) / std::max<std::size_t>(1, max_checks));
-  std::size_t seen = 0, checked = 0;
+  PlaceCounts counts;
   for (std::size_t i = 0; i < count; i += step) {
     const Point2& point = features.point(features.segment_beams[object.beams.begin + i]);
     const Eigen::Vector2d in_older = older_from_current.transform(point.cast<double>());
     const double range = in_older.norm();
     const double bearing = std::atan2(in_older.y(), in_older.x());
-    const long beam = std::lround((bearing - older->geometry.angle_min) / older->geometry.angle_increment);
+    const long beam = std::lround((bearing - older.geometry.angle_min) / older.geometry.angle_increment);
+    const double margin = tolerance + 3.0 * std::sqrt(2.0) * noise.sigma(range);
     // The two beams around the bearing, so that the point falls between them.
     double nearest_difference = std::numeric_limits<double>::infinity();
     bool observed = false;
     for (long b = beam - 1; b <= beam + 1; ++b) {
-      if (b < 0 || b >= static_cast<long>(older->points.size())) continue;
-      const float older_range = rangeOfBeam(older->points, older->beam_status, static_cast<std::size_t>(b));
+      if (b < 0 || b >= static_cast<long>(older.points.size())) continue;
+      const float older_range = rangeOfBeam(older.points, older.beam_status, static_cast<std::size_t>(b));
       // No return: the beam passed the point's place and found nothing up to range_max.
       if (older_range == std::numeric_limits<float>::infinity()) {
-        observed = observed || range < older->geometry.range_max;
+        observed = observed || range < older.geometry.range_max;
         continue;
       }
       if (!std::isfinite(older_range)) continue;
       // A return well in front of the point: it was hidden then, nothing is known.
-      if (older_range < range - tolerance - 3.0 * std::sqrt(2.0) * noise.sigma(range)) continue;
+      if (older_range < range - margin) continue;
       observed = true;
       nearest_difference = std::min(nearest_difference, std::fabs(older_range - range));
     }
     if (!observed) continue;
-    ++checked;
-    if (nearest_difference <= tolerance + 3.0 * std::sqrt(2.0) * noise.sigma(range)) ++seen;
+    ++counts.checked;
+    if (nearest_difference <= margin) {
+      ++counts.surface;
+    } else if (count_free && seenEmptyAround(older.points, older.beam_status, older.geometry, range, bearing,
+                                             tolerance, margin)) {
+      ++counts.free;
+    }
   }
-  return checked == 0 ? -1.0 : static_cast<double>(seen) / static_cast<double>(checked);
+  return counts;
+}
+
+double StaticSurfaceCheck::seenBeforeFraction(const ScanFeatures& features, const ScanObject& object,
+                                              const Pose2& sensor_pose, double stamp, double age,
+                                              double tolerance, const RangeNoiseModel& noise,
+                                              std::size_t max_checks) const {
+  const RememberedScan* older = newestOlderThan(stamp, age);
+  if (older == nullptr) return -1.0;
+  const PlaceCounts counts = countPlaces(*older, features, object, sensor_pose, tolerance, noise, max_checks, false);
+  return counts.checked == 0 ? -1.0 : static_cast<double>(counts.surface) / static_cast<double>(counts.checked);
+}
+
+double StaticSurfaceCheck::seenFreeFraction(const ScanFeatures& features, const ScanObject& object,
+                                            const Pose2& sensor_pose, double stamp, double age, double tolerance,
+                                            const RangeNoiseModel& noise, std::size_t min_checked,
+                                            std::size_t max_checks) const {
+  const RememberedScan* older = newestOlderThan(stamp, age);
+  if (older == nullptr) return -1.0;
+  const PlaceCounts counts = countPlaces(*older, features, object, sensor_pose, tolerance, noise, max_checks, true);
+  if (counts.checked == 0 || counts.checked < min_checked) return -1.0;
+  return static_cast<double>(counts.free) / static_cast<double>(counts.checked);
 }
 
 }  // namespace laser_moving_obstacles

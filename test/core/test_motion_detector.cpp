@@ -147,6 +147,52 @@ ScanFeatures roomFeatures(ScanPerception& perception, const SyntheticScanner& sc
   return perception.process(ScanView(ranges, scanner.geometry));
 }
 
+/// s from the start of a leg's swing (a 6 cm post that sets off sideways at 2 m/s, seen by the
+/// standing robot) to its first MOVING report; +inf when never. `false_moving`: MOVING reports
+/// elsewhere, summed over the scans.
+double swingLatency(const MotionDetectorParams& params, int& false_moving) {
+  SyntheticScanner scanner;
+  scanner.noise_sigma = 0.01;
+  ScanPerception perception;
+  MotionDetector detector(params);
+  const Pose2 sensor(-2.5, 0.3, 0.0);
+  false_moving = 0;
+  for (int scan = 0; scan <= static_cast<int>(2.0 * kRate); ++scan) {
+    const double t = scan / kRate;
+    const Eigen::Vector2d leg(0.5, -1.8 + (t > kOnset ? 2.0 * (t - kOnset) : 0.0));
+    std::vector<Shape> world = furnishedRoom();
+    world.push_back(Shape::circle(leg, 0.06));
+    scanner.seed = static_cast<unsigned>(scan + 1);
+    const std::vector<float> ranges = scanner.scan(seenFrom(world, sensor));
+    const DetectionResult& detection = detector.process(perception.process(ScanView(ranges, scanner.geometry)), t);
+    const Eigen::Vector2d leg_in_odom = sensor.inverse().transform(leg);
+    for (const TrackedObject& object : detection.objects) {
+      if (object.state != ObstacleState::Moving) continue;
+      if ((object.position - leg_in_odom).norm() > 0.2) {
+        ++false_moving;
+      } else if (t <= kOnset) {
+        ++false_moving;
+      } else {
+        return t - kOnset;
+      }
+    }
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+TEST(MotionDetector, ALegEnteringSpaceSeenEmptyIsMovingBeforeItsDisplacementsTellIt) {
+  MotionDetectorParams without;
+  without.free_space_entry_fraction = 2.0;  // never
+  int false_with = 0, false_without = 0;
+  const double with_rule = swingLatency(MotionDetectorParams(), false_with);
+  const double without_rule = swingLatency(without, false_without);
+  EXPECT_EQ(false_with, 0);
+  EXPECT_EQ(false_without, 0);
+  // One free_space_entry_age after the swing starts it has left the place the scan saw it in.
+  EXPECT_LE(with_rule, MotionDetectorParams().free_space_entry_age + 0.05);
+  EXPECT_LT(with_rule, without_rule);
+}
+
 TEST(MotionDetector, TimeGoingBackwardsResetsAndADuplicateStampIsSkipped) {
   SyntheticScanner scanner;
   ScanPerception perception;

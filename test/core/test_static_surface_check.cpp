@@ -123,3 +123,55 @@ TEST(StaticSurfaceCheck, ABeamThatReturnedNothingSawThePlaceFree) {
   check.remember(0.0, Pose2(), invalid_features, 1.0);
   EXPECT_LT(check.seenBeforeFraction(now.features, object, Pose2(), 0.5, 0.4, 0.03, kNoise), 0.0);
 }
+
+TEST(StaticSurfaceCheck, AnObjectThatCameWhereTheScanSawThroughIsInFreeSpace) {
+  using V = Eigen::Vector2d;
+  const std::vector<Shape> wall = {Shape::segment(V(4, -3), V(4, 3))};
+  std::vector<Shape> before_world = wall, now_world = wall;
+  before_world.push_back(Shape::circle(V(2.0, 0.5), 0.1));
+  now_world.push_back(Shape::circle(V(2.0, 0.0), 0.1));  // 0.5 m sideways: the scan saw the wall there
+  StaticSurfaceCheck check;
+  const Observation before = observe(before_world, Pose2(), 1);
+  check.remember(0.0, Pose2(), before.features, 1.0);
+  const Observation now = observe(now_world, Pose2(), 2);
+  const int leg = objectAt(now.features, 0.0);
+  ASSERT_GE(leg, 0);
+  EXPECT_GT(check.seenFreeFraction(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 0.03, kNoise, 3), 0.9);
+  // The wall, and a leg that did not move, are where the scan saw them.
+  const int wall_object = objectAt(now.features, 0.6);
+  ASSERT_GE(wall_object, 0);
+  EXPECT_EQ(check.seenFreeFraction(now.features, now.features.objects[wall_object], Pose2(), 0.5, 0.4, 0.03, kNoise, 3),
+            0.0);
+  const int old_place = objectAt(before.features, std::atan2(0.5, 2.0));
+  ASSERT_GE(old_place, 0);
+  EXPECT_EQ(check.seenFreeFraction(before.features, before.features.objects[old_place], Pose2(), 0.5, 0.4, 0.03, kNoise,
+                                   3),
+            0.0);
+}
+
+TEST(StaticSurfaceCheck, NeitherAHiddenPlaceNorANoReturnIsSeenFree) {
+  using V = Eigen::Vector2d;
+  const std::vector<Shape> wall = {Shape::segment(V(4, -3), V(4, 3))};
+  // The leg stepped straight away from the sensor: its new place lay behind its old one.
+  std::vector<Shape> before_world = wall, now_world = wall;
+  before_world.push_back(Shape::circle(V(2.0, 0.0), 0.1));
+  now_world.push_back(Shape::circle(V(2.5, 0.0), 0.1));
+  StaticSurfaceCheck check;
+  check.remember(0.0, Pose2(), observe(before_world, Pose2(), 1).features, 1.0);
+  const Observation now = observe(now_world, Pose2(), 2);
+  const int leg = objectAt(now.features, 0.0);
+  ASSERT_GE(leg, 0);
+  EXPECT_LE(check.seenFreeFraction(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 0.03, kNoise, 3), 0.0);
+  // Beams that returned nothing (a dark surface, a grazing angle) do not show the place empty.
+  StaticSurfaceCheck nothing_seen;
+  nothing_seen.remember(0.0, Pose2(), observe({}, Pose2(), 1).features, 1.0);
+  EXPECT_LE(nothing_seen.seenFreeFraction(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 0.03, kNoise, 3),
+            0.0);
+  // Too few points checked: unknown.
+  check.reset();
+  check.remember(0.0, Pose2(), observe(wall, Pose2(), 1).features, 1.0);
+  const std::size_t beams = now.features.objects[leg].beams.size();
+  EXPECT_GT(check.seenFreeFraction(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 0.03, kNoise, 3), 0.9);
+  EXPECT_LT(check.seenFreeFraction(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 0.03, kNoise, beams + 1),
+            0.0);
+}

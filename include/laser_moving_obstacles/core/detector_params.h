@@ -48,6 +48,8 @@ void forEachParameter(DetectorParams& params, Visitor&& visit) {
   visit("max_scan_interval", d.max_scan_interval);
   visit("static_surface_fraction", d.static_surface_fraction);
   visit("static_surface_tolerance", d.static_surface_tolerance);
+  visit("free_space_entry_fraction", d.free_space_entry_fraction);
+  visit("free_space_entry_age", d.free_space_entry_age);
 
   ObjectTrackerParams& t = d.tracker;
   bool paper_mode = t.mode == ClassificationMode::PaperFaithful;

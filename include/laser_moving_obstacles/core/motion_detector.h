@@ -36,6 +36,12 @@ struct MotionDetectorParams {
   /// m, how far from the earlier surface a point may be and still be on it (plus 3 sigmas of
   /// the difference of two ranges).
   double static_surface_tolerance = 0.03;
+  /// An object not MOVING is reported MOVING (default mode) when at least this fraction of its
+  /// points lie where the scan of free_space_entry_age earlier saw through to something farther
+  /// (StaticSurfaceCheck::seenFreeFraction); above 1: never.
+  double free_space_entry_fraction = 0.75;
+  /// s, how much earlier that scan is; the object's track must be older.
+  double free_space_entry_age = 0.1;
   /// The scanner's range noise: the same as the perception's (set by the pipeline, not a
   /// parameter of its own).
   RangeNoiseModel range_noise;
@@ -97,6 +103,8 @@ class MotionDetector {
   /// Reports STATIC the MOVING objects (those MOVING by their own displacements, or the members
   /// raised by their group) that lie where earlier scans saw a surface.
   void checkStaticSurfaces(const ScanFeatures& features, double stamp, bool group_members);
+  /// Reports MOVING the objects not MOVING whose tracks entered space an earlier scan saw empty.
+  void reportFreeSpaceEntries(const ScanFeatures& features, double stamp);
   /// Forgets tracks, groups and the scans kept for comparison; the odometry goes on.
   void forgetTracks();
 

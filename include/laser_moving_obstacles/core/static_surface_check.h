@@ -36,6 +36,17 @@ class StaticSurfaceCheck {
                             double stamp, double age, double tolerance, const RangeNoiseModel& noise,
                             std::size_t max_checks = 32) const;
 
+  /// Fraction of the object's checked points (as for seenBeforeFraction) whose place that older
+  /// scan saw empty: every one of its beams passing within `tolerance` of the point returned from
+  /// farther than the point by more than `tolerance` plus 3 sigmas of the difference of two
+  /// ranges. A beam that returned nothing tells nothing here (a dark surface, or one seen at a
+  /// grazing angle, returns nothing until it is seen). Something there now entered space that was
+  /// seen empty. Negative when no remembered scan is old enough or fewer than `min_checked`
+  /// points were checked.
+  double seenFreeFraction(const ScanFeatures& features, const ScanObject& object, const Pose2& sensor_pose,
+                          double stamp, double age, double tolerance, const RangeNoiseModel& noise,
+                          std::size_t min_checked, std::size_t max_checks = 32) const;
+
  private:
   struct RememberedScan {
     double stamp = 0.0;
@@ -45,6 +56,17 @@ class StaticSurfaceCheck {
     std::vector<Point2> points;
     std::vector<BeamStatus> beam_status;
   };
+  struct PlaceCounts {
+    std::size_t checked = 0;  ///< points whose place the older scan saw (not hidden, valid beams)
+    std::size_t surface = 0;  ///< of those, seen at a surface within the tolerance
+    std::size_t free = 0;     ///< of those, seen free: every beam across the disc around it passed beyond
+  };
+  /// The newest remembered scan more than `age` s older than `stamp`, or null.
+  const RememberedScan* newestOlderThan(double stamp, double age) const;
+  static PlaceCounts countPlaces(const RememberedScan& older, const ScanFeatures& features,
+                                 const ScanObject& object, const Pose2& sensor_pose, double tolerance,
+                                 const RangeNoiseModel& noise, std::size_t max_checks, bool count_free);
+
   std::vector<RememberedScan> scans_;  // ring buffer, oldest at head_
   std::size_t head_ = 0, count_ = 0;
 };
