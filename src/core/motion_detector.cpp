@@ -17,6 +17,11 @@ constexpr double kMinStaticSurfaceAge = 0.1;
 /// count: a sliver of one or two beams is too easily a mixed pixel.
 constexpr std::size_t kMinFreeSpaceEntryPoints = 3;
 
+/// The scan compared for a free-space entry is at most this many times free_space_entry_age
+/// older: between scans far apart (a scanner at 1 Hz) the odometry errs by more than the 3 cm a
+/// point may lie beside a beam, and static things seem to enter space seen empty.
+constexpr double kFreeSpaceEntryMaxAgeRatio = 2.0;
+
 using Clock = std::chrono::steady_clock;
 
 double secondsBetween(Clock::time_point from, Clock::time_point to) {
@@ -86,7 +91,8 @@ void MotionDetector::checkStaticSurfaces(const ScanFeatures& features, double st
 // A track that now lies where a scan a moment ago saw through to something farther has moved
 // there: nothing static enters space seen empty. This tells a leg's swing, or a person coming out
 // from the line of the other leg, within free_space_entry_age, before its displacements have
-// covered min_observation_time. The track must be older than that scan, so that it was there to
+// covered min_observation_time. That scan is a moment earlier, or none is compared (see
+// kFreeSpaceEntryMaxAgeRatio). The track must be older than that scan, so that it was there to
 // be seen: an object that has just come into view (a panel seen edge-on until then) may lie
 // where that scan looked past it. The report is for this scan; the track's own state is unchanged.
 void MotionDetector::reportFreeSpaceEntries(const ScanFeatures& features, double stamp) {
@@ -98,7 +104,8 @@ void MotionDetector::reportFreeSpaceEntries(const ScanFeatures& features, double
     if (features.cutByScanEdge(scan_object)) continue;  // a turning sensor shows more or less of it
     const double fraction = static_surfaces_.seenFreeFraction(
         features, scan_object, result_.odometry.pose, stamp, params_.free_space_entry_age,
-        params_.static_surface_tolerance, params_.range_noise, kMinFreeSpaceEntryPoints);
+        params_.static_surface_tolerance, kFreeSpaceEntryMaxAgeRatio * params_.free_space_entry_age,
+        params_.range_noise, kMinFreeSpaceEntryPoints);
     if (fraction >= params_.free_space_entry_fraction) object.state = ObstacleState::Moving;
   }
 }

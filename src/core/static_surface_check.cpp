@@ -125,10 +125,10 @@ double StaticSurfaceCheck::seenBeforeFraction(const ScanFeatures& features, cons
 
 double StaticSurfaceCheck::seenFreeFraction(const ScanFeatures& features, const ScanObject& object,
                                             const Pose2& sensor_pose, double stamp, double age, double tolerance,
-                                            const RangeNoiseModel& noise, std::size_t min_checked,
+                                            double max_age, const RangeNoiseModel& noise, std::size_t min_checked,
                                             std::size_t max_checks) const {
   const RememberedScan* older = newestOlderThan(stamp, age);
-  if (older == nullptr) return -1.0;
+  if (older == nullptr || exceeds(stamp - older->stamp, max_age)) return -1.0;
   const PlaceCounts counts = countPlaces(*older, features, object, sensor_pose, tolerance, noise, max_checks, true);
   if (counts.checked == 0 || counts.checked < min_checked) return -1.0;
   return static_cast<double>(counts.free) / static_cast<double>(counts.checked);

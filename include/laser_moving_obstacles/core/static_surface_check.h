@@ -41,10 +41,11 @@ class StaticSurfaceCheck {
   /// farther than the point by more than `tolerance` plus 3 sigmas of the difference of two
   /// ranges. A beam that returned nothing tells nothing here (a dark surface, or one seen at a
   /// grazing angle, returns nothing until it is seen). Something there now entered space that was
-  /// seen empty. Negative when no remembered scan is old enough or fewer than `min_checked`
-  /// points were checked.
+  /// seen empty. Negative when no remembered scan is old enough, when that scan is older than
+  /// `max_age` seconds (the odometry between far-apart scans errs by more than the tolerance), or
+  /// when fewer than `min_checked` points were checked.
   double seenFreeFraction(const ScanFeatures& features, const ScanObject& object, const Pose2& sensor_pose,
-                          double stamp, double age, double tolerance, const RangeNoiseModel& noise,
+                          double stamp, double age, double tolerance, double max_age, const RangeNoiseModel& noise,
                           std::size_t min_checked, std::size_t max_checks = 32) const;
 
  private:

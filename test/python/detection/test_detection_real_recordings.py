@@ -162,7 +162,7 @@ def test_the_figure_eight_robots_own_body_is_no_obstacle_with_min_range(tmp_path
         scans_with_moving += bool(moving)
         near_sensor += any(np.hypot(o.position.x - sensor[0], o.position.y - sensor[1]) < 0.3 for o in moving)
     assert near_sensor == 0
-    # Measured 3 scans (125 with min_range 0).
+    # Measured 5 scans (125 with min_range 0).
     assert scans_with_moving <= 0.02 * len(arrays), scans_with_moving
 
 
