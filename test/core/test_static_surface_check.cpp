@@ -39,6 +39,22 @@ int objectAt(const ScanFeatures& features, double angle) {
 
 const RangeNoiseModel kNoise;
 
+/// A post in front of a wall 4 m away, seen from the origin before and after it moved; the check
+/// remembers the scan before, at t = 0.
+struct PostThatMoved {
+  StaticSurfaceCheck check;
+  Observation before, now;
+  PostThatMoved(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double radius) {
+    const std::vector<Shape> wall = {Shape::segment(Eigen::Vector2d(4, -3), Eigen::Vector2d(4, 3))};
+    std::vector<Shape> before_world = wall, now_world = wall;
+    before_world.push_back(Shape::circle(from, radius));
+    now_world.push_back(Shape::circle(to, radius));
+    before = observe(before_world, Pose2(), 1);
+    check.remember(0.0, Pose2(), before.features, 1.0);
+    now = observe(now_world, Pose2(), 2);
+  }
+};
+
 }  // namespace
 
 TEST(StaticSurfaceCheck, AWallWhoseVisibleEndSlidesWasSeenBefore) {
@@ -58,14 +74,9 @@ TEST(StaticSurfaceCheck, AWallWhoseVisibleEndSlidesWasSeenBefore) {
 
 TEST(StaticSurfaceCheck, AMovedObjectWasNotThereBefore) {
   using V = Eigen::Vector2d;
-  const std::vector<Shape> wall = {Shape::segment(V(4, -3), V(4, 3))};
-  std::vector<Shape> before_world = wall, now_world = wall;
-  before_world.push_back(Shape::circle(V(2.0, 0.3), 0.15));
-  now_world.push_back(Shape::circle(V(2.0, 0.0), 0.15));  // moved 0.3 m sideways
-  StaticSurfaceCheck check;
-  const Observation before = observe(before_world, Pose2(), 1);
-  check.remember(0.0, Pose2(), before.features, 1.0);
-  const Observation now = observe(now_world, Pose2(), 2);
+  const PostThatMoved scene(V(2.0, 0.3), V(2.0, 0.0), 0.15);  // moved 0.3 m sideways
+  const StaticSurfaceCheck& check = scene.check;
+  const Observation& now = scene.now;
   const int person = objectAt(now.features, 0.0);
   ASSERT_GE(person, 0);
   EXPECT_LT(check.seenBeforeFraction(now.features, now.features.objects[person], Pose2(), 0.5, 0.4, 0.03, kNoise), 0.1);
@@ -126,14 +137,10 @@ TEST(StaticSurfaceCheck, ABeamThatReturnedNothingSawThePlaceFree) {
 
 TEST(StaticSurfaceCheck, AnObjectThatCameWhereTheScanSawThroughIsInFreeSpace) {
   using V = Eigen::Vector2d;
-  const std::vector<Shape> wall = {Shape::segment(V(4, -3), V(4, 3))};
-  std::vector<Shape> before_world = wall, now_world = wall;
-  before_world.push_back(Shape::circle(V(2.0, 0.5), 0.1));
-  now_world.push_back(Shape::circle(V(2.0, 0.0), 0.1));  // 0.5 m sideways: the scan saw the wall there
-  StaticSurfaceCheck check;
-  const Observation before = observe(before_world, Pose2(), 1);
-  check.remember(0.0, Pose2(), before.features, 1.0);
-  const Observation now = observe(now_world, Pose2(), 2);
+  // 0.5 m sideways: the scan saw the wall there.
+  const PostThatMoved scene(V(2.0, 0.5), V(2.0, 0.0), 0.1);
+  const StaticSurfaceCheck& check = scene.check;
+  const Observation &before = scene.before, &now = scene.now;
   const int leg = objectAt(now.features, 0.0);
   ASSERT_GE(leg, 0);
   EXPECT_GT(check.seenFreeFraction(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 0.03, 1.0, kNoise, 3), 0.9);
@@ -153,14 +160,11 @@ TEST(StaticSurfaceCheck, AnObjectThatCameWhereTheScanSawThroughIsInFreeSpace) {
 
 TEST(StaticSurfaceCheck, NeitherAHiddenPlaceNorANoReturnIsSeenFree) {
   using V = Eigen::Vector2d;
-  const std::vector<Shape> wall = {Shape::segment(V(4, -3), V(4, 3))};
   // The leg stepped straight away from the sensor: its new place lay behind its old one.
-  std::vector<Shape> before_world = wall, now_world = wall;
-  before_world.push_back(Shape::circle(V(2.0, 0.0), 0.1));
-  now_world.push_back(Shape::circle(V(2.5, 0.0), 0.1));
-  StaticSurfaceCheck check;
-  check.remember(0.0, Pose2(), observe(before_world, Pose2(), 1).features, 1.0);
-  const Observation now = observe(now_world, Pose2(), 2);
+  PostThatMoved scene(V(2.0, 0.0), V(2.5, 0.0), 0.1);
+  StaticSurfaceCheck& check = scene.check;
+  const Observation& now = scene.now;
+  const std::vector<Shape> wall = {Shape::segment(V(4, -3), V(4, 3))};
   const int leg = objectAt(now.features, 0.0);
   ASSERT_GE(leg, 0);
   EXPECT_LE(check.seenFreeFraction(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 0.03, 1.0, kNoise, 3), 0.0);
