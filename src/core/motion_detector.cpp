@@ -14,7 +14,8 @@ namespace {
 constexpr double kMinStaticSurfaceAge = 0.1;
 
 /// Points of an object whose places the earlier scan must have seen for its free-space entry to
-/// count: a sliver of one or two beams is too easily a mixed pixel.
+/// count: an object seen by one or two beams (a chair leg far away) may be as narrow as the beam
+/// spacing and have lain between the earlier scan's beams, or be a mixed pixel.
 constexpr std::size_t kMinFreeSpaceEntryPoints = 3;
 
 /// The scan compared for a free-space entry is at most this many times free_space_entry_age

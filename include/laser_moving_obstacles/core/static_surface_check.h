@@ -60,7 +60,7 @@ class StaticSurfaceCheck {
   struct PlaceCounts {
     std::size_t checked = 0;  ///< points whose place the older scan saw (not hidden, valid beams)
     std::size_t surface = 0;  ///< of those, seen at a surface within the tolerance
-    std::size_t free = 0;     ///< of those, seen free: every beam across the disc around it passed beyond
+    std::size_t free = 0;     ///< of those, seen empty: every beam near it returned from beyond it
   };
   /// The newest remembered scan more than `age` s older than `stamp`, or null.
   const RememberedScan* newestOlderThan(double stamp, double age) const;
