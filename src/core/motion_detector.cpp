@@ -18,6 +18,10 @@ constexpr double kMinStaticSurfaceAge = 0.1;
 /// spacing and have lain between the earlier scan's beams, or be a mixed pixel.
 constexpr std::size_t kMinFreeSpaceEntryPoints = 3;
 
+/// Points of an object checked for its free-space entry at most, spread over it: enough for a
+/// leg near the sensor, and a wall is told from a mover by its first few.
+constexpr std::size_t kMaxFreeSpaceEntryPoints = 8;
+
 /// The scan compared for a free-space entry is at most this many times free_space_entry_age
 /// older: between scans far apart (a scanner at 1 Hz) the odometry errs by more than the 3 cm a
 /// point may lie beside a beam, and static things seem to enter space seen empty.
@@ -103,11 +107,13 @@ void MotionDetector::reportFreeSpaceEntries(const ScanFeatures& features, double
     if (!exceeds(stamp - object.first_seen, params_.free_space_entry_age)) continue;
     const ScanObject& scan_object = features.objects[object.object];
     if (features.cutByScanEdge(scan_object)) continue;  // a turning sensor shows more or less of it
-    const double fraction = static_surfaces_.seenFreeFraction(
-        features, scan_object, result_.odometry.pose, stamp, params_.free_space_entry_age,
-        params_.static_surface_tolerance, kFreeSpaceEntryMaxAgeRatio * params_.free_space_entry_age,
-        params_.range_noise, kMinFreeSpaceEntryPoints);
-    if (fraction >= params_.free_space_entry_fraction) object.state = ObstacleState::Moving;
+    if (static_surfaces_.enteredSpaceSeenEmpty(features, scan_object, result_.odometry.pose, stamp,
+                                               params_.free_space_entry_age,
+                                               kFreeSpaceEntryMaxAgeRatio * params_.free_space_entry_age,
+                                               params_.static_surface_tolerance, params_.range_noise,
+                                               params_.free_space_entry_fraction, kMinFreeSpaceEntryPoints,
+                                               kMaxFreeSpaceEntryPoints))
+      object.state = ObstacleState::Moving;
   }
 }
 

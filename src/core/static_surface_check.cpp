@@ -11,6 +11,7 @@ namespace laser_moving_obstacles {
 void StaticSurfaceCheck::reset() {
   head_ = 0;
   count_ = 0;
+  transform_cache_ = TransformCache();
 }
 
 void StaticSurfaceCheck::remember(double stamp, const Pose2& sensor_pose, const ScanFeatures& features,
@@ -68,14 +69,30 @@ bool seenEmptyAround(const std::vector<Point2>& points, const std::vector<BeamSt
 
 }  // namespace
 
+const Pose2& StaticSurfaceCheck::olderFromCurrent(const RememberedScan& older, const Pose2& sensor_pose) const {
+  const bool same = transform_cache_.older == &older && transform_cache_.older_stamp == older.stamp &&
+                    transform_cache_.sensor_pose.x == sensor_pose.x && transform_cache_.sensor_pose.y == sensor_pose.y &&
+                    transform_cache_.sensor_pose.yaw == sensor_pose.yaw;
+  if (!same) {
+    transform_cache_.older = &older;
+    transform_cache_.older_stamp = older.stamp;
+    transform_cache_.sensor_pose = sensor_pose;
+    transform_cache_.older_from_current = older.sensor_pose.inverse() * sensor_pose;
+  }
+  return transform_cache_.older_from_current;
+}
+
 StaticSurfaceCheck::PlaceCounts StaticSurfaceCheck::countPlaces(const RememberedScan& older,
                                                                const ScanFeatures& features,
-                                                               const ScanObject& object, const Pose2& sensor_pose,
-                                                               double tolerance, const RangeNoiseModel& noise,
-                                                               std::size_t max_checks, bool count_free) {
-  const Pose2 older_from_current = older.sensor_pose.inverse() * sensor_pose;
+                                                               const ScanObject& object,
+                                                               const Pose2& older_from_current, double tolerance,
+                                                               const RangeNoiseModel& noise, std::size_t max_checks,
+                                                               double free_fraction_needed) {
+  const bool count_free = free_fraction_needed >= 0.0;
   const std::size_t count = object.beams.size();
   const std::size_t step = std::max<std::size_t>(1, (count + max_checks - 1) / std::max<std::size_t>(1, max_checks));
+  // Once more points than this are not free, the free fraction needed cannot be reached.
+  const double most_not_free = (1.0 - free_fraction_needed) * static_cast<double>((count + step - 1) / step);
   PlaceCounts counts;
   for (std::size_t i = 0; i < count; i += step) {
     const Point2& point = features.point(features.segment_beams[object.beams.begin + i]);
@@ -109,6 +126,7 @@ StaticSurfaceCheck::PlaceCounts StaticSurfaceCheck::countPlaces(const Remembered
                                              tolerance, margin)) {
       ++counts.free;
     }
+    if (count_free && static_cast<double>(counts.checked - counts.free) > most_not_free) break;
   }
   return counts;
 }
@@ -119,19 +137,21 @@ double StaticSurfaceCheck::seenBeforeFraction(const ScanFeatures& features, cons
                                               std::size_t max_checks) const {
   const RememberedScan* older = newestOlderThan(stamp, age);
   if (older == nullptr) return -1.0;
-  const PlaceCounts counts = countPlaces(*older, features, object, sensor_pose, tolerance, noise, max_checks, false);
+  const PlaceCounts counts = countPlaces(*older, features, object, olderFromCurrent(*older, sensor_pose), tolerance,
+                                         noise, max_checks, -1.0);
   return counts.checked == 0 ? -1.0 : static_cast<double>(counts.surface) / static_cast<double>(counts.checked);
 }
 
-double StaticSurfaceCheck::seenFreeFraction(const ScanFeatures& features, const ScanObject& object,
-                                            const Pose2& sensor_pose, double stamp, double age, double tolerance,
-                                            double max_age, const RangeNoiseModel& noise, std::size_t min_checked,
-                                            std::size_t max_checks) const {
+bool StaticSurfaceCheck::enteredSpaceSeenEmpty(const ScanFeatures& features, const ScanObject& object,
+                                               const Pose2& sensor_pose, double stamp, double age, double max_age,
+                                               double tolerance, const RangeNoiseModel& noise, double fraction,
+                                               std::size_t min_checked, std::size_t max_checks) const {
   const RememberedScan* older = newestOlderThan(stamp, age);
-  if (older == nullptr || exceeds(stamp - older->stamp, max_age)) return -1.0;
-  const PlaceCounts counts = countPlaces(*older, features, object, sensor_pose, tolerance, noise, max_checks, true);
-  if (counts.checked == 0 || counts.checked < min_checked) return -1.0;
-  return static_cast<double>(counts.free) / static_cast<double>(counts.checked);
+  if (older == nullptr || exceeds(stamp - older->stamp, max_age) || !(fraction >= 0.0 && fraction <= 1.0)) return false;
+  const PlaceCounts counts = countPlaces(*older, features, object, olderFromCurrent(*older, sensor_pose), tolerance,
+                                         noise, max_checks, fraction);
+  if (counts.checked == 0 || counts.checked < min_checked) return false;
+  return static_cast<double>(counts.free) / static_cast<double>(counts.checked) >= fraction;
 }
 
 }  // namespace laser_moving_obstacles

@@ -143,19 +143,16 @@ TEST(StaticSurfaceCheck, AnObjectThatCameWhereTheScanSawThroughIsInFreeSpace) {
   const Observation &before = scene.before, &now = scene.now;
   const int leg = objectAt(now.features, 0.0);
   ASSERT_GE(leg, 0);
-  EXPECT_GT(check.seenFreeFraction(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 0.03, 1.0, kNoise, 3), 0.9);
+  EXPECT_TRUE(check.enteredSpaceSeenEmpty(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 3));
   // Not against a scan older than the largest age: the odometry between them is too uncertain.
-  EXPECT_LT(check.seenFreeFraction(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 0.03, 0.45, kNoise, 3), 0.0);
+  EXPECT_FALSE(check.enteredSpaceSeenEmpty(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 0.45, 0.03, kNoise, 0.75, 3));
   // The wall, and a leg that did not move, are where the scan saw them.
   const int wall_object = objectAt(now.features, 0.6);
   ASSERT_GE(wall_object, 0);
-  EXPECT_EQ(check.seenFreeFraction(now.features, now.features.objects[wall_object], Pose2(), 0.5, 0.4, 0.03, 1.0, kNoise, 3),
-            0.0);
+  EXPECT_FALSE(check.enteredSpaceSeenEmpty(now.features, now.features.objects[wall_object], Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 3));
   const int old_place = objectAt(before.features, std::atan2(0.5, 2.0));
   ASSERT_GE(old_place, 0);
-  EXPECT_EQ(check.seenFreeFraction(before.features, before.features.objects[old_place], Pose2(), 0.5, 0.4, 0.03, 1.0, kNoise,
-                                   3),
-            0.0);
+  EXPECT_FALSE(check.enteredSpaceSeenEmpty(before.features, before.features.objects[old_place], Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 3));
 }
 
 TEST(StaticSurfaceCheck, NeitherAHiddenPlaceNorANoReturnIsSeenFree) {
@@ -167,17 +164,15 @@ TEST(StaticSurfaceCheck, NeitherAHiddenPlaceNorANoReturnIsSeenFree) {
   const std::vector<Shape> wall = {Shape::segment(V(4, -3), V(4, 3))};
   const int leg = objectAt(now.features, 0.0);
   ASSERT_GE(leg, 0);
-  EXPECT_LE(check.seenFreeFraction(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 0.03, 1.0, kNoise, 3), 0.0);
+  EXPECT_FALSE(check.enteredSpaceSeenEmpty(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 3));
   // Beams that returned nothing (a dark surface, a grazing angle) do not show the place empty.
   StaticSurfaceCheck nothing_seen;
   nothing_seen.remember(0.0, Pose2(), observe({}, Pose2(), 1).features, 1.0);
-  EXPECT_LE(nothing_seen.seenFreeFraction(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 0.03, 1.0, kNoise, 3),
-            0.0);
+  EXPECT_FALSE(nothing_seen.enteredSpaceSeenEmpty(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 3));
   // Too few points checked: unknown.
   check.reset();
   check.remember(0.0, Pose2(), observe(wall, Pose2(), 1).features, 1.0);
   const std::size_t beams = now.features.objects[leg].beams.size();
-  EXPECT_GT(check.seenFreeFraction(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 0.03, 1.0, kNoise, 3), 0.9);
-  EXPECT_LT(check.seenFreeFraction(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 0.03, 1.0, kNoise, beams + 1),
-            0.0);
+  EXPECT_TRUE(check.enteredSpaceSeenEmpty(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 3));
+  EXPECT_FALSE(check.enteredSpaceSeenEmpty(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, beams + 1));
 }

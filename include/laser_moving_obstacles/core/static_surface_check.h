@@ -36,17 +36,18 @@ class StaticSurfaceCheck {
                             double stamp, double age, double tolerance, const RangeNoiseModel& noise,
                             std::size_t max_checks = 32) const;
 
-  /// Fraction of the object's checked points (as for seenBeforeFraction) whose place that older
-  /// scan saw empty: every one of its beams passing within `tolerance` of the point returned from
-  /// farther than the point by more than `tolerance` plus 3 sigmas of the difference of two
-  /// ranges. A beam that returned nothing tells nothing here (a dark surface, or one seen at a
-  /// grazing angle, returns nothing until it is seen). Something there now entered space that was
-  /// seen empty. Negative when no remembered scan is old enough, when that scan is older than
-  /// `max_age` seconds (the odometry between far-apart scans errs by more than the tolerance), or
-  /// when fewer than `min_checked` points were checked.
-  double seenFreeFraction(const ScanFeatures& features, const ScanObject& object, const Pose2& sensor_pose,
-                          double stamp, double age, double tolerance, double max_age, const RangeNoiseModel& noise,
-                          std::size_t min_checked, std::size_t max_checks = 32) const;
+  /// Whether at least `fraction` (0..1) of the object's checked points (as for
+  /// seenBeforeFraction, with at least `min_checked` of them) lie where that older scan saw
+  /// empty: every one of its beams passing within `tolerance` of the point returned from farther
+  /// than the point by more than `tolerance` plus 3 sigmas of the difference of two ranges.
+  /// Something there now entered space that was seen empty. A beam that returned nothing tells
+  /// nothing here (a dark surface, or one seen at a grazing angle, returns nothing until it is
+  /// seen). False too when no remembered scan is old enough, or when that scan is older than
+  /// `max_age` seconds (the odometry between far-apart scans errs by more than the tolerance).
+  bool enteredSpaceSeenEmpty(const ScanFeatures& features, const ScanObject& object, const Pose2& sensor_pose,
+                             double stamp, double age, double max_age, double tolerance,
+                             const RangeNoiseModel& noise, double fraction, std::size_t min_checked,
+                             std::size_t max_checks = 32) const;
 
  private:
   struct RememberedScan {
@@ -64,10 +65,22 @@ class StaticSurfaceCheck {
   };
   /// The newest remembered scan more than `age` s older than `stamp`, or null.
   const RememberedScan* newestOlderThan(double stamp, double age) const;
+  /// Counts the places of the object's points (at most `max_checks`) as the older scan saw them.
+  /// Free places are counted when `free_fraction_needed` >= 0, and the count stops as soon as
+  /// their fraction can no longer reach it.
   static PlaceCounts countPlaces(const RememberedScan& older, const ScanFeatures& features,
-                                 const ScanObject& object, const Pose2& sensor_pose, double tolerance,
-                                 const RangeNoiseModel& noise, std::size_t max_checks, bool count_free);
+                                 const ScanObject& object, const Pose2& older_from_current, double tolerance,
+                                 const RangeNoiseModel& noise, std::size_t max_checks, double free_fraction_needed);
+  /// The older scan's sensor frame from the current one, worked out once for all the objects of a
+  /// scan (the checks of one scan share the older scan and the sensor pose).
+  const Pose2& olderFromCurrent(const RememberedScan& older, const Pose2& sensor_pose) const;
 
+  struct TransformCache {
+    const RememberedScan* older = nullptr;
+    double older_stamp = 0.0;
+    Pose2 sensor_pose, older_from_current;
+  };
+  mutable TransformCache transform_cache_;
   std::vector<RememberedScan> scans_;  // ring buffer, oldest at head_
   std::size_t head_ = 0, count_ = 0;
 };
