@@ -52,6 +52,8 @@ namespace {
 /// Whether every beam of a scan that passes within `lateral` (m) of a place at `range` and `bearing`
 /// (its sensor frame) returned from more than `radial` (m) beyond it. No return tells nothing
 /// here: a dark surface, or one seen at a grazing angle, may return nothing and then be seen.
+/// Unlike ScanVisibility::seesFree (a hidden report's disc, where no return counts as passing),
+/// it takes the beams bracketing the span too, so that a place between two beams is checked by both.
 bool seenEmptyAround(const std::vector<Point2>& points, const std::vector<BeamStatus>& beam_status,
                      const ScanGeometry& geometry, double range, double bearing, double lateral, double radial) {
   if (!(range > lateral)) return false;
