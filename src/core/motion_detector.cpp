@@ -13,10 +13,10 @@ namespace {
 /// s, the static-surface check never compares with a scan more recent than this.
 constexpr double kMinStaticSurfaceAge = 0.1;
 
-/// Points of an object whose places the earlier scan must have seen for its free-space entry to
-/// count: an object seen by one or two beams (a chair leg far away) may be as narrow as the beam
-/// spacing and have lain between the earlier scan's beams, or be a mixed pixel.
-constexpr std::size_t kMinFreeSpaceEntryPoints = 3;
+/// Points of an object whose places the earlier scans must have seen for its free-space entry to
+/// count: one beam may be a mixed pixel. A leg 7 m away is seen by two; a chair leg as far, as
+/// narrow as the beam spacing, may lie between one scan's beams, seldom between two scans'.
+constexpr std::size_t kMinFreeSpaceEntryPoints = 2;
 
 /// Points of an object checked for its free-space entry at most, spread over it: enough for a
 /// leg near the sensor, and a wall is told from a mover by its first few.
@@ -173,7 +173,7 @@ const DetectionResult& MotionDetector::process(const ScanFeatures& features, dou
     result_.hidden_objects.clear();
   }
   const double memory = std::max({params_.tracker.window_duration, params_.tracker.gait_cycle_duration,
-                                  params_.free_space_entry_age});
+                                  kFreeSpaceEntryMaxAgeRatio * params_.free_space_entry_age});
   static_surfaces_.remember(stamp, result_.odometry.pose, features, memory);
   result_.moving_beams.clear();
   for (const TrackedObject& object : result_.objects) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "laser_moving_obstacles/core/durations.h"
 
@@ -49,9 +50,10 @@ const StaticSurfaceCheck::RememberedScan* StaticSurfaceCheck::newestOlderThan(do
 
 namespace {
 
-/// Whether every beam of a scan that passes within `lateral` (m) of a place at `range` and `bearing`
-/// (its sensor frame) returned from more than `radial` (m) beyond it. No return tells nothing
-/// here: a dark surface, or one seen at a grazing angle, may return nothing and then be seen.
+/// Whether the beams of a scan that pass within `lateral` (m) of a place at `range` and `bearing`
+/// (its sensor frame) returned from more than `radial` (m) beyond it: at least one of them, and
+/// every one that returned. A beam without return tells nothing either way here: a dark surface,
+/// or one seen at a grazing angle, may return nothing and then be seen.
 /// Unlike ScanVisibility::seesFree (a hidden report's disc, where no return counts as passing),
 /// it takes the beams bracketing the span too, so that a place between two beams is checked by both.
 bool seenEmptyAround(const std::vector<Point2>& points, const std::vector<BeamStatus>& beam_status,
@@ -62,11 +64,14 @@ bool seenEmptyAround(const std::vector<Point2>& points, const std::vector<BeamSt
   const double last = std::ceil((bearing + half_width - geometry.angle_min) / geometry.angle_increment);
   if (first < 0.0 || last > static_cast<double>(points.size()) - 1.0) return false;
   const float beyond = static_cast<float>(range + radial);
+  bool seen_beyond = false;
   for (std::size_t b = static_cast<std::size_t>(first); b <= static_cast<std::size_t>(last); ++b) {
     const float beam_range = rangeOfBeam(points, beam_status, b);
+    if (beam_range == std::numeric_limits<float>::infinity()) continue;  // no return
     if (!(std::isfinite(beam_range) && beam_range > beyond)) return false;
+    seen_beyond = true;
   }
-  return true;
+  return seen_beyond;
 }
 
 }  // namespace
@@ -89,8 +94,12 @@ StaticSurfaceCheck::PlaceCounts StaticSurfaceCheck::countPlaces(const Remembered
                                                                const ScanObject& object,
                                                                const Pose2& older_from_current, double tolerance,
                                                                const RangeNoiseModel& noise, std::size_t max_checks,
-                                                               double free_fraction_needed) {
+                                                               double free_fraction_needed,
+                                                               const RememberedScan* earlier,
+                                                               const Pose2& sensor_pose) {
   const bool count_free = free_fraction_needed >= 0.0;
+  // The earlier scan's frame is worked out only for an object with a place the older scan saw empty.
+  std::optional<Pose2> earlier_from_current;
   const std::size_t count = object.beams.size();
   const std::size_t step = std::max<std::size_t>(1, (count + max_checks - 1) / std::max<std::size_t>(1, max_checks));
   // Once more points than this are not free, the free fraction needed cannot be reached.
@@ -126,7 +135,15 @@ StaticSurfaceCheck::PlaceCounts StaticSurfaceCheck::countPlaces(const Remembered
       ++counts.surface;
     } else if (count_free && seenEmptyAround(older.points, older.beam_status, older.geometry, range, bearing,
                                              tolerance, margin)) {
-      ++counts.free;
+      if (earlier == nullptr) {
+        ++counts.free;
+      } else {
+        if (!earlier_from_current) earlier_from_current = earlier->sensor_pose.inverse() * sensor_pose;
+        const Eigen::Vector2d in_earlier = earlier_from_current->transform(point.cast<double>());
+        if (seenEmptyAround(earlier->points, earlier->beam_status, earlier->geometry, in_earlier.norm(),
+                            std::atan2(in_earlier.y(), in_earlier.x()), tolerance, margin))
+          ++counts.free;
+      }
     }
     if (count_free && static_cast<double>(counts.checked - counts.free) > most_not_free) break;
   }
@@ -140,7 +157,7 @@ double StaticSurfaceCheck::seenBeforeFraction(const ScanFeatures& features, cons
   const RememberedScan* older = newestOlderThan(stamp, age);
   if (older == nullptr) return -1.0;
   const PlaceCounts counts = countPlaces(*older, features, object, olderFromCurrent(*older, sensor_pose), tolerance,
-                                         noise, max_checks, -1.0);
+                                         noise, max_checks, -1.0, nullptr, sensor_pose);
   return counts.checked == 0 ? -1.0 : static_cast<double>(counts.surface) / static_cast<double>(counts.checked);
 }
 
@@ -150,8 +167,10 @@ bool StaticSurfaceCheck::enteredSpaceSeenEmpty(const ScanFeatures& features, con
                                                std::size_t min_checked, std::size_t max_checks) const {
   const RememberedScan* older = newestOlderThan(stamp, age);
   if (older == nullptr || exceeds(stamp - older->stamp, max_age) || !(fraction >= 0.0 && fraction <= 1.0)) return false;
+  const RememberedScan* earlier = newestOlderThan(older->stamp, 0.0);
+  if (earlier == nullptr) return false;
   const PlaceCounts counts = countPlaces(*older, features, object, olderFromCurrent(*older, sensor_pose), tolerance,
-                                         noise, max_checks, fraction);
+                                         noise, max_checks, fraction, earlier, sensor_pose);
   if (counts.checked == 0 || counts.checked < min_checked) return false;
   return static_cast<double>(counts.free) / static_cast<double>(counts.checked) >= fraction;
 }

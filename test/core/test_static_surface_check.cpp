@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "laser_moving_obstacles/core/scan_perception.h"
 #include "laser_moving_obstacles/core/static_surface_check.h"
 #include "synthetic_room.h"
@@ -39,21 +41,32 @@ int objectAt(const ScanFeatures& features, double angle) {
 
 const RangeNoiseModel kNoise;
 
-/// A post in front of a wall 4 m away, seen from the origin before and after it moved; the check
-/// remembers the scan before, at t = 0.
+/// A wall 4 m away, seen from the origin.
+std::vector<Shape> wallAhead() { return {Shape::segment(Eigen::Vector2d(4, -3), Eigen::Vector2d(4, 3))}; }
+
+/// A post in front of the wall, seen from the origin before and after it moved; the check
+/// remembers two scans before, at t = -0.1 and t = 0.
 struct PostThatMoved {
   StaticSurfaceCheck check;
   Observation before, now;
   PostThatMoved(const Eigen::Vector2d& from, const Eigen::Vector2d& to, double radius) {
-    const std::vector<Shape> wall = {Shape::segment(Eigen::Vector2d(4, -3), Eigen::Vector2d(4, 3))};
-    std::vector<Shape> before_world = wall, now_world = wall;
+    std::vector<Shape> before_world = wallAhead(), now_world = wallAhead();
     before_world.push_back(Shape::circle(from, radius));
     now_world.push_back(Shape::circle(to, radius));
+    check.remember(-0.1, Pose2(), observe(before_world, Pose2(), 3).features, 1.0);
     before = observe(before_world, Pose2(), 1);
     check.remember(0.0, Pose2(), before.features, 1.0);
     now = observe(now_world, Pose2(), 2);
   }
 };
+
+/// The check remembering the given scans, at t = -0.1 and t = 0.
+StaticSurfaceCheck remembering(const ScanFeatures& earlier, const ScanFeatures& older) {
+  StaticSurfaceCheck check;
+  check.remember(-0.1, Pose2(), earlier, 1.0);
+  check.remember(0.0, Pose2(), older, 1.0);
+  return check;
+}
 
 }  // namespace
 
@@ -161,18 +174,55 @@ TEST(StaticSurfaceCheck, NeitherAHiddenPlaceNorANoReturnIsSeenFree) {
   PostThatMoved scene(V(2.0, 0.0), V(2.5, 0.0), 0.1);
   StaticSurfaceCheck& check = scene.check;
   const Observation& now = scene.now;
-  const std::vector<Shape> wall = {Shape::segment(V(4, -3), V(4, 3))};
   const int leg = objectAt(now.features, 0.0);
   ASSERT_GE(leg, 0);
-  EXPECT_FALSE(check.enteredSpaceSeenEmpty(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 3));
+  const ScanObject& object = now.features.objects[leg];
+  EXPECT_FALSE(check.enteredSpaceSeenEmpty(now.features, object, Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 3));
   // Beams that returned nothing (a dark surface, a grazing angle) do not show the place empty.
-  StaticSurfaceCheck nothing_seen;
-  nothing_seen.remember(0.0, Pose2(), observe({}, Pose2(), 1).features, 1.0);
-  EXPECT_FALSE(nothing_seen.enteredSpaceSeenEmpty(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 3));
+  const ScanFeatures nothing = observe({}, Pose2(), 1).features;
+  EXPECT_FALSE(remembering(nothing, nothing).enteredSpaceSeenEmpty(now.features, object, Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 3));
   // Too few points checked: unknown.
-  check.reset();
-  check.remember(0.0, Pose2(), observe(wall, Pose2(), 1).features, 1.0);
-  const std::size_t beams = now.features.objects[leg].beams.size();
-  EXPECT_TRUE(check.enteredSpaceSeenEmpty(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 3));
-  EXPECT_FALSE(check.enteredSpaceSeenEmpty(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, beams + 1));
+  const StaticSurfaceCheck wall_seen =
+      remembering(observe(wallAhead(), Pose2(), 3).features, observe(wallAhead(), Pose2(), 1).features);
+  EXPECT_TRUE(wall_seen.enteredSpaceSeenEmpty(now.features, object, Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 3));
+  EXPECT_FALSE(wall_seen.enteredSpaceSeenEmpty(now.features, object, Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, object.beams.size() + 1));
+  // Only one scan remembered: the one before it is missing.
+  StaticSurfaceCheck one_scan;
+  one_scan.remember(0.0, Pose2(), observe(wallAhead(), Pose2(), 1).features, 1.0);
+  EXPECT_FALSE(one_scan.enteredSpaceSeenEmpty(now.features, object, Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 3));
+}
+
+TEST(StaticSurfaceCheck, ABeamWithoutReturnNeitherShowsNorHidesEmptySpace) {
+  // A post stands where the wall was seen through, by scans in which every other beam returned
+  // nothing (dropouts on a far wall): the beams that returned still show the place empty.
+  std::vector<Shape> world = wallAhead();
+  world.push_back(Shape::circle(Eigen::Vector2d(2.0, 0.0), 0.1));
+  const Observation now = observe(world, Pose2(), 2);
+  const int post = objectAt(now.features, 0.0);
+  ASSERT_GE(post, 0);
+  Observation earlier = observe(wallAhead(), Pose2(), 3), older = observe(wallAhead(), Pose2(), 1);
+  ScanPerception perception;
+  const ScanGeometry geometry = SyntheticScanner().geometry;
+  for (std::size_t beam = 0; beam < older.ranges.size(); beam += 2) {
+    earlier.ranges[beam] = std::numeric_limits<float>::infinity();
+    older.ranges[beam] = std::numeric_limits<float>::infinity();
+  }
+  const ScanFeatures earlier_features = perception.process(ScanView(earlier.ranges, geometry));
+  const ScanFeatures older_features = perception.process(ScanView(older.ranges, geometry));
+  EXPECT_TRUE(remembering(earlier_features, older_features)
+                  .enteredSpaceSeenEmpty(now.features, now.features.objects[post], Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 3));
+}
+
+TEST(StaticSurfaceCheck, AThinPostMissedByOneScanDidNotEnterSpaceSeenEmpty) {
+  // A 3 cm post 3 m away; one scan misses it whole (every beam beside it, or a mixed pixel), the
+  // scans before and after see it. Only two scans missing it in a row show its place empty.
+  std::vector<Shape> world = wallAhead();
+  world.push_back(Shape::circle(Eigen::Vector2d(3.0, 0.0), 0.015));
+  const Observation now = observe(world, Pose2(), 2);
+  const int post = objectAt(now.features, 0.0);
+  ASSERT_GE(post, 0);
+  const ScanObject& object = now.features.objects[post];
+  const ScanFeatures seen = observe(world, Pose2(), 3).features, missed = observe(wallAhead(), Pose2(), 1).features;
+  EXPECT_FALSE(remembering(seen, missed).enteredSpaceSeenEmpty(now.features, object, Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 2));
+  EXPECT_TRUE(remembering(missed, missed).enteredSpaceSeenEmpty(now.features, object, Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 2));
 }

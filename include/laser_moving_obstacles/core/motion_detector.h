@@ -37,8 +37,8 @@ struct MotionDetectorParams {
   /// the difference of two ranges).
   double static_surface_tolerance = 0.03;
   /// An object not MOVING is reported MOVING (default mode) when at least this fraction of its
-  /// points lie where the scan of free_space_entry_age earlier saw through to something farther
-  /// (StaticSurfaceCheck::enteredSpaceSeenEmpty); above 1: never.
+  /// points lie where the scan of free_space_entry_age earlier, and the one before it, saw
+  /// through to something farther (StaticSurfaceCheck::enteredSpaceSeenEmpty); above 1: never.
   double free_space_entry_fraction = 0.75;
   /// s, how much earlier that scan is; the object's track must be older.
   double free_space_entry_age = 0.1;

@@ -37,13 +37,15 @@ class StaticSurfaceCheck {
                             std::size_t max_checks = 32) const;
 
   /// Whether at least `fraction` (0..1) of the object's checked points (as for
-  /// seenBeforeFraction, with at least `min_checked` of them) lie where that older scan saw
-  /// empty: every one of its beams passing within `tolerance` of the point returned from farther
-  /// than the point by more than `tolerance` plus 3 sigmas of the difference of two ranges.
-  /// Something there now entered space that was seen empty. A beam that returned nothing tells
-  /// nothing here (a dark surface, or one seen at a grazing angle, returns nothing until it is
-  /// seen). False too when no remembered scan is old enough, or when that scan is older than
-  /// `max_age` seconds (the odometry between far-apart scans errs by more than the tolerance).
+  /// seenBeforeFraction, with at least `min_checked` of them) lie where that older scan and the
+  /// one before it both saw empty: of each scan's beams passing within `tolerance` of the point,
+  /// every one that returned (and at least one) returned from farther than the point by more
+  /// than `tolerance` plus 3 sigmas of the difference of two ranges. Something there now entered
+  /// space that was seen empty. Two scans, because one may miss a thin object whole (every beam
+  /// beside it, or a mixed pixel). A beam that returned nothing tells nothing either way (a dark
+  /// surface, or one seen at a grazing angle, returns nothing until it is seen). False too when
+  /// no remembered scan is old enough or none is older than it, or when the older scan is older
+  /// than `max_age` seconds (the odometry between far-apart scans errs by more than the tolerance).
   bool enteredSpaceSeenEmpty(const ScanFeatures& features, const ScanObject& object, const Pose2& sensor_pose,
                              double stamp, double age, double max_age, double tolerance,
                              const RangeNoiseModel& noise, double fraction, std::size_t min_checked,
@@ -61,16 +63,18 @@ class StaticSurfaceCheck {
   struct PlaceCounts {
     std::size_t checked = 0;  ///< points whose place the older scan saw (not hidden, valid beams)
     std::size_t surface = 0;  ///< of those, seen at a surface within the tolerance
-    std::size_t free = 0;     ///< of those, seen empty: every beam near it returned from beyond it
+    std::size_t free = 0;     ///< of those, seen empty: the beams near it returned from beyond it
   };
   /// The newest remembered scan more than `age` s older than `stamp`, or null.
   const RememberedScan* newestOlderThan(double stamp, double age) const;
   /// Counts the places of the object's points (at most `max_checks`) as the older scan saw them.
   /// Free places are counted when `free_fraction_needed` >= 0, and the count stops as soon as
-  /// their fraction can no longer reach it.
+  /// their fraction can no longer reach it; a place is free only if the `earlier` scan, when
+  /// given, saw it empty too (seen from the current `sensor_pose`).
   static PlaceCounts countPlaces(const RememberedScan& older, const ScanFeatures& features,
                                  const ScanObject& object, const Pose2& older_from_current, double tolerance,
-                                 const RangeNoiseModel& noise, std::size_t max_checks, double free_fraction_needed);
+                                 const RangeNoiseModel& noise, std::size_t max_checks, double free_fraction_needed,
+                                 const RememberedScan* earlier, const Pose2& sensor_pose);
   /// The older scan's sensor frame from the current one, worked out once for all the objects of a
   /// scan (the checks of one scan share the older scan and the sensor pose).
   const Pose2& olderFromCurrent(const RememberedScan& older, const Pose2& sensor_pose) const;
