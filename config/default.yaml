@@ -49,7 +49,7 @@ max_match_distance: 1.0        # m, largest gate
 max_scan_interval: 5.0         # s, a longer gap restarts tracking
 static_surface_fraction: 0.5   # a MOVING object lying this much where the scan one window earlier saw a surface is STATIC
 static_surface_tolerance: 0.03 # m, (+ 3 sigmas) how close to that earlier surface counts as on it
-free_space_entry_fraction: 0.75 # an object lying this much where the scan free_space_entry_age earlier saw through is MOVING (above 1: never)
+free_space_entry_fraction: 0.75 # an object lying this much where the scan free_space_entry_age earlier, and the one before, saw through is MOVING (above 1: never)
 free_space_entry_age: 0.1      # s, how much earlier that scan is
 
 # Classification (eq. 16). paper_mode: true reproduces the paper (scan counts, rate-dependent).

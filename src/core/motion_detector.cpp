@@ -18,6 +18,10 @@ constexpr double kMinStaticSurfaceAge = 0.1;
 /// narrow as the beam spacing, may lie between one scan's beams, seldom between two scans'.
 constexpr std::size_t kMinFreeSpaceEntryPoints = 2;
 
+/// With fewer points checked than this, the entry must have been seen in the scan before too:
+/// two stray returns side by side (dust, a mixed pixel) are an object for one scan only.
+constexpr std::size_t kFreeSpaceEntryPointsInOneScan = 3;
+
 /// Points of an object checked for its free-space entry at most, spread over it: enough for a
 /// leg near the sensor, and a wall is told from a mover by its first few.
 constexpr std::size_t kMaxFreeSpaceEntryPoints = 8;
@@ -58,6 +62,7 @@ void MotionDetector::forgetTracks() {
   motion_support_.reset();
   hidden_.reset();
   previous_points_.clear();
+  free_space_entries_.clear();
 }
 
 // Points that drift along a surface which stays put do not make it move: an object is only
@@ -93,26 +98,31 @@ void MotionDetector::checkStaticSurfaces(const ScanFeatures& features, double st
   }
 }
 
-// A track that now lies where a scan a moment ago saw through to something farther has moved
-// there: nothing static enters space seen empty. This tells a leg's swing, or a person coming out
+// A track that now lies where the scans a moment ago (two in a row, one may miss a thin object)
+// saw through to something farther has moved there: nothing static enters space seen empty. This tells a leg's swing, or a person coming out
 // from the line of the other leg, within free_space_entry_age, before its displacements have
 // covered min_observation_time. That scan is a moment earlier, or none is compared (see
 // kFreeSpaceEntryMaxAgeRatio). The track must be older than that scan, so that it was there to
 // be seen: an object that has just come into view (a panel seen edge-on until then) may lie
 // where that scan looked past it. The report is for this scan; the track's own state is unchanged.
 void MotionDetector::reportFreeSpaceEntries(const ScanFeatures& features, double stamp) {
+  previous_free_space_entries_.swap(free_space_entries_);
+  free_space_entries_.clear();
   if (!(params_.free_space_entry_fraction <= 1.0)) return;
   for (TrackedObject& object : result_.objects) {
     if (object.state == ObstacleState::Moving) continue;
-    if (!exceeds(stamp - object.first_seen, params_.free_space_entry_age)) continue;
     const ScanObject& scan_object = features.objects[object.object];
     if (features.cutByScanEdge(scan_object)) continue;  // a turning sensor shows more or less of it
-    if (static_surfaces_.enteredSpaceSeenEmpty(features, scan_object, result_.odometry.pose, stamp,
-                                               params_.free_space_entry_age,
-                                               kFreeSpaceEntryMaxAgeRatio * params_.free_space_entry_age,
-                                               params_.static_surface_tolerance, params_.range_noise,
-                                               params_.free_space_entry_fraction, kMinFreeSpaceEntryPoints,
-                                               kMaxFreeSpaceEntryPoints))
+    const std::size_t points = static_surfaces_.enteredSpaceSeenEmpty(
+        features, scan_object, result_.odometry.pose, stamp, params_.free_space_entry_age,
+        kFreeSpaceEntryMaxAgeRatio * params_.free_space_entry_age, params_.static_surface_tolerance,
+        params_.range_noise, params_.free_space_entry_fraction, kMinFreeSpaceEntryPoints, kMaxFreeSpaceEntryPoints);
+    if (points == 0) continue;
+    free_space_entries_.push_back(object.id);  // a young track's entry confirms the next scan's
+    if (!exceeds(stamp - object.first_seen, params_.free_space_entry_age)) continue;
+    if (points >= kFreeSpaceEntryPointsInOneScan ||
+        std::find(previous_free_space_entries_.begin(), previous_free_space_entries_.end(), object.id) !=
+            previous_free_space_entries_.end())
       object.state = ObstacleState::Moving;
   }
 }

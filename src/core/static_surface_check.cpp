@@ -161,18 +161,19 @@ double StaticSurfaceCheck::seenBeforeFraction(const ScanFeatures& features, cons
   return counts.checked == 0 ? -1.0 : static_cast<double>(counts.surface) / static_cast<double>(counts.checked);
 }
 
-bool StaticSurfaceCheck::enteredSpaceSeenEmpty(const ScanFeatures& features, const ScanObject& object,
-                                               const Pose2& sensor_pose, double stamp, double age, double max_age,
-                                               double tolerance, const RangeNoiseModel& noise, double fraction,
-                                               std::size_t min_checked, std::size_t max_checks) const {
+std::size_t StaticSurfaceCheck::enteredSpaceSeenEmpty(const ScanFeatures& features, const ScanObject& object,
+                                                      const Pose2& sensor_pose, double stamp, double age,
+                                                      double max_age, double tolerance, const RangeNoiseModel& noise,
+                                                      double fraction, std::size_t min_checked,
+                                                      std::size_t max_checks) const {
   const RememberedScan* older = newestOlderThan(stamp, age);
-  if (older == nullptr || exceeds(stamp - older->stamp, max_age) || !(fraction >= 0.0 && fraction <= 1.0)) return false;
+  if (older == nullptr || exceeds(stamp - older->stamp, max_age) || !(fraction >= 0.0 && fraction <= 1.0)) return 0;
   const RememberedScan* earlier = newestOlderThan(older->stamp, 0.0);
-  if (earlier == nullptr) return false;
+  if (earlier == nullptr) return 0;
   const PlaceCounts counts = countPlaces(*older, features, object, olderFromCurrent(*older, sensor_pose), tolerance,
                                          noise, max_checks, fraction, earlier, sensor_pose);
-  if (counts.checked == 0 || counts.checked < min_checked) return false;
-  return static_cast<double>(counts.free) / static_cast<double>(counts.checked) >= fraction;
+  if (counts.checked == 0 || counts.checked < min_checked) return 0;
+  return static_cast<double>(counts.free) / static_cast<double>(counts.checked) >= fraction ? counts.checked : 0;
 }
 
 }  // namespace laser_moving_obstacles

@@ -147,10 +147,10 @@ ScanFeatures roomFeatures(ScanPerception& perception, const SyntheticScanner& sc
   return perception.process(ScanView(ranges, scanner.geometry));
 }
 
-/// s from the start of a leg's swing (a 6 cm post that sets off sideways at 2 m/s, seen by the
-/// standing robot) to its first MOVING report; +inf when never. `false_moving`: MOVING reports
-/// elsewhere, summed over the scans.
-double swingLatency(const MotionDetectorParams& params, int& false_moving) {
+/// s from the start of a leg's swing (a post of `radius`, 6 cm by default, that sets off sideways
+/// at 2 m/s 3.7 m from the standing robot) to its first MOVING report; +inf when never.
+/// `false_moving`: MOVING reports elsewhere, summed over the scans.
+double swingLatency(const MotionDetectorParams& params, int& false_moving, double radius = 0.06) {
   SyntheticScanner scanner;
   scanner.noise_sigma = 0.01;
   ScanPerception perception;
@@ -161,7 +161,7 @@ double swingLatency(const MotionDetectorParams& params, int& false_moving) {
     const double t = scan / kRate;
     const Eigen::Vector2d leg(0.5, -1.8 + (t > kOnset ? 2.0 * (t - kOnset) : 0.0));
     std::vector<Shape> world = furnishedRoom();
-    world.push_back(Shape::circle(leg, 0.06));
+    world.push_back(Shape::circle(leg, radius));
     scanner.seed = static_cast<unsigned>(scan + 1);
     const std::vector<float> ranges = scanner.scan(seenFrom(world, sensor));
     const DetectionResult& detection = detector.process(perception.process(ScanView(ranges, scanner.geometry)), t);
@@ -190,6 +190,19 @@ TEST(MotionDetector, ALegEnteringSpaceSeenEmptyIsMovingBeforeItsDisplacementsTel
   EXPECT_EQ(false_without, 0);
   // One free_space_entry_age after the swing starts it has left the place the scan saw it in.
   EXPECT_LE(with_rule, MotionDetectorParams().free_space_entry_age + 0.05);
+  EXPECT_LT(with_rule, without_rule);
+}
+
+TEST(MotionDetector, ANarrowLegSeenByTwoBeamsIsMovingOnEnteringSpaceSeenEmpty) {
+  // A 3 cm post 3.7 m away, seen by two beams.
+  MotionDetectorParams without;
+  without.free_space_entry_fraction = 2.0;  // never
+  int false_with = 0, false_without = 0;
+  const double with_rule = swingLatency(MotionDetectorParams(), false_with, 0.015);
+  const double without_rule = swingLatency(without, false_without, 0.015);
+  EXPECT_EQ(false_with, 0);
+  EXPECT_EQ(false_without, 0);
+  EXPECT_LE(with_rule, MotionDetectorParams().free_space_entry_age + 0.075);
   EXPECT_LT(with_rule, without_rule);
 }
 

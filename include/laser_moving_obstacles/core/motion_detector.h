@@ -119,6 +119,8 @@ class MotionDetector {
   HiddenObstacles hidden_;
   DetectionResult result_;
   std::vector<SignificantPoint> previous_points_;
+  // Ids of the tracks that entered space seen empty in this scan and in the one before.
+  std::vector<std::uint32_t> free_space_entries_, previous_free_space_entries_;
   Pose2 previous_pose_;
   double previous_stamp_ = 0.0;
   bool has_previous_ = false;

@@ -46,10 +46,11 @@ class StaticSurfaceCheck {
   /// surface, or one seen at a grazing angle, returns nothing until it is seen). False too when
   /// no remembered scan is old enough or none is older than it, or when the older scan is older
   /// than `max_age` seconds (the odometry between far-apart scans errs by more than the tolerance).
-  bool enteredSpaceSeenEmpty(const ScanFeatures& features, const ScanObject& object, const Pose2& sensor_pose,
-                             double stamp, double age, double max_age, double tolerance,
-                             const RangeNoiseModel& noise, double fraction, std::size_t min_checked,
-                             std::size_t max_checks = 32) const;
+  /// Returns how many points were checked when it did, else 0.
+  std::size_t enteredSpaceSeenEmpty(const ScanFeatures& features, const ScanObject& object, const Pose2& sensor_pose,
+                                    double stamp, double age, double max_age, double tolerance,
+                                    const RangeNoiseModel& noise, double fraction, std::size_t min_checked,
+                                    std::size_t max_checks = 32) const;
 
  private:
   struct RememberedScan {

@@ -18,13 +18,14 @@ WORLDS = {'static_robot': ('lab_static_robot_moving_obstacle', 30.0),
           'moving_robot': ('lab_moving_robot_moving_obstacle', 40.0)}
 
 # What the detector reaches today, as regression bounds that a broken detector fails (measured:
-# latency 0.30 s standing / 0.425 s driving, coverage 0.946 / 1.0).
+# latency 0.225 s standing / 0.35 s driving, coverage 0.963 / 1.0).
 REGRESSION_MAX_LATENCY = {'static_robot': 0.5, 'moving_robot': 2.0}  # s
 REGRESSION_MIN_COVERAGE = 0.75
 
 # The standing robot's slowest start at the other seeds was 0.775 s at seed 6, where a leg comes out
 # from behind a box 6 m away seen by 2-4 beams, its swing ending in a stance; at most 0.35 s since a
-# centroid moving steadily makes the slowing down motion (MotionHistory::classify).
+# centroid moving steadily makes the slowing down motion (MotionHistory::classify), 0.20-0.225 s
+# at seeds 5-9 since a leg entering space seen empty is MOVING (MotionDetector::reportFreeSpaceEntries).
 @pytest.fixture(scope='module')
 def evaluations(tmp_path_factory):
     """(pairs, onset latencies, coverage) per scene, computed once for the module."""
@@ -60,19 +61,22 @@ def test_person_moving_within_half_a_second_seen_from_a_standing_robot_at_other_
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-# Measured 0.425 s at this seed; 0.40-0.80 s at seeds 6-12. The slowest start there: the robot turns
-# in place at 0.6 rad/s while the person, 6.5 m away, comes into view at the edge of its field of
-# view and walks on behind table and chair legs about 3 m nearer, whose 2-beam returns lie beside
-# the legs' 2-4 beams. Each leg mostly has one end hidden by the other leg, which moves, or by a
-# table or chair leg, so few of the legs' displacements are real; the person's group of legs, whose
-# midpoint corroborates its displacements, shows the motion (0.225 s at this seed).
+# Measured 0.35 s at this seed; 0.325-0.625 s at seeds 6-12. The slowest start there (0.625 s at
+# seed 8): the person sets off 7.6 m away after waiting unseen by the window while the robot turns
+# in place; the near leg stands for the first step, and the far leg's swing shows as tracks of 3
+# scans. At the far start the robot turns in place while the person, 6.5 m away, comes into view
+# at the edge of its field of view and walks on behind table and chair legs about 3 m nearer, whose
+# 2-beam returns lie beside the legs' 2-4 beams. Each leg mostly has one end hidden by the other
+# leg, which moves, or by a table or chair leg, so few of the legs' displacements are real; the
+# person's group of legs, whose midpoint corroborates its displacements, shows the motion (0.225 s
+# at this seed).
 def test_person_moving_within_half_a_second_seen_from_a_driving_robot(evaluations):
     _, latency, _ = evaluations['moving_robot']
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-# Measured 0.946 (standing robot) and 1.0 (driving robot) at this seed; 0.929-0.949 and
-# 0.963-1.0 at seeds 6-12. A leg seen alone is rightly STATIC while it stands between two steps;
+# Measured 0.963 (standing robot) and 1.0 (driving robot) at this seed; 0.956-0.970 and
+# 0.983-1.0 at seeds 6-12. A leg seen alone is rightly STATIC while it stands between two steps;
 # the other leg, hidden behind it, is reported where it is expected (HiddenObstacles).
 @pytest.mark.parametrize('scene', sorted(WORLDS))
 def test_person_stays_moving_while_walking(evaluations, scene):
