@@ -60,6 +60,18 @@ struct PostThatMoved {
   }
 };
 
+/// A post in front of the wall, seen from the origin, and the index of its object (-1: not seen).
+struct PostAhead {
+  std::vector<Shape> world = wallAhead();
+  Observation now;
+  int post = -1;
+  PostAhead(const Eigen::Vector2d& centre, double radius) {
+    world.push_back(Shape::circle(centre, radius));
+    now = observe(world, Pose2(), 2);
+    post = objectAt(now.features, 0.0);
+  }
+};
+
 /// The check remembering the given scans, at t = -0.1 and t = 0.
 StaticSurfaceCheck remembering(const ScanFeatures& earlier, const ScanFeatures& older) {
   StaticSurfaceCheck check;
@@ -195,11 +207,8 @@ TEST(StaticSurfaceCheck, NeitherAHiddenPlaceNorANoReturnIsSeenFree) {
 TEST(StaticSurfaceCheck, ABeamWithoutReturnNeitherShowsNorHidesEmptySpace) {
   // A post stands where the wall was seen through, by scans in which every other beam returned
   // nothing (dropouts on a far wall): the beams that returned still show the place empty.
-  std::vector<Shape> world = wallAhead();
-  world.push_back(Shape::circle(Eigen::Vector2d(2.0, 0.0), 0.1));
-  const Observation now = observe(world, Pose2(), 2);
-  const int post = objectAt(now.features, 0.0);
-  ASSERT_GE(post, 0);
+  const PostAhead scene(Eigen::Vector2d(2.0, 0.0), 0.1);
+  ASSERT_GE(scene.post, 0);
   Observation earlier = observe(wallAhead(), Pose2(), 3), older = observe(wallAhead(), Pose2(), 1);
   ScanPerception perception;
   const ScanGeometry geometry = SyntheticScanner().geometry;
@@ -210,19 +219,18 @@ TEST(StaticSurfaceCheck, ABeamWithoutReturnNeitherShowsNorHidesEmptySpace) {
   const ScanFeatures earlier_features = perception.process(ScanView(earlier.ranges, geometry));
   const ScanFeatures older_features = perception.process(ScanView(older.ranges, geometry));
   EXPECT_TRUE(remembering(earlier_features, older_features)
-                  .enteredSpaceSeenEmpty(now.features, now.features.objects[post], Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 3));
+                  .enteredSpaceSeenEmpty(scene.now.features, scene.now.features.objects[scene.post], Pose2(), 0.5, 0.4,
+                                         1.0, 0.03, kNoise, 0.75, 3));
 }
 
 TEST(StaticSurfaceCheck, AThinPostMissedByOneScanDidNotEnterSpaceSeenEmpty) {
   // A 3 cm post 3 m away; one scan misses it whole (every beam beside it, or a mixed pixel), the
   // scans before and after see it. Only two scans missing it in a row show its place empty.
-  std::vector<Shape> world = wallAhead();
-  world.push_back(Shape::circle(Eigen::Vector2d(3.0, 0.0), 0.015));
-  const Observation now = observe(world, Pose2(), 2);
-  const int post = objectAt(now.features, 0.0);
-  ASSERT_GE(post, 0);
-  const ScanObject& object = now.features.objects[post];
-  const ScanFeatures seen = observe(world, Pose2(), 3).features, missed = observe(wallAhead(), Pose2(), 1).features;
+  const PostAhead scene(Eigen::Vector2d(3.0, 0.0), 0.015);
+  ASSERT_GE(scene.post, 0);
+  const Observation& now = scene.now;
+  const ScanObject& object = now.features.objects[scene.post];
+  const ScanFeatures seen = observe(scene.world, Pose2(), 3).features, missed = observe(wallAhead(), Pose2(), 1).features;
   EXPECT_FALSE(remembering(seen, missed).enteredSpaceSeenEmpty(now.features, object, Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 2));
   EXPECT_TRUE(remembering(missed, missed).enteredSpaceSeenEmpty(now.features, object, Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 2));
 }
