@@ -98,13 +98,15 @@ void MotionDetector::checkStaticSurfaces(const ScanFeatures& features, double st
   }
 }
 
-// A track that now lies where the scans a moment ago (two in a row, one may miss a thin object)
-// saw through to something farther has moved there: nothing static enters space seen empty. This tells a leg's swing, or a person coming out
-// from the line of the other leg, within free_space_entry_age, before its displacements have
-// covered min_observation_time. That scan is a moment earlier, or none is compared (see
-// kFreeSpaceEntryMaxAgeRatio). The track must be older than that scan, so that it was there to
-// be seen: an object that has just come into view (a panel seen edge-on until then) may lie
-// where that scan looked past it. The report is for this scan; the track's own state is unchanged.
+// A track that now lies where the scans a moment ago (two in a row: one may miss a thin object)
+// saw through to something farther has moved there: nothing static enters space seen empty.
+// This tells a leg's swing, or a person coming out from the line of the other leg, within
+// free_space_entry_age, before its displacements have covered min_observation_time. Those scans
+// are a moment earlier, or none is compared (see kFreeSpaceEntryMaxAgeRatio). The track must be
+// older than them, so that it was there to be seen: an object that has just come into view (a
+// panel seen edge-on until then) may lie where they looked past it. An object of fewer than
+// kFreeSpaceEntryPointsInOneScan points must have entered in the scan before too (its track then
+// young or not). The report is for this scan; the track's own state is unchanged.
 void MotionDetector::reportFreeSpaceEntries(const ScanFeatures& features, double stamp) {
   previous_free_space_entries_.swap(free_space_entries_);
   free_space_entries_.clear();
