@@ -206,6 +206,44 @@ TEST(MotionDetector, ANarrowLegSeenByTwoBeamsIsMovingOnEnteringSpaceSeenEmpty) {
   EXPECT_LT(with_rule, without_rule);
 }
 
+/// MOVING reports, summed over 1.5 s of scans, of a standing robot that sees a 4 cm post 3.7 m
+/// away. In scan 40 the post's beams return from the wall behind it, and two stray returns side by
+/// side show up `offset` beams beside it, where the scans before saw the wall.
+int movingReportsWithAStrayPair(std::size_t offset) {
+  SyntheticScanner scanner;
+  scanner.noise_sigma = 0.01;
+  ScanPerception perception;
+  MotionDetector detector;
+  const Pose2 sensor(-2.5, 0.3, 0.0);
+  const Eigen::Vector2d post(0.5, -1.8);
+  const Eigen::Vector2d post_in_sensor = sensor.inverse().transform(post);
+  const std::size_t post_beam = scanner.beamAt(std::atan2(post_in_sensor.y(), post_in_sensor.x()));
+  const float post_range = static_cast<float>(post_in_sensor.norm());
+  std::vector<Shape> world = furnishedRoom();
+  world.push_back(Shape::circle(post, 0.02));
+  int moving = 0;
+  for (int scan = 0; scan <= static_cast<int>(1.5 * kRate); ++scan) {
+    scanner.seed = static_cast<unsigned>(scan + 1);
+    std::vector<float> ranges = scanner.scan(seenFrom(world, sensor));
+    if (scan == 40) {
+      const float wall = ranges[post_beam + 12];
+      for (std::size_t beam = post_beam - 3; beam <= post_beam + 3; ++beam)
+        if (ranges[beam] < post_range + 0.2f) ranges[beam] = wall;
+      ranges[post_beam + offset] = post_range;
+      ranges[post_beam + offset + 1] = post_range + 0.01f;
+    }
+    const DetectionResult& detection = detector.process(perception.process(ScanView(ranges, scanner.geometry)), scan / kRate);
+    for (const TrackedObject& object : detection.objects) moving += object.state == ObstacleState::Moving;
+  }
+  return moving;
+}
+
+TEST(MotionDetector, TwoStrayReturnsWhereTheScansSawThroughAreNotMoving) {
+  // The pair takes over the post's track for a scan; two points in space seen empty count only
+  // when they entered in the scan before too.
+  for (std::size_t offset : {4, 6}) EXPECT_EQ(movingReportsWithAStrayPair(offset), 0) << "offset " << offset;
+}
+
 TEST(MotionDetector, TimeGoingBackwardsResetsAndADuplicateStampIsSkipped) {
   SyntheticScanner scanner;
   ScanPerception perception;
