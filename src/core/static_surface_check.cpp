@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <optional>
 
 #include "laser_moving_obstacles/core/durations.h"
 
@@ -12,11 +11,12 @@ namespace laser_moving_obstacles {
 void StaticSurfaceCheck::reset() {
   head_ = 0;
   count_ = 0;
-  transform_cache_ = TransformCache();
+  comparison_cache_ = ComparisonCache();
 }
 
 void StaticSurfaceCheck::remember(double stamp, const Pose2& sensor_pose, const ScanFeatures& features,
                                   double keep) {
+  comparison_cache_ = ComparisonCache();  // it points into the ring, which changes now
   // Forget what is older than needed, but keep one scan beyond `keep` to compare with.
   while (count_ >= 2 && exceeds(stamp - scans_[(head_ + 1) % scans_.size()].stamp, keep)) {
     head_ = (head_ + 1) % scans_.size();
@@ -76,30 +76,28 @@ bool seenEmptyAround(const std::vector<Point2>& points, const std::vector<BeamSt
 
 }  // namespace
 
-const Pose2& StaticSurfaceCheck::olderFromCurrent(const RememberedScan& older, const Pose2& sensor_pose) const {
-  const bool same = transform_cache_.older == &older && transform_cache_.older_stamp == older.stamp &&
-                    transform_cache_.sensor_pose.x == sensor_pose.x && transform_cache_.sensor_pose.y == sensor_pose.y &&
-                    transform_cache_.sensor_pose.yaw == sensor_pose.yaw;
+const StaticSurfaceCheck::Comparison& StaticSurfaceCheck::comparisonWith(const RememberedScan& older,
+                                                                        const Pose2& sensor_pose) const {
+  ComparisonCache& cache = comparison_cache_;
+  const bool same = cache.comparison.older == &older && cache.sensor_pose.x == sensor_pose.x &&
+                    cache.sensor_pose.y == sensor_pose.y && cache.sensor_pose.yaw == sensor_pose.yaw;
   if (!same) {
-    transform_cache_.older = &older;
-    transform_cache_.older_stamp = older.stamp;
-    transform_cache_.sensor_pose = sensor_pose;
-    transform_cache_.older_from_current = older.sensor_pose.inverse() * sensor_pose;
+    cache.sensor_pose = sensor_pose;
+    cache.comparison.older = &older;
+    cache.comparison.older_from_current = older.sensor_pose.inverse() * sensor_pose;
+    cache.comparison.earlier = newestOlderThan(older.stamp, 0.0);
+    if (cache.comparison.earlier != nullptr)
+      cache.comparison.earlier_from_current = cache.comparison.earlier->sensor_pose.inverse() * sensor_pose;
   }
-  return transform_cache_.older_from_current;
+  return cache.comparison;
 }
 
-StaticSurfaceCheck::PlaceCounts StaticSurfaceCheck::countPlaces(const RememberedScan& older,
-                                                               const ScanFeatures& features,
-                                                               const ScanObject& object,
-                                                               const Pose2& older_from_current, double tolerance,
-                                                               const RangeNoiseModel& noise, std::size_t max_checks,
-                                                               double free_fraction_needed,
-                                                               const RememberedScan* earlier,
-                                                               const Pose2& sensor_pose) {
+StaticSurfaceCheck::PlaceCounts StaticSurfaceCheck::countPlaces(const Comparison& comparison,
+                                                               const ScanFeatures& features, const ScanObject& object,
+                                                               double tolerance, const RangeNoiseModel& noise,
+                                                               std::size_t max_checks, double free_fraction_needed) {
+  const RememberedScan& older = *comparison.older;
   const bool count_free = free_fraction_needed >= 0.0;
-  // The earlier scan's frame is worked out only for an object with a place the older scan saw empty.
-  std::optional<Pose2> earlier_from_current;
   const std::size_t count = object.beams.size();
   const std::size_t step = std::max<std::size_t>(1, (count + max_checks - 1) / std::max<std::size_t>(1, max_checks));
   // Once more points than this are not free, the free fraction needed cannot be reached.
@@ -107,7 +105,7 @@ StaticSurfaceCheck::PlaceCounts StaticSurfaceCheck::countPlaces(const Remembered
   PlaceCounts counts;
   for (std::size_t i = 0; i < count; i += step) {
     const Point2& point = features.point(features.segment_beams[object.beams.begin + i]);
-    const Eigen::Vector2d in_older = older_from_current.transform(point.cast<double>());
+    const Eigen::Vector2d in_older = comparison.older_from_current.transform(point.cast<double>());
     const double range = in_older.norm();
     const double bearing = std::atan2(in_older.y(), in_older.x());
     const long beam = std::lround((bearing - older.geometry.angle_min) / older.geometry.angle_increment);
@@ -135,15 +133,11 @@ StaticSurfaceCheck::PlaceCounts StaticSurfaceCheck::countPlaces(const Remembered
       ++counts.surface;
     } else if (count_free && seenEmptyAround(older.points, older.beam_status, older.geometry, range, bearing,
                                              tolerance, margin)) {
-      if (earlier == nullptr) {
+      const RememberedScan& earlier = *comparison.earlier;
+      const Eigen::Vector2d in_earlier = comparison.earlier_from_current.transform(point.cast<double>());
+      if (seenEmptyAround(earlier.points, earlier.beam_status, earlier.geometry, in_earlier.norm(),
+                          std::atan2(in_earlier.y(), in_earlier.x()), tolerance, margin))
         ++counts.free;
-      } else {
-        if (!earlier_from_current) earlier_from_current = earlier->sensor_pose.inverse() * sensor_pose;
-        const Eigen::Vector2d in_earlier = earlier_from_current->transform(point.cast<double>());
-        if (seenEmptyAround(earlier->points, earlier->beam_status, earlier->geometry, in_earlier.norm(),
-                            std::atan2(in_earlier.y(), in_earlier.x()), tolerance, margin))
-          ++counts.free;
-      }
     }
     if (count_free && static_cast<double>(counts.checked - counts.free) > most_not_free) break;
   }
@@ -156,8 +150,8 @@ double StaticSurfaceCheck::seenBeforeFraction(const ScanFeatures& features, cons
                                               std::size_t max_checks) const {
   const RememberedScan* older = newestOlderThan(stamp, age);
   if (older == nullptr) return -1.0;
-  const PlaceCounts counts = countPlaces(*older, features, object, olderFromCurrent(*older, sensor_pose), tolerance,
-                                         noise, max_checks, -1.0, nullptr, sensor_pose);
+  const PlaceCounts counts =
+      countPlaces(comparisonWith(*older, sensor_pose), features, object, tolerance, noise, max_checks, -1.0);
   return counts.checked == 0 ? -1.0 : static_cast<double>(counts.surface) / static_cast<double>(counts.checked);
 }
 
@@ -168,10 +162,9 @@ std::size_t StaticSurfaceCheck::enteredSpaceSeenEmpty(const ScanFeatures& featur
                                                       std::size_t max_checks) const {
   const RememberedScan* older = newestOlderThan(stamp, age);
   if (older == nullptr || exceeds(stamp - older->stamp, max_age) || !(fraction >= 0.0 && fraction <= 1.0)) return 0;
-  const RememberedScan* earlier = newestOlderThan(older->stamp, 0.0);
-  if (earlier == nullptr) return 0;
-  const PlaceCounts counts = countPlaces(*older, features, object, olderFromCurrent(*older, sensor_pose), tolerance,
-                                         noise, max_checks, fraction, earlier, sensor_pose);
+  const Comparison& comparison = comparisonWith(*older, sensor_pose);
+  if (comparison.earlier == nullptr) return 0;
+  const PlaceCounts counts = countPlaces(comparison, features, object, tolerance, noise, max_checks, fraction);
   if (counts.checked == 0 || counts.checked < min_checked) return 0;
   return static_cast<double>(counts.free) / static_cast<double>(counts.checked) >= fraction ? counts.checked : 0;
 }

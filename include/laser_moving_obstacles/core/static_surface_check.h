@@ -68,24 +68,30 @@ class StaticSurfaceCheck {
   };
   /// The newest remembered scan more than `age` s older than `stamp`, or null.
   const RememberedScan* newestOlderThan(double stamp, double age) const;
-  /// Counts the places of the object's points (at most `max_checks`) as the older scan saw them.
-  /// Free places are counted when `free_fraction_needed` >= 0, and the count stops as soon as
-  /// their fraction can no longer reach it; a place is free only if the `earlier` scan, when
-  /// given, saw it empty too (seen from the current `sensor_pose`).
-  static PlaceCounts countPlaces(const RememberedScan& older, const ScanFeatures& features,
-                                 const ScanObject& object, const Pose2& older_from_current, double tolerance,
-                                 const RangeNoiseModel& noise, std::size_t max_checks, double free_fraction_needed,
-                                 const RememberedScan* earlier, const Pose2& sensor_pose);
-  /// The older scan's sensor frame from the current one, worked out once for all the objects of a
-  /// scan (the checks of one scan share the older scan and the sensor pose).
-  const Pose2& olderFromCurrent(const RememberedScan& older, const Pose2& sensor_pose) const;
-
-  struct TransformCache {
+  /// A remembered scan to compare with, the scan remembered just before it (null if none), and
+  /// the sensor frame of each from the current one.
+  struct Comparison {
     const RememberedScan* older = nullptr;
-    double older_stamp = 0.0;
-    Pose2 sensor_pose, older_from_current;
+    const RememberedScan* earlier = nullptr;
+    Pose2 older_from_current, earlier_from_current;
   };
-  mutable TransformCache transform_cache_;
+  /// Counts the places of the object's points (at most `max_checks`) as the older scan saw them.
+  /// Free places are counted when `free_fraction_needed` >= 0 (then `comparison.earlier` must be
+  /// set): places both scans saw empty. The count stops as soon as their fraction can no longer
+  /// reach it.
+  static PlaceCounts countPlaces(const Comparison& comparison, const ScanFeatures& features, const ScanObject& object,
+                                 double tolerance, const RangeNoiseModel& noise, std::size_t max_checks,
+                                 double free_fraction_needed);
+  /// The comparison with `older` from `sensor_pose`, worked out once for all the objects of a scan
+  /// (the checks of one scan share the older scan and the sensor pose). Remembering a scan
+  /// forgets it, as the remembered scans move.
+  const Comparison& comparisonWith(const RememberedScan& older, const Pose2& sensor_pose) const;
+
+  struct ComparisonCache {
+    Pose2 sensor_pose;
+    Comparison comparison;
+  };
+  mutable ComparisonCache comparison_cache_;
   std::vector<RememberedScan> scans_;  // ring buffer, oldest at head_
   std::size_t head_ = 0, count_ = 0;
 };
