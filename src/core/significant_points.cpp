@@ -58,10 +58,12 @@ struct FittedLine {
   Eigen::Vector2d direction;
 };
 
-FittedLine fitLine(const std::vector<Eigen::Matrix<double, 5, 1>>& sums, std::size_t first,
-                   std::size_t last, const Point2& from, const Point2& towards) {
+/// `sums` holds running sums of x, y, xx, xy, yy over the object's beams (entry k: beams before k),
+/// `reciprocals` 1/n for every run length n up to the object's size.
+FittedLine fitLine(const std::vector<Eigen::Matrix<double, 5, 1>>& sums, const std::vector<double>& reciprocals,
+                   std::size_t first, std::size_t last, const Point2& from, const Point2& towards) {
   const Eigen::Matrix<double, 5, 1> s = sums[last + 1] - sums[first];
-  const double inverse_n = 1.0 / static_cast<double>(last + 1 - first);  // one division, not five
+  const double inverse_n = reciprocals[last + 1 - first];  // a look-up, not five divisions
   const double mx = s[0] * inverse_n, my = s[1] * inverse_n;
   const double cxx = s[2] * inverse_n - mx * mx, cxy = s[3] * inverse_n - mx * my,
                cyy = s[4] * inverse_n - my * my;
@@ -160,17 +162,22 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
     const std::size_t beam_count = object.beams.size();
     sums.resize(beam_count + 1);
     vertex_positions.resize(count);
+    while (reciprocals_.size() <= beam_count) {
+      reciprocals_.push_back(1.0 / static_cast<double>(reciprocals_.size()));
+    }
+    const Point2* points = features.points.data();
     {
-      const Point2* points = features.points.data();
       Eigen::Matrix<double, 5, 1>* sum = sums.data();
       std::size_t* vertex_position = vertex_positions.data();
-      sum[0].setZero();
+      Eigen::Matrix<double, 5, 1> running = Eigen::Matrix<double, 5, 1>::Zero();
+      sum[0] = running;
       std::size_t vertex = 0;
       for (std::size_t k = 0; k < beam_count; ++k) {
         const double x = points[beams[k]].x(), y = points[beams[k]].y();
         Eigen::Matrix<double, 5, 1> term;
         term << x, y, x * x, x * y, y * y;
-        sum[k + 1] = sum[k] + term;
+        running += term;
+        sum[k + 1] = running;
         if (vertex < count && beams[k] == vertices[vertex]) vertex_position[vertex++] = k;
       }
     }
@@ -179,27 +186,24 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
 
     candidates.clear();
     for (std::size_t i = 1; i + 1 < count; ++i) {
-      const Point2& here = features.point(vertices[i]);
+      const Point2& here = points[vertices[i]];
+      const auto shortLeg = [&](std::size_t vertex) {
+        return (points[vertices[vertex]] - here).squaredNorm() < min_leg_squared;
+      };
       std::size_t previous = i;
-      while (previous > 0 &&
-             (here - features.point(vertices[previous])).squaredNorm() < min_leg_squared) {
-        --previous;
-      }
+      while (previous > 0 && shortLeg(previous)) --previous;
       std::size_t next = i;
-      while (next + 1 < count &&
-             (features.point(vertices[next]) - here).squaredNorm() < min_leg_squared) {
-        ++next;
-      }
-      if ((here - features.point(vertices[previous])).squaredNorm() < min_leg_squared ||
-          (features.point(vertices[next]) - here).squaredNorm() < min_leg_squared) {
+      while (next + 1 < count && shortLeg(next)) ++next;
+      // The walks only stop short at the object's ends.
+      if ((previous == 0 && shortLeg(0)) || (next + 1 == count && shortLeg(next))) {
         continue;  // a leg shorter than mLen: not a corner (eq. 9, first case)
       }
       // Each leg's direction is the line fitted to the beams it spans, so that the noise of
       // single points does not make corners.
-      const FittedLine backward =
-          fitLine(sums, vertex_positions[previous], vertex_positions[i], here, features.point(vertices[previous]));
-      const FittedLine forward =
-          fitLine(sums, vertex_positions[i], vertex_positions[next], here, features.point(vertices[next]));
+      const FittedLine backward = fitLine(sums, reciprocals_, vertex_positions[previous], vertex_positions[i],
+                                          here, points[vertices[previous]]);
+      const FittedLine forward = fitLine(sums, reciprocals_, vertex_positions[i], vertex_positions[next],
+                                         here, points[vertices[next]]);
       // gamma in [delta_m, delta_M]  <=>  cos(delta_M) <= cos(gamma) <= cos(delta_m)
       const double cos_angle = backward.direction.dot(forward.direction);
       if (cos_angle >= cos_max_angle && cos_angle <= cos_min_angle) {

@@ -11,18 +11,23 @@ namespace {
 /// forwards as the candidate does, so walking an object costs O(beams).
 class LegTracker {
  public:
-  LegTracker(const std::uint32_t* beams, std::size_t count, int min_beams, double min_length,
-             const ScanFeatures& features)
-      : beams_(beams), count_(count), span_(static_cast<std::size_t>(std::max(min_beams, 1))),
-        min_length_squared_(min_length * min_length), features_(features) {}
+  LegTracker(const Point2* points, const std::uint32_t* beams, std::size_t count, int min_beams,
+             double min_length)
+      : points_(points), beams_(beams), count_(count), span_(static_cast<std::size_t>(std::max(min_beams, 1))),
+        min_length_squared_(min_length * min_length) {}
 
   /// Start of the leg that arrives at `to`: the last kept point `anchor` (or `to - span` if
   /// nearer), or the nearest earlier beam from which the leg is at least min_length long.
   std::size_t backwardStart(std::size_t to, std::size_t anchor) {
     const std::size_t limit = std::min(anchor, to >= span_ ? to - span_ : 0);
     back_ = std::min(back_, limit);
-    while (back_ < limit && longEnough(back_ + 1, to)) ++back_;
-    while (back_ > 0 && !longEnough(back_, to)) --back_;
+    const Point2& end = at(to);
+    if (back_ < limit && longEnough(at(back_ + 1), end)) {
+      // Moved on to a start that is long enough: no need to look back.
+      do ++back_; while (back_ < limit && longEnough(at(back_ + 1), end));
+    } else {
+      while (back_ > 0 && !longEnough(at(back_), end)) --back_;
+    }
     return back_;
   }
 
@@ -30,19 +35,20 @@ class LegTracker {
   /// least min_length long or the object ends.
   std::size_t forwardEnd(std::size_t from) {
     ahead_ = std::max(ahead_, std::min(count_ - 1, from + span_));
-    while (ahead_ + 1 < count_ && !longEnough(from, ahead_)) ++ahead_;
+    const Point2& start = at(from);
+    while (ahead_ + 1 < count_ && !longEnough(start, at(ahead_))) ++ahead_;
     return ahead_;
   }
 
- private:
-  bool longEnough(std::size_t a, std::size_t b) const {
-    return (features_.point(beams_[b]) - features_.point(beams_[a])).squaredNorm() >= min_length_squared_;
-  }
+  const Point2& at(std::size_t k) const { return points_[beams_[k]]; }
 
+ private:
+  bool longEnough(const Point2& a, const Point2& b) const { return (b - a).squaredNorm() >= min_length_squared_; }
+
+  const Point2* points_;  // of the scan's beams
   const std::uint32_t* beams_;
   std::size_t count_, span_;
   double min_length_squared_;
-  const ScanFeatures& features_;
   std::size_t back_ = 0, ahead_ = 0;
 };
 
@@ -68,15 +74,15 @@ void simplifyObjects(const SimplificationParams& params, ScanFeatures& features)
     features.polyline_beams.push_back(beams[0]);
     std::size_t anchor = 0;  // last kept point
     int skipped = 0;
-    LegTracker legs(beams, count, params.angle_beams, params.min_leg_length, features);
+    LegTracker legs(features.points.data(), beams, count, params.angle_beams, params.min_leg_length);
     for (std::size_t i = 1; i + 1 < count; ++i) {
       bool keep = skipped >= params.max_skipped;
       if (!keep) {
         const std::size_t start = legs.backwardStart(i, anchor);
         const std::size_t end = legs.forwardEnd(i);
-        const Point2& here = features.point(beams[i]);
-        const Point2 arriving = here - features.point(beams[start]);
-        const Point2 leaving = features.point(beams[end]) - here;
+        const Point2& here = legs.at(i);
+        const Point2 arriving = here - legs.at(start);
+        const Point2 leaving = legs.at(end) - here;
         // turn < p  <=>  cos(turn) > cos(p), squared to spare the square roots (p < 90 deg)
         const float dot = arriving.dot(leaving);
         keep = dot <= 0.f || dot * dot <= cos_threshold_squared * arriving.squaredNorm() * leaving.squaredNorm();

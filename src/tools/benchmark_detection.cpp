@@ -53,6 +53,28 @@ const std::vector<lmo::ScanFeatures>& perceived() {
   return features;
 }
 
+/// Seconds spent in each stage but ICP over a benchmark's iterations, reported per scan in us.
+struct StageSums {
+  double perception = 0.0, correspondence = 0.0, displacement = 0.0, tracking = 0.0;
+
+  void add(double perception_time, const lmo::StageTimings& timings) {
+    perception += perception_time;
+    correspondence += timings.correspondence;
+    displacement += timings.displacement;
+    tracking += timings.tracking;
+  }
+
+  void report(benchmark::State& state) const {
+    const auto perScan = [](double seconds) {
+      return benchmark::Counter(seconds * 1e6, benchmark::Counter::kAvgIterations);
+    };
+    state.counters["perception_us"] = perScan(perception);
+    state.counters["correspondence_us"] = perScan(correspondence);
+    state.counters["displacement_us"] = perScan(displacement);
+    state.counters["tracking_us"] = perScan(tracking);
+  }
+};
+
 /// The full pipeline of the nodelet: perception, then MotionDetector (ICP included).
 void BM_FullPipeline(benchmark::State& state) {
   lmo::ScanPerception perception;
@@ -61,6 +83,7 @@ void BM_FullPipeline(benchmark::State& state) {
   std::size_t k = 0;
   double loop_offset = 0.0;
   double all_but_icp = 0.0;  // s
+  StageSums stages;
   for (auto _ : state) {
     if (k == scans.size()) {  // keep stamps increasing over repetitions of the sequence
       k = 0;
@@ -72,11 +95,13 @@ void BM_FullPipeline(benchmark::State& state) {
     const lmo::DetectionResult& result = detector.process(features, loop_offset + k / kRate);
     benchmark::DoNotOptimize(result);
     all_but_icp += perception_time + result.timings.total() - result.timings.odometry;
+    stages.add(perception_time, result.timings);
     ++k;
   }
   // Everything the nodelet does per scan except ICP (perception, matching, displacement,
   // tracking, grouping, static-surface check), as measured inside the same runs.
   state.counters["all_but_icp_us"] = benchmark::Counter(all_but_icp * 1e6, benchmark::Counter::kAvgIterations);
+  stages.report(state);
 }
 BENCHMARK(BM_FullPipeline)->Unit(benchmark::kMicrosecond);
 

@@ -52,6 +52,62 @@ void BM_ScanPerception(benchmark::State& state) {
 }
 BENCHMARK(BM_ScanPerception)->Unit(benchmark::kMicrosecond);
 
+/// The office scans of BM_ScanPerception, each with its points and features, for the stages alone.
+struct PerceivedScan {
+  std::vector<float> ranges;
+  ScanFeatures features;
+};
+
+std::vector<PerceivedScan> perceivedScans(const PerceptionParams& params) {
+  std::vector<PerceivedScan> scans;
+  ScanPerception perception(params);
+  for (unsigned seed = 1; seed <= 16; ++seed) {
+    PerceivedScan scan{furnishedRoomScan(seed), {}};
+    scan.features = perception.process(ScanView(scan.ranges, kUtm30lx));
+    scans.push_back(std::move(scan));
+  }
+  return scans;
+}
+
+/// Runs one stage of the perception, `stage(params, scan, features)`, over scans perceived for it
+/// alone; a stage clears what it fills, so it can run again on the same features.
+template <typename Stage>
+void runStage(benchmark::State& state, Stage stage) {
+  const PerceptionParams params;
+  std::vector<PerceivedScan> scans = perceivedScans(params);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    PerceivedScan& scan = scans[i++ % scans.size()];
+    stage(params, ScanView(scan.ranges, scan.features.geometry), scan.features);
+    benchmark::DoNotOptimize(scan.features.objects.data());
+    benchmark::ClobberMemory();
+  }
+}
+
+// The stages below are BM_ScanPerception's parts (ScanPerception::process runs them in this order).
+void BM_Segmentation(benchmark::State& state) {
+  ScanSegmenter segmenter;
+  runStage(state, [&](const PerceptionParams& params, const ScanView& scan, ScanFeatures& features) {
+    segmenter.segment(scan, params.segmentation, params.noise, features);  // clears the later stages
+  });
+}
+BENCHMARK(BM_Segmentation)->Unit(benchmark::kMicrosecond);
+
+void BM_Simplification(benchmark::State& state) {
+  runStage(state, [](const PerceptionParams& params, const ScanView&, ScanFeatures& features) {
+    simplifyObjects(params.simplification, features);
+  });
+}
+BENCHMARK(BM_Simplification)->Unit(benchmark::kMicrosecond);
+
+void BM_SignificantPoints(benchmark::State& state) {
+  SignificantPointFinder finder;
+  runStage(state, [&](const PerceptionParams& params, const ScanView& scan, ScanFeatures& features) {
+    finder.find(scan, params.significant_points, params.noise, features);
+  });
+}
+BENCHMARK(BM_SignificantPoints)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -57,6 +57,7 @@ class SignificantPointFinder {
   std::vector<CornerCandidate> candidates_;
   std::vector<Eigen::Matrix<double, 5, 1>> leg_sums_;  // running sums over an object's beams
   std::vector<std::size_t> vertex_positions_;          // index of each vertex among those beams
+  std::vector<double> reciprocals_;                    // 1/n, n = 0, 1, ...: run lengths of the line fits
 };
 
 }  // namespace laser_moving_obstacles
