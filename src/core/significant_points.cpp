@@ -58,12 +58,8 @@ struct FittedLine {
   Eigen::Vector2d direction;
 };
 
-/// `sums` holds running sums of x, y, xx, xy, yy over the object's beams (entry k: beams before k),
-/// `reciprocals` 1/n for every run length n up to the object's size.
-FittedLine fitLine(const std::vector<Eigen::Matrix<double, 5, 1>>& sums, const std::vector<double>& reciprocals,
-                   std::size_t first, std::size_t last, const Point2& from, const Point2& towards) {
-  const Eigen::Matrix<double, 5, 1> s = sums[last + 1] - sums[first];
-  const double inverse_n = reciprocals[last + 1 - first];  // a look-up, not five divisions
+/// `s` holds the sums of x, y, xx, xy, yy over the run's beams, `inverse_n` 1/(their number).
+FittedLine fitLine(const Eigen::Matrix<double, 5, 1>& s, double inverse_n, const Point2& from, const Point2& towards) {
   const double mx = s[0] * inverse_n, my = s[1] * inverse_n;
   const double cxx = s[2] * inverse_n - mx * mx, cxy = s[3] * inverse_n - mx * my,
                cyy = s[4] * inverse_n - my * my;
@@ -108,8 +104,7 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
   const double cos_min_angle = std::cos(params.min_corner_angle);
   const double cos_max_angle = std::cos(params.max_corner_angle);
   std::vector<CornerCandidate>& candidates = candidates_;
-  std::vector<Eigen::Matrix<double, 5, 1>>& sums = leg_sums_;
-  std::vector<std::size_t>& vertex_positions = vertex_positions_;
+  std::vector<VertexSums>& vertex_sums = vertex_sums_;
   for (std::uint32_t object_index = 0; object_index < features.objects.size(); ++object_index) {
     ScanObject& object = features.objects[object_index];
     object.significant_points.begin = static_cast<std::uint32_t>(features.significant_points.size());
@@ -155,34 +150,35 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
     };
     addOutlineEnd(first, -1, SignificantPointKind::FirstOutline);
 
-    // Running sums of x, y, xx, xy, yy over the object's beams, and where each vertex lies among
-    // them, for the line fits of the legs.
+    // Running sums of x, y, xx, xy, yy over the object's beams, kept at each vertex, for the line
+    // fits of the legs. The vertices are some of the object's beams, in the same order.
     const std::uint32_t* beams = features.segment_beams.data() + object.beams.begin;
-    // The vertices are some of the object's beams, in the same order.
     const std::size_t beam_count = object.beams.size();
-    sums.resize(beam_count + 1);
-    vertex_positions.resize(count);
+    vertex_sums.resize(count);
     while (reciprocals_.size() <= beam_count) {
       reciprocals_.push_back(1.0 / static_cast<double>(reciprocals_.size()));
     }
     const Point2* points = features.points.data();
-    {
-      Eigen::Matrix<double, 5, 1>* sum = sums.data();
-      std::size_t* vertex_position = vertex_positions.data();
-      Eigen::Matrix<double, 5, 1> running = Eigen::Matrix<double, 5, 1>::Zero();
-      sum[0] = running;
-      std::size_t vertex = 0;
-      for (std::size_t k = 0; k < beam_count; ++k) {
-        const double x = points[beams[k]].x(), y = points[beams[k]].y();
-        Eigen::Matrix<double, 5, 1> term;
-        term << x, y, x * x, x * y, y * y;
-        running += term;
-        sum[k + 1] = running;
-        if (vertex < count && beams[k] == vertices[vertex]) vertex_position[vertex++] = k;
+    Eigen::Matrix<double, 5, 1> running = Eigen::Matrix<double, 5, 1>::Zero();
+    for (std::size_t k = 0, vertex = 0; k < beam_count; ++k) {
+      const double x = points[beams[k]].x(), y = points[beams[k]].y();
+      Eigen::Matrix<double, 5, 1> term;
+      term << x, y, x * x, x * y, y * y;
+      const bool at_vertex = vertex < count && beams[k] == vertices[vertex];
+      if (at_vertex) vertex_sums[vertex].before = running;
+      running += term;
+      if (at_vertex) {
+        vertex_sums[vertex].through = running;
+        vertex_sums[vertex++].position = k;
       }
     }
-    const Eigen::Matrix<double, 5, 1>& total = sums[beam_count];
-    object.centroid = Eigen::Vector2d(total[0], total[1]) / static_cast<double>(beam_count);
+    object.centroid = Eigen::Vector2d(running[0], running[1]) / static_cast<double>(beam_count);
+    // The line through the beams from vertex `first` through vertex `last`.
+    const auto fitLeg = [&](std::size_t first, std::size_t last, const Point2& from, const Point2& towards) {
+      const VertexSums &start = vertex_sums[first], &end = vertex_sums[last];
+      // 1/n looked up, not divided for
+      return fitLine(end.through - start.before, reciprocals_[end.position + 1 - start.position], from, towards);
+    };
 
     candidates.clear();
     for (std::size_t i = 1; i + 1 < count; ++i) {
@@ -200,10 +196,8 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
       }
       // Each leg's direction is the line fitted to the beams it spans, so that the noise of
       // single points does not make corners.
-      const FittedLine backward = fitLine(sums, reciprocals_, vertex_positions[previous], vertex_positions[i],
-                                          here, points[vertices[previous]]);
-      const FittedLine forward = fitLine(sums, reciprocals_, vertex_positions[i], vertex_positions[next],
-                                         here, points[vertices[next]]);
+      const FittedLine backward = fitLeg(previous, i, here, points[vertices[previous]]);
+      const FittedLine forward = fitLeg(i, next, here, points[vertices[next]]);
       // gamma in [delta_m, delta_M]  <=>  cos(delta_M) <= cos(gamma) <= cos(delta_m)
       const double cos_angle = backward.direction.dot(forward.direction);
       if (cos_angle >= cos_max_angle && cos_angle <= cos_min_angle) {

@@ -55,9 +55,15 @@ class SignificantPointFinder {
     Point2 position;     // where the legs' lines cross
   };
   std::vector<CornerCandidate> candidates_;
-  std::vector<Eigen::Matrix<double, 5, 1>> leg_sums_;  // running sums over an object's beams
-  std::vector<std::size_t> vertex_positions_;          // index of each vertex among those beams
-  std::vector<double> reciprocals_;                    // 1/n, n = 0, 1, ...: run lengths of the line fits
+  /// A polyline vertex of the object searched, for the line fits of the legs between vertices:
+  /// the running sums of x, y, xx, xy, yy over the object's beams before it and through it.
+  struct VertexSums {
+    Eigen::Matrix<double, 5, 1> before;
+    Eigen::Matrix<double, 5, 1> through;
+    std::size_t position = 0;  // index of the vertex among the object's beams
+  };
+  std::vector<VertexSums> vertex_sums_;
+  std::vector<double> reciprocals_;  // 1/n, n = 0, 1, ...: run lengths of the line fits
 };
 
 }  // namespace laser_moving_obstacles
