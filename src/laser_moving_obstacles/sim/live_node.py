@@ -12,34 +12,45 @@ from .simulation import Simulator
 
 class LiveSimulator:
     """Publishes /clock every clock_step seconds of simulated time and each scan once simulated
-    time has passed its sweep, at rate times real time."""
+    time has passed its sweep, at rate times real time. When the machine cannot keep up, it
+    publishes without sleeping until it has caught up. `publisher_factory(name, message_class,
+    latch)`, `sleep`, `monotonic` and `is_shutdown` default to rospy's and the time module's."""
 
     def __init__(self, world, seed=0, rate=1.0, frames=None, time_origin=1.0, clock_step=0.005,
-                 duration=None):
+                 duration=None, publisher_factory=None, sleep=time.sleep, monotonic=time.monotonic,
+                 is_shutdown=None):
         self.world = world
         self.rate = rate
         self.clock_step = clock_step
         self.duration = duration
         self.simulator = Simulator(world, seed)
         self.factory = MessageFactory(world.scanner, frames, time_origin)
-        self.clock_publisher = rospy.Publisher('/clock', Clock, queue_size=10)
-        self.static_publisher = rospy.Publisher('/tf_static', TFMessage, queue_size=1, latch=True)
-        self.publishers = {topic: rospy.Publisher(topic, data_class, queue_size=10)
+        make_publisher = publisher_factory or self._rospy_publisher
+        self.clock_publisher = make_publisher('/clock', Clock, False)
+        self.static_publisher = make_publisher('/tf_static', TFMessage, True)
+        self.publishers = {topic: make_publisher(topic, data_class, False)
                            for topic, data_class in TOPIC_TYPES.items()}
+        self.sleep = sleep
+        self.monotonic = monotonic
+        self.is_shutdown = is_shutdown or rospy.is_shutdown
+
+    @staticmethod
+    def _rospy_publisher(name, message_class, latch):
+        return rospy.Publisher(name, message_class, queue_size=1 if latch else 10, latch=latch)
 
     def run(self):
         """Runs until shutdown (or duration seconds of simulated time)."""
         scan_time = self.world.scanner.scan_time
         next_scan = 0
         sim_time = 0.0
-        wall_start = time.monotonic()
+        wall_start = self.monotonic()
         mount = np.array([self.world.mount.x, self.world.mount.y, self.world.mount.yaw])
-        while not rospy.is_shutdown():
+        while not self.is_shutdown():
             if self.duration is not None and sim_time > self.duration:
                 break
-            delay = wall_start + sim_time / self.rate - time.monotonic()
+            delay = wall_start + sim_time / self.rate - self.monotonic()
             if delay > 0:
-                time.sleep(delay)
+                self.sleep(delay)
             clock = Clock(ros_time(self.factory.time_origin + sim_time))
             self.clock_publisher.publish(clock)
             while (next_scan + 1) * scan_time <= sim_time + 1e-9:

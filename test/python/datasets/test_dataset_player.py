@@ -1,4 +1,5 @@
-"""Live replay timing with a simulated wall clock: rate, /clock ordering, windows, loop reset."""
+"""Live replay timing with a simulated wall clock (the `wall` and `recorder` fixtures of
+test/python/conftest.py): rate, /clock ordering, windows, loop reset."""
 import pytest
 import rospy
 from sensor_msgs.msg import LaserScan
@@ -6,43 +7,6 @@ from tf2_msgs.msg import TFMessage
 
 from laser_moving_obstacles.datasets.player import DatasetPlayer, live_topic_name
 from laser_moving_obstacles.datasets.source import MessageSource
-
-
-class FakeWall:
-    def __init__(self):
-        self.now = 0.0
-        self.slept = 0.0
-
-    def sleep(self, seconds):
-        self.now += seconds
-        self.slept += seconds
-
-    def monotonic(self):
-        return self.now
-
-
-class Recorder:
-    """Publishers that record (published name, message, wall time, last /clock)."""
-
-    def __init__(self, wall):
-        self.wall = wall
-        self.events = []
-        self.clock = None
-        self.latched = {}
-
-    def factory(self, name, message_class, latch):
-        recorder = self
-        self.latched[name] = latch
-
-        class Publisher:
-            def publish(self, message):
-                if name == '/clock':
-                    recorder.clock = message.clock
-                recorder.events.append((name, message, recorder.wall.now, recorder.clock))
-        return Publisher()
-
-    def messages(self, name):
-        return [event for event in self.events if event[0] == name]
 
 
 def scan_source(count=11, period=0.1, start=50.0):
@@ -65,9 +29,7 @@ def make_player(wall, recorder, passes=1, **options):
     return player, logged
 
 
-def test_rate_scales_wall_time_and_clock_never_lags_a_message():
-    wall = FakeWall()
-    recorder = Recorder(wall)
+def test_rate_scales_wall_time_and_clock_never_lags_a_message(wall, recorder):
     player, _ = make_player(wall, recorder, rate=2.0)
     player.play()
     scans = recorder.messages('scan')
@@ -81,9 +43,7 @@ def test_rate_scales_wall_time_and_clock_never_lags_a_message():
     assert recorder.latched['/tf_static'] and not recorder.latched['scan']
 
 
-def test_start_and_duration_select_the_window():
-    wall = FakeWall()
-    recorder = Recorder(wall)
+def test_start_and_duration_select_the_window(wall, recorder):
     player, _ = make_player(wall, recorder, start=0.3, duration=0.4)
     player.play()
     seqs = [message.header.seq for _, message, _, _ in recorder.messages('scan')]
@@ -92,9 +52,7 @@ def test_start_and_duration_select_the_window():
     assert recorder.messages('/clock')[0][1].clock.to_sec() == pytest.approx(50.3)
 
 
-def test_loop_resets_time_to_the_start_and_resends_static_transforms():
-    wall = FakeWall()
-    recorder = Recorder(wall)
+def test_loop_resets_time_to_the_start_and_resends_static_transforms(wall, recorder):
     player, logged = make_player(wall, recorder, passes=2, loop=True)
     player.play()
     assert player.passes == 2
@@ -107,9 +65,9 @@ def test_loop_resets_time_to_the_start_and_resends_static_transforms():
     assert logged and 'time reset' in logged[0]
 
 
-def test_published_names_are_relative_except_tf():
+def test_published_names_are_relative_except_tf(recorder):
     assert live_topic_name('/scan') == 'scan'
     assert live_topic_name('/front/scan') == 'front/scan'
     assert live_topic_name('/tf') == '/tf' and live_topic_name('/tf_static') == '/tf_static'
     with pytest.raises(ValueError):
-        DatasetPlayer(scan_source(), rate=0.0, publisher_factory=Recorder(FakeWall()).factory)
+        DatasetPlayer(scan_source(), rate=0.0, publisher_factory=recorder.factory)
