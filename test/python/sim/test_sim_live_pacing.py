@@ -33,12 +33,15 @@ class ScanLog:
 
 def run_live(world, wall, recorder, rate, scan_cost=0.0, duration=0.5):
     """Runs the live simulator for `duration` s of simulated time; returns its ScanLog."""
-    simulator = LiveSimulator(world, seed=2, rate=rate, time_origin=TIME_ORIGIN, duration=duration,
-                              publisher_factory=recorder.factory, sleep=wall.sleep,
-                              monotonic=wall.monotonic, is_shutdown=lambda: False)
     scans = ScanLog(wall, recorder, scan_cost)
-    simulator.publishers[SCAN_TOPIC] = scans
-    simulator.run()
+
+    def publisher_factory(name, message_class, latch):
+        publisher = recorder.factory(name, message_class, latch)  # notes the latch of every topic
+        return scans if name == SCAN_TOPIC else publisher
+
+    LiveSimulator(world, seed=2, rate=rate, time_origin=TIME_ORIGIN, duration=duration,
+                  publisher_factory=publisher_factory, sleep=wall.sleep, monotonic=wall.monotonic,
+                  is_shutdown=lambda: False).run()
     return scans
 
 
