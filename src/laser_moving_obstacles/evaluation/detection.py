@@ -48,15 +48,25 @@ def match_moving(detected, truth, gate, threshold=None):
 
 def precision_recall(pairs, gate, threshold=None):
     """Per-scan counts summed over the run: true positives, false positives, misses, and
-    precision, recall and F1 (None where undefined)."""
-    tp = fp = fn = 0
+    precision, recall and F1 (None where undefined).
+
+    The matching is one to one, so a second MOVING report of one moving object (a person's other
+    leg: the detector reports objects, the truth has persons) is a false positive. Of those,
+    ``on_moving_objects`` lie within the gate of a moving object; ``report_precision`` counts them
+    as right: the fraction of MOVING reports that lie on something moving."""
+    tp = fp = fn = on_moving = 0
     for detected, truth in pairs:
         matches, false_alarms, missed = match_moving(detected, truth, gate, threshold)
         tp, fp, fn = tp + len(matches), fp + len(false_alarms), fn + len(missed)
+        targets = np.nonzero(truth.moving & truth.visible)[0]
+        if false_alarms and len(targets):
+            nearest = distance_matrix(detected.positions[false_alarms], truth.positions[targets]).min(axis=1)
+            on_moving += int((nearest < gate).sum())
     precision, recall = _ratio(tp, tp + fp), _ratio(tp, tp + fn)
     f1 = (2.0 * precision * recall / (precision + recall)
           if precision is not None and recall is not None and precision + recall > 0 else None)
     return {'gate_m': gate, 'true_positives': tp, 'false_positives': fp, 'false_negatives': fn,
+            'on_moving_objects': on_moving, 'report_precision': _ratio(tp + on_moving, tp + fp),
             'precision': precision, 'recall': recall, 'f1': f1}
 
 

@@ -42,8 +42,9 @@ def summary_lines(metrics):
     detection = metrics.get('detection')
     if detection:
         first = detection['precision_recall'][0]
-        lines.append('moving objects (gate %.2f m): precision %s, recall %s, F1 %s; MOTA %s' % (
-            first['gate_m'], first['precision'], first['recall'], first['f1'], detection['clear_mot']['mota']))
+        lines.append('moving objects (gate %.2f m): precision %s, recall %s, F1 %s; MOTA %s; MOVING reports on a '
+                     'moving object %s' % (first['gate_m'], first['precision'], first['recall'], first['f1'],
+                                           detection['clear_mot']['mota'], first['report_precision']))
     return lines
 
 

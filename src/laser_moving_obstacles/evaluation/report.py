@@ -52,12 +52,13 @@ def _odometry_lines(odometry):
 
 def _detection_lines(detection):
     lines = ['## Detection of moving objects', '', 'Scans compared: %d.' % detection['scans'], '',
-             '| gate (m) | TP | FP | FN | precision | recall | F1 |', '|---|---|---|---|---|---|---|']
+             '| gate (m) | TP | FP | FN | precision | recall | F1 | FP on a moving object | MOVING reports on a moving object |',
+             '|---|---|---|---|---|---|---|---|---|']
     for result in detection['precision_recall']:
-        lines.append('| %.2f | %d | %d | %d | %s | %s | %s |' % (
-            result['gate_m'], result['true_positives'], result['false_positives'],
-            result['false_negatives'], _number(result['precision']), _number(result['recall']),
-            _number(result['f1'])))
+        lines.append('| %.2f | %d | %d | %d | %s | %s | %s | %d | %s |' % (
+            result['gate_m'], result['true_positives'], result['false_positives'], result['false_negatives'],
+            _number(result['precision']), _number(result['recall']), _number(result['f1']),
+            result['on_moving_objects'], _number(result['report_precision'])))
     mot, latency = detection['clear_mot'], detection['latency']
     static, velocity = detection['static_scenes'], detection['velocity']
     coverage = detection['coverage']

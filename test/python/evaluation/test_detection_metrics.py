@@ -38,8 +38,23 @@ def test_known_false_positives_and_misses_give_exact_precision_and_recall():
     assert loose['precision'] == pytest.approx(14 / 16)
     assert loose['recall'] == pytest.approx(14 / 20)
     assert loose['f1'] == pytest.approx(2 * (14 / 16) * (14 / 20) / (14 / 16 + 14 / 20))
+    assert loose['on_moving_objects'] == 0 and loose['report_precision'] == pytest.approx(14 / 16)
     tight = precision_recall(pairs, 0.3)            # the 0.4 m detections no longer count
     assert (tight['true_positives'], tight['false_positives'], tight['false_negatives']) == (10, 6, 10)
+    assert tight['on_moving_objects'] == 0          # 0.4 m from object 2: outside this gate too
+
+
+def test_a_second_report_of_one_moving_object_is_a_false_positive_but_lies_on_it():
+    # One walking person, reported as two MOVING legs 0.15 m either side, and a MOVING report 3 m away.
+    truth = [scan(t, [1], [[2.0, 0.0]], [True]) for t in range(4)]
+    detected = [scan(t, [5, 6, 7], [[2.0, 0.15], [2.0, -0.15], [-1.0, 0.0]], [True, True, True]) for t in range(4)]
+    result = precision_recall(list(zip(detected, truth)), 0.5)
+    assert (result['true_positives'], result['false_positives'], result['false_negatives']) == (4, 8, 0)
+    assert result['precision'] == pytest.approx(1 / 3)
+    assert result['on_moving_objects'] == 4
+    assert result['report_precision'] == pytest.approx(2 / 3)
+    tight = precision_recall(list(zip(detected, truth)), 0.1)   # the legs are 0.15 m from the person
+    assert (tight['true_positives'], tight['on_moving_objects'], tight['report_precision']) == (0, 0, 0.0)
 
 
 def test_moving_detections_near_hidden_moving_objects_are_not_false_alarms():

@@ -108,6 +108,7 @@ def test_evaluation_of_a_known_run(tmp_path):
     for name in ('trajectory.png', 'objects_over_time.png', 'displacement.png', 'precision_recall.png', 'report.md'):
         assert (out / name).stat().st_size > 1000, name
     assert '| 0.50 | 26 | 1 | 4 |' in (out / 'report.md').read_text()
+    assert loose['on_moving_objects'] == 0   # the false alarm at scan 5 is 5 m from the person
     assert metrics['detection']['precision_recall'][0]['precision'] == pytest.approx(26 / 27)
 
 

@@ -40,5 +40,10 @@ def test_demo_evaluation_table(process_bag, tmp_path):
     assert figures['laser_odometry_ate_m'] < 0.1
     assert figures['wheel_odometry_ate_m'] < 0.1
     assert figures['detection']['recall'] is not None and figures['detection']['recall'] > 0.3
+    # The person's legs are reported separately: the one-to-one precision counts the second one as
+    # a false positive, the share of reports on the person does not.
+    assert figures['detection']['report_precision'] >= figures['detection']['precision']
+    assert figures['detection']['report_precision'] > 0.9
     table = format_table(figures)
     assert 'precision / recall / F1' in table and 'ATE laser odometry / wheel odometry' in table
+    assert 'MOVING reports on the moving person' in table
