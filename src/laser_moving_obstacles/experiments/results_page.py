@@ -51,21 +51,24 @@ def _experiment_lines(results):
              'constant-velocity prior). The paper compares "odometry" and "laser odometry" as the '
              'localisation; here the detector always localises with its ICP, and the wheel odometry itself is '
              'evaluated as a trajectory in the odometry table below.', '',
-             '| experiment | localisation | scans | objects per scan | MOVING per scan | scans with MOVING | precision | recall | F1 | latency (s) | coverage | false MOVING / 1000 static scans | MOTA | id switches | ms/scan |',
-             '|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|']
+             '| experiment | localisation | scans | objects per scan | MOVING per scan | scans with MOVING | precision | recall | F1 | MOVING reports on the person | latency (s) | coverage | false MOVING / 1000 static scans | MOTA | id switches | ms/scan |',
+             '|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|']
     for result in results['experiments']:
         for mode, run in result['runs'].items():
             counts, detection = run['counts'], run['detection'] or {}
-            lines.append('| %s | %s | %d | %s +- %s | %s | %d | %s | %s | %s | %s | %s | %s | %s | %s | %s |' % (
+            lines.append('| %s | %s | %d | %s +- %s | %s | %d | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |' % (
                 result['experiment'].title, mode.replace('_', ' '), counts['scans'],
                 number(counts['objects_mean'], 1), number(counts['objects_std'], 1), number(counts['moving_mean'], 2),
                 counts['scans_with_moving'], number(detection.get('precision')), number(detection.get('recall')),
-                number(detection.get('f1')), number(detection.get('latency_mean_s'), 2),
+                number(detection.get('f1')), number(detection.get('report_precision')),
+                number(detection.get('latency_mean_s'), 2),
                 number(detection.get('coverage'), 2), number(detection.get('false_moving_per_1000_static_scans'), 0), number(detection.get('mota')),
                 number(detection.get('id_switches')),
                 number(run['speed'].get('us_per_scan_median', 0.0) / 1000.0, 2)))
     lines += ['', 'Precision, recall and F1: per scan, MOVING objects against the truly moving person while beams '
-              'hit it, Hungarian matching within 0.5 m. Latency: from the start of the motion to the first '
+              'hit it, Hungarian matching within 0.5 m. MOVING reports on the person: the share of MOVING objects '
+              'within 0.5 m of it. The detector reports each leg, so a walking person is often two MOVING objects, '
+              'and the one-to-one precision counts the second as a false positive. Latency: from the start of the motion to the first '
               'matched MOVING report. Coverage: the share of the scans, from 0.5 s after the motion was first seen, '
               'in which the moving person is matched by a MOVING report. False MOVING per 1000 static scans: MOVING reports in the scans where '
               'nothing moves nor moved in the last 0.5 s (the whole run in the static scenes). ms/scan: median of process_bag.', '',
