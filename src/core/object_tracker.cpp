@@ -187,6 +187,8 @@ const std::vector<TrackedObject>& ObjectTracker::update(
     next_tracks_[object] = std::move(tracks_[static_cast<std::size_t>(object_track_[object])]);
   }
 
+  // m, how far apart two positions of an object still standing can lie (3 sigma of a difference).
+  const double position_noise = 3.0 * std::sqrt(2.0) * params_.position_sigma;
   // Objects and tracks whose pairs point to more than one partner split or merged: their centroid
   // jumps without the object moving.
   reshaped_objects_.assign(object_count, 0);
@@ -203,7 +205,6 @@ const std::vector<TrackedObject>& ObjectTracker::update(
   // So did an object that moved faster than any object moves: its points now lie on another
   // surface (one behind it seen past its edge, a neighbour it touched).
   if (params_.mode == ClassificationMode::RateIndependent) {
-    const double position_noise = 3.0 * std::sqrt(2.0) * params_.position_sigma;
     for (std::uint32_t object = 0; object < object_count && object < displacements.size(); ++object) {
       const Track& track = next_tracks_[object];
       if (displacements[object].pairs == 0 || track.object.observations == 0) continue;
@@ -243,10 +244,15 @@ const std::vector<TrackedObject>& ObjectTracker::update(
     ++track.object.observations;
     track.object.object = object;
     track.object.position = sensor_pose.transform(objectCentroid(current, current.objects[object]));
-    if (reshaped_objects_[object] && has_history) {
+    const Eigen::Vector2d centroid_jump = track.object.position - previous_position;
+    if (reshaped_objects_[object] && has_history && centroid_jump.norm() > position_noise) {
       // Re-reference the centroid history to the new shape (a reshaped object adds no
-      // displacement, so all of the centroid's jump is the change of shape).
-      track.history.shiftStartPositions(track.object.position - previous_position);
+      // displacement, so all of the centroid's jump is the change of shape). A jump within the
+      // noise of two positions stays in the history as noise: a piece that joins an object unseen
+      // (none of its points pairs across) and leaves it seen (two partners) would otherwise leave
+      // every older position off by the jump, and a leg that keeps touching the other leg's
+      // nearest beams would drift.
+      track.history.shiftStartPositions(centroid_jump);
     }
     // An object cut by an edge of the scan is seen in part, and a turning sensor shows more or less
     // of it: a static object coming into view would move. Its displacements then do not count

@@ -103,3 +103,19 @@ def test_a_person_who_stopped_is_not_moving_half_a_second_later(evaluations, sce
     _, standing = moving_reports_on_static_things(pairs, STRUCTURE_CLEARANCE, MAX_ONSET_LATENCY)
     stamps = [detected.stamp for (detected, _), n in zip(pairs, standing) if n]
     assert standing.sum() == 0, 'standing person MOVING in %d scans, first at %s s' % (len(stamps), stamps[:5])
+
+
+# At this seed the person stands 4.4 m from the driving robot for the first second, legs 0.2 m
+# apart. The near leg's segment took in the other leg's nearest two beams in one scan (no point of
+# them pairs across, so nothing saw the merge) and gave them back in the next (two partners: a
+# split). Re-referencing the leg's centroid history at the split alone left its older positions
+# 5 cm off, once every 0.2 s, and the drifting centroid made the noisy displacements MOVING in 18
+# scans. Jumps within the noise of two positions now stay in the history.
+def test_a_person_standing_near_a_driving_robot_is_not_moving(tmp_path):
+    from laser_moving_obstacles.evaluation.detection import moving_reports_on_static_things
+    world, _ = WORLDS['moving_robot']
+    pairs = simulated_run_pairs(world, tmp_path, 40.0, 6)
+    _, standing = moving_reports_on_static_things(pairs, STRUCTURE_CLEARANCE, MAX_ONSET_LATENCY)
+    stamps = [detected.stamp for (detected, _), n in zip(pairs, standing) if n]
+    assert standing.sum() == 0, 'standing person MOVING in %d scans, first at %s s' % (len(stamps), stamps[:5])
+
