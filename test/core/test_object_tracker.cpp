@@ -388,6 +388,42 @@ TEST(ObjectTracker, AMergedObjectBecomesMovingOnItsDisplacementsSinceTheMerge) {
   EXPECT_EQ(merged_moving_from, kMergeScan + 8);
 }
 
+TEST(ObjectTracker, SmallChangesOfShapeDoNotMoveTheCentroidHistory) {
+  // A post 3 m ahead stands still, its three points sliding along its outline so that the median
+  // of their displacements is 1 cm per scan (0.4 m/s at 40 scans/s) while its centroid stays: it
+  // is not MOVING, since its centroid does not move. Every fourth scan a piece 12 cm beyond its
+  // end joins it unseen (only the post's track has pairs with it), and in the next it splits off
+  // seen (the post's track has pairs with two objects); the centroid jumps by 6.6 cm and back,
+  // within the noise of two positions (8.5 cm). Re-referencing the centroid history at the split
+  // alone would move its older positions back by 6.6 cm every 0.1 s, a centroid moving at
+  // 0.66 m/s, and the post would be MOVING from 0.25 s on.
+  const Eigen::Vector2d base[3] = {{3.0, -0.04}, {2.97, 0.0}, {3.0, 0.04}};
+  // Offsets (cm, along y) of the three points in the three states the post cycles through: each
+  // transition moves two points by +1 cm and one by -2 cm, so the median moves by +1 cm and each
+  // point comes back every third scan.
+  const double offsets[3][3] = {{0.0, 0.0, 0.0}, {1.0, 1.0, -2.0}, {-1.0, 2.0, -1.0}};
+  TrackingRun run;
+  for (int scan = 0; scan < 60; ++scan) {
+    const double stamp = 0.025 * scan;
+    std::vector<Eigen::Vector2d> points;
+    for (int k = 0; k < 3; ++k) points.push_back(base[k] + Eigen::Vector2d(0.0, 0.01 * offsets[scan % 3][k]));
+    WorldObject post = realObject(points);
+    std::vector<WorldObject> objects;
+    const WorldObject piece = realObject({{3.0, 0.16}, {3.0, 0.17}});
+    if (scan % 4 == 2) {  // joined
+      post.insert(post.end(), piece.begin(), piece.end());
+      objects = {post};
+    } else if (scan % 4 == 3) {  // split off
+      objects = {post, piece};
+    } else {
+      objects = {post};
+    }
+    const auto& tracked = run.step(stamp, objects);
+    ASSERT_FALSE(tracked.empty());
+    EXPECT_NE(tracked[0].state, ObstacleState::Moving) << "scan " << scan;
+  }
+}
+
 TEST(ObjectTracker, ObjectsAppearAndDisappear) {
   TrackingRun run;
   const WorldObject other = translated(kBox, {-4.0, 0.0});
