@@ -64,10 +64,15 @@ struct StageSums {
     tracking += timings.tracking;
   }
 
+  /// Everything the nodelet does per scan except ICP (perception, matching, displacement,
+  /// tracking, grouping, static-surface check), as measured inside the same runs.
+  double allButIcp() const { return perception + correspondence + displacement + tracking; }
+
   void report(benchmark::State& state) const {
     const auto perScan = [](double seconds) {
       return benchmark::Counter(seconds * 1e6, benchmark::Counter::kAvgIterations);
     };
+    state.counters["all_but_icp_us"] = perScan(allButIcp());
     state.counters["perception_us"] = perScan(perception);
     state.counters["correspondence_us"] = perScan(correspondence);
     state.counters["displacement_us"] = perScan(displacement);
@@ -82,7 +87,6 @@ void BM_FullPipeline(benchmark::State& state) {
   const auto& scans = sequence();
   std::size_t k = 0;
   double loop_offset = 0.0;
-  double all_but_icp = 0.0;  // s
   StageSums stages;
   for (auto _ : state) {
     if (k == scans.size()) {  // keep stamps increasing over repetitions of the sequence
@@ -94,13 +98,9 @@ void BM_FullPipeline(benchmark::State& state) {
     const double perception_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const lmo::DetectionResult& result = detector.process(features, loop_offset + k / kRate);
     benchmark::DoNotOptimize(result);
-    all_but_icp += perception_time + result.timings.total() - result.timings.odometry;
     stages.add(perception_time, result.timings);
     ++k;
   }
-  // Everything the nodelet does per scan except ICP (perception, matching, displacement,
-  // tracking, grouping, static-surface check), as measured inside the same runs.
-  state.counters["all_but_icp_us"] = benchmark::Counter(all_but_icp * 1e6, benchmark::Counter::kAvgIterations);
   stages.report(state);
 }
 BENCHMARK(BM_FullPipeline)->Unit(benchmark::kMicrosecond);
