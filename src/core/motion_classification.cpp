@@ -44,9 +44,12 @@ MotionEstimate unobserved() {
 
 }  // namespace
 
+double fastYoungObservationTime(const MotionClassificationParams& params) {
+  return kFastYoungObservationFraction * params.min_observation_time;
+}
+
 bool movesFastWhileYoung(const MotionClassificationParams& params, double duration, double speed) {
-  return reaches(duration, kFastYoungObservationFraction * params.min_observation_time) &&
-         speed > params.moving_speed;
+  return reaches(duration, fastYoungObservationTime(params)) && speed > params.moving_speed;
 }
 
 MotionHistory::VelocityTrend MotionHistory::velocityTrend(const WindowMotion& window, double min_significance,

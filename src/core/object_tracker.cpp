@@ -31,6 +31,10 @@ Eigen::Vector2d objectCentroid(const ScanFeatures& features, const ScanObject& o
   return count > 0 ? Eigen::Vector2d(sum / count) : sum;
 }
 
+/// m, the legs of one person lie within this of each other (the group tracker's default
+/// link_distance).
+constexpr double kLegPartnerDistance = 0.5;
+
 }  // namespace
 
 ObjectTracker::ObjectTracker(const ObjectTrackerParams& params) : params_(params) {}
@@ -75,21 +79,48 @@ void ObjectTracker::recoverLostTrack(std::size_t lost, const Eigen::Vector2d& po
   track.last_stamp = stamp;
 }
 
-void ObjectTracker::keepLostTracks(double stamp) {
+bool ObjectTracker::mayBeLegSeenInMoments(const Track& track, double stamp,
+                                          const ScanFeatures& current) const {
+  const TrackedObject& object = track.object;
+  if (object.state != ObstacleState::Unknown || object.gait_speed <= params_.moving_speed ||
+      reaches(object.gait_duration, fastYoungObservationTime(params_)))
+    return false;
+  const WindowMotion whole = track.history.window(-INFINITY, object.position);
+  const double position_difference_noise = 2.0 * std::sqrt(2.0) * params_.position_sigma;
+  if (whole.count < 2 || whole.real_samples < whole.count || whole.sum.norm() <= position_difference_noise)
+    return false;
+  const double distance_squared = kLegPartnerDistance * kLegPartnerDistance;
+  return std::any_of(objects_.begin(), objects_.end(), [&](const TrackedObject& other) {
+    return reaches(stamp - other.first_seen, params_.min_observation_time) &&
+           (other.position - object.position).squaredNorm() <= distance_squared &&
+           current.extentWithin(current.objects[other.object], params_.corroboration_max_extent);
+  });
+}
+
+void ObjectTracker::keepLostTracks(double stamp, const ScanFeatures& current) {
   next_lost_tracks_.clear();
   for (std::size_t k = 0; k < lost_tracks_.size(); ++k) {
-    if (!lost_recovered_[k] && within(stamp - lost_tracks_[k].last_stamp, params_.lost_track_memory))
+    if (!lost_recovered_[k] && within(stamp - lost_tracks_[k].last_stamp, lost_tracks_[k].lost_memory))
       next_lost_tracks_.push_back(std::move(lost_tracks_[k]));
   }
   // tracks_ holds the previous scan's tracks; those no object continued have ended. A far leg
   // hidden behind the other for a scan would start its track again, often before the track could
   // show the motion.
   for (std::size_t t = 0; t < tracks_.size(); ++t) {
-    const TrackedObject& object = tracks_[t].object;
-    const bool moving_young = object.state == ObstacleState::Unknown &&
-                              movesFastWhileYoung(params_, object.gait_duration, object.gait_steady_speed);
-    if (!track_taken_[t] && (object.state == ObstacleState::Moving || moving_young))
-      next_lost_tracks_.push_back(std::move(tracks_[t]));
+    if (track_taken_[t]) continue;
+    Track& track = tracks_[t];
+    const TrackedObject& object = track.object;
+    if (object.state == ObstacleState::Moving ||
+        (object.state == ObstacleState::Unknown &&
+         movesFastWhileYoung(params_, object.gait_duration, object.gait_steady_speed))) {
+      track.lost_memory = params_.lost_track_memory;
+    } else if (mayBeLegSeenInMoments(track, stamp, current)) {
+      // Its next moment comes within a few scans, or it was not a leg.
+      track.lost_memory = std::min(params_.lost_track_memory, fastYoungObservationTime(params_));
+    } else {
+      continue;
+    }
+    next_lost_tracks_.push_back(std::move(track));
   }
   lost_tracks_.swap(next_lost_tracks_);
 }
@@ -269,7 +300,7 @@ const std::vector<TrackedObject>& ObjectTracker::update(
     classify(track, stamp, small);
     objects_[object] = track.object;
   }
-  if (recover_lost) keepLostTracks(stamp);
+  if (recover_lost) keepLostTracks(stamp, current);
   tracks_.swap(next_tracks_);
   return objects_;
 }

@@ -15,6 +15,7 @@ using testing_support::makeFeatures;
 using testing_support::realObject;
 using testing_support::translated;
 using testing_support::WorldObject;
+using testing_support::WorldPoint;
 
 /// Matching, displacement and tracking over hand-made scans, the odometry known.
 class TrackingRun {
@@ -311,6 +312,59 @@ TEST(ObjectTracker, AYoungTrackMovingFastHiddenForAMomentKeepsItsTrack) {
   ASSERT_GT(steps[4][0].gait_speed, params.moving_speed) << "the jump alone is fast";
   EXPECT_LT(steps[4][0].gait_steady_speed, params.moving_speed);
   EXPECT_NE(steps[7][0].id, steps[4][0].id);
+}
+
+/// A person far away setting off: the stance leg stands at (3, 0) (or whatever `standing` holds,
+/// seen in every scan); the swinging leg walks along y at `speed` (m/s) from (3, 0.15) at scan 10,
+/// seen only in the scans that `seen` lists, hidden behind the stance leg in the others, its
+/// points `apparent` or real. The tracked objects of the swinging leg per scan (none while it is
+/// hidden), at 40 Hz.
+std::vector<std::vector<TrackedObject>> legSeenInMoments(const std::vector<WorldObject>& standing,
+                                                         const std::vector<int>& seen, double speed,
+                                                         bool apparent = false) {
+  WorldObject leg = realObject({{3.0, -0.04}, {2.96, 0.0}, {3.0, 0.04}});
+  for (WorldPoint& point : leg) point.apparent = apparent;
+  TrackingRun run;
+  std::vector<std::vector<TrackedObject>> swinging;
+  for (int scan = 0; scan < 24; ++scan) {
+    std::vector<WorldObject> objects = standing;
+    const bool leg_seen = std::find(seen.begin(), seen.end(), scan) != seen.end();
+    if (leg_seen) objects.push_back(translated(leg, {0.0, 0.15 + speed * 0.025 * (scan - 10)}));
+    const auto& tracked = run.step(0.025 * scan, objects);
+    swinging.emplace_back();
+    if (leg_seen) swinging.back().push_back(tracked.back());
+  }
+  return swinging;
+}
+
+TEST(ObjectTracker, ALegSeenInMomentsBesideTheStanceLegKeepsItsTrack) {
+  // Three scans at a time (two displacements, 0.05 s: too young for movesFastWhileYoung), hidden
+  // for two: seen again where it was heading, it continues its track over the gap.
+  const WorldObject stance_leg = realObject({{3.0, -0.04}, {2.96, 0.0}, {3.0, 0.04}});
+  const std::vector<int> moments = {10, 11, 12, 15, 16, 17};
+  const auto kept = legSeenInMoments({stance_leg}, moments, 1.6);
+  ASSERT_EQ(kept[12].size(), 1u);
+  ASSERT_EQ(kept[15].size(), 1u);
+  EXPECT_EQ(kept[12][0].state, ObstacleState::Unknown);
+  EXPECT_EQ(kept[15][0].id, kept[12][0].id);
+  EXPECT_FALSE(kept[15][0].latest_sample.real) << "the gap is no displacement of its points";
+  EXPECT_EQ(kept[17][0].id, kept[12][0].id);
+
+  // Not without a small object tracked beside it (alone, or beside a wall), not from one
+  // displacement, nor from apparent ones, not when it is slower than the noise of two positions
+  // (2 cm per scan, 0.8 m/s), and not after more than half of min_observation_time hidden.
+  const auto alone = legSeenInMoments({}, moments, 1.6);
+  EXPECT_NE(alone[15][0].id, alone[12][0].id);
+  const auto by_a_wall = legSeenInMoments({realObject({{3.1, -0.6}, {3.1, 0.0}, {3.1, 0.6}})}, moments, 1.6);
+  EXPECT_NE(by_a_wall[15][0].id, by_a_wall[12][0].id);
+  const auto once = legSeenInMoments({stance_leg}, {10, 11, 14, 15}, 2.4);  // 6 cm: beyond the noise
+  EXPECT_NE(once[14][0].id, once[11][0].id);
+  const auto apparent = legSeenInMoments({stance_leg}, moments, 2.4, true);
+  EXPECT_NE(apparent[15][0].id, apparent[12][0].id);
+  const auto slow = legSeenInMoments({stance_leg}, moments, 0.8);
+  EXPECT_NE(slow[15][0].id, slow[12][0].id);
+  const auto late = legSeenInMoments({stance_leg}, {10, 11, 12, 18, 19}, 1.6);
+  EXPECT_NE(late[18][0].id, late[12][0].id);
 }
 
 TEST(ObjectTracker, SplitKeepsTheIdAndTheHistory) {

@@ -68,8 +68,12 @@ inline double holdingSpeed(const MotionClassificationParams& params) {
   return params.moving_speed * params.static_speed_ratio;
 }
 
+/// s, half of min_observation_time: how much of its displacements a young track must have covered
+/// before movesFastWhileYoung tells whether it moves fast.
+double fastYoungObservationTime(const MotionClassificationParams& params);
+
 /// Whether a track that has covered `duration` (s) of displacements at `speed` (m/s) moves fast:
-/// faster than moving_speed over half of min_observation_time or more. A far leg's track restarts
+/// faster than moving_speed over fastYoungObservationTime or more. A far leg's track restarts
 /// every 0.1-0.25 s as the legs hide each other, often before it could become MOVING.
 bool movesFastWhileYoung(const MotionClassificationParams& params, double duration, double speed);
 

@@ -60,7 +60,8 @@ struct TrackedObject {
 /// young to be classified that moves fast all the while (movesFastWhileYoung of its steady
 /// speed): a new object within lost_track_distance of where it is expected continues it (a leg
 /// seen again after the other hid it), with the centroid's move over the gap as a displacement
-/// that is not real.
+/// that is not real. A track younger still is kept for half of min_observation_time when it may be
+/// a swinging leg seen only in moments past the stance leg (mayBeLegSeenInMoments).
 class ObjectTracker {
  public:
   explicit ObjectTracker(const ObjectTrackerParams& params = ObjectTrackerParams());
@@ -91,6 +92,8 @@ class ObjectTracker {
     /// by an edge of the scan (+inf while it is), nor merged with another object, whose history
     /// was then that of a part.
     double intact_since = -INFINITY;
+    /// s, how long it is kept once it has ended (keepLostTracks).
+    double lost_memory = 0.0;
   };
   struct Vote {
     std::uint32_t object = 0;  ///< current object
@@ -105,8 +108,16 @@ class ObjectTracker {
   long lostTrackNear(const Eigen::Vector2d& position, double stamp) const;
   /// Continues a kept track in `track` with an object now at `position`.
   void recoverLostTrack(std::size_t lost, const Eigen::Vector2d& position, double stamp, Track& track);
-  /// Keeps the MOVING tracks that ended this scan and forgets those kept too long or recovered.
-  void keepLostTracks(double stamp);
+  /// Keeps the tracks that ended this scan and may continue (MOVING, or young and moving fast),
+  /// and forgets those kept too long or recovered.
+  void keepLostTracks(double stamp, const ScanFeatures& current);
+  /// Whether `track`, which ended this scan too young for movesFastWhileYoung, may be the swinging
+  /// leg of a person seen far away, whose stance leg hides it but for a scan or three at a time:
+  /// two or more displacements, all real, faster than moving_speed together and longer than the
+  /// noise of two positions, and ending next to a small object of `current` tracked for
+  /// min_observation_time (the stance leg). Two displacements of a noisy outline are often fast
+  /// and real too, hence every condition (docs/detection.md).
+  bool mayBeLegSeenInMoments(const Track& track, double stamp, const ScanFeatures& current) const;
   /// `centroid_corroborates`: its object is small enough for the centroid to corroborate its
   /// motion (MotionHistory::classify).
   void classify(Track& track, double stamp, bool centroid_corroborates) const;

@@ -11,7 +11,7 @@ MIN_COVERAGE = 0.9        # of the scans the person is visible and was seen movi
 GATE = 0.5                # m, detection to true person (the evaluation's default gate)
 STRUCTURE_CLEARANCE = 0.75  # m, a MOVING report farther than this from the person is structure
 SEED = 5
-OTHER_SEEDS = (6, 7, 8, 9)  # the standing robot's latency, on other walks of the same person
+OTHER_SEEDS = (6, 7, 8, 9)  # latency and structure on other walks of the same person
 
 
 WORLDS = {'static_robot': ('lab_static_robot_moving_obstacle', 30.0),
@@ -61,10 +61,7 @@ def test_person_moving_within_half_a_second_seen_from_a_standing_robot_at_other_
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
 
 
-# Measured 0.35 s at this seed; 0.325-0.625 s at seeds 6-12. The slowest start there (0.625 s at
-# seed 8): the person sets off 7.6 m away after waiting unseen by the window while the robot turns
-# in place; the near leg stands for the first step, and the far leg's swing shows as tracks of 3
-# scans. At the far start the robot turns in place while the person, 6.5 m away, comes into view
+# Measured 0.35 s at this seed; 0.325-0.45 s at seeds 6-12. At the far start the robot turns in place while the person, 6.5 m away, comes into view
 # at the edge of its field of view and walks on behind table and chair legs about 3 m nearer, whose
 # 2-beam returns lie beside the legs' 2-4 beams. Each leg mostly has one end hidden by the other
 # leg, which moves, or by a table or chair leg, so few of the legs' displacements are real; the
@@ -73,6 +70,39 @@ def test_person_moving_within_half_a_second_seen_from_a_standing_robot_at_other_
 def test_person_moving_within_half_a_second_seen_from_a_driving_robot(evaluations):
     _, latency, _ = evaluations['moving_robot']
     assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
+
+
+@pytest.fixture(scope='module')
+def driving_runs(tmp_path_factory):
+    """The driving robot's walk at a seed, as (detection, truth) pairs: each seed run once."""
+    runs = {}
+
+    def run(seed):
+        if seed not in runs:
+            world, duration = WORLDS['moving_robot']
+            runs[seed] = simulated_run_pairs(world, tmp_path_factory.mktemp('moving_robot_%d' % seed),
+                                             duration, seed)
+        return runs[seed]
+    return run
+
+
+# Measured 0.425, 0.375, 0.45 and 0.35 s. At seed 8 the person sets off 7.6 m away after waiting
+# unseen by the window while the robot turns in place: the near leg stands for the first step,
+# tracked alone, and the far leg's swing shows for 3 scans at a time past it. Its two short tracks
+# are one track now (ObjectTracker::mayBeLegSeenInMoments): 0.45 s, where it was 0.625 s.
+@pytest.mark.parametrize('seed', OTHER_SEEDS)
+def test_person_moving_within_half_a_second_seen_from_a_driving_robot_at_other_seeds(driving_runs, seed):
+    from laser_moving_obstacles.evaluation.detection import onset_latencies
+    latency = onset_latencies(driving_runs(seed), GATE)
+    assert latency['onsets'] >= 2 and latency['detected_onsets'] == latency['onsets'], latency['events']
+    assert latency['max_s'] <= MAX_ONSET_LATENCY, latency['events']
+
+
+@pytest.mark.parametrize('seed', OTHER_SEEDS)
+def test_structure_is_never_moving_seen_from_a_driving_robot_at_other_seeds(driving_runs, seed):
+    from laser_moving_obstacles.evaluation.detection import moving_reports_on_static_things
+    structure, _ = moving_reports_on_static_things(driving_runs(seed), STRUCTURE_CLEARANCE, MAX_ONSET_LATENCY)
+    assert structure.sum() == 0, 'static structure MOVING in %d scans' % (structure > 0).sum()
 
 
 # Measured 0.963 (standing robot) and 1.0 (driving robot) at this seed; 0.956-0.970 and
@@ -111,10 +141,9 @@ def test_a_person_who_stopped_is_not_moving_half_a_second_later(evaluations, sce
 # split). Re-referencing the leg's centroid history at the split alone left its older positions
 # 5 cm off, once every 0.2 s, and the drifting centroid made the noisy displacements MOVING in 18
 # scans. Jumps within the noise of two positions now stay in the history.
-def test_a_person_standing_near_a_driving_robot_is_not_moving(tmp_path):
+def test_a_person_standing_near_a_driving_robot_is_not_moving(driving_runs):
     from laser_moving_obstacles.evaluation.detection import moving_reports_on_static_things
-    world, _ = WORLDS['moving_robot']
-    pairs = simulated_run_pairs(world, tmp_path, 40.0, 6)
+    pairs = driving_runs(6)
     _, standing = moving_reports_on_static_things(pairs, STRUCTURE_CLEARANCE, MAX_ONSET_LATENCY)
     stamps = [detected.stamp for (detected, _), n in zip(pairs, standing) if n]
     assert standing.sum() == 0, 'standing person MOVING in %d scans, first at %s s' % (len(stamps), stamps[:5])
