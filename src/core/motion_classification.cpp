@@ -87,64 +87,88 @@ MotionHistory::VelocityTrend MotionHistory::velocityTrend(const WindowMotion& wi
 }
 
 void MotionHistory::shiftStartPositions(const Eigen::Vector2d& jump) {
-  for (DisplacementSample& sample : samples_) sample.start_position += jump;
+  for (std::size_t i = first_kept_; i < samples_.size(); ++i) samples_[i].start_position += jump;
 }
 
 void MotionHistory::expire(double stamp, const MotionClassificationParams& params) {
-  std::size_t expired = 0;
+  std::size_t first = first_kept_;
   if (params.mode == ClassificationMode::PaperFaithful) {
     const std::size_t window = static_cast<std::size_t>(std::max(1, params.paper_window_scans));
-    if (samples_.size() > window) expired = samples_.size() - window;
+    if (size() > window) first = samples_.size() - window;
   } else {
     const double kept = std::max(params.window_duration, params.gait_cycle_duration);
-    while (expired < samples_.size() && reaches(stamp - samples_[expired].stamp, kept)) ++expired;
+    while (first < samples_.size() && reaches(stamp - samples_[first].stamp, kept)) ++first;
   }
-  samples_.erase(samples_.begin(), samples_.begin() + static_cast<long>(expired));
+  first_kept_ = first;
+  if (first_kept_ > 0 && 2 * first_kept_ >= samples_.size()) {
+    samples_.erase(samples_.begin(), samples_.begin() + static_cast<long>(first_kept_));
+    first_kept_ = 0;
+  }
+}
+
+std::size_t MotionHistory::firstAfter(double since) const {
+  // One stamped at `since` (to within the tolerance) covers the time before it. The stamps only
+  // grow (a tracker resets when time goes backwards).
+  const double after = since + kDurationTolerance;
+  return static_cast<std::size_t>(
+      std::partition_point(samples_.begin() + static_cast<long>(first_kept_), samples_.end(),
+                           [after](const DisplacementSample& sample) { return sample.stamp <= after; }) -
+      samples_.begin());
 }
 
 WindowMotion MotionHistory::window(double since, const Eigen::Vector2d& position) const {
+  return windowFrom<true>(firstAfter(since), position);
+}
+
+template <bool with_largest>
+WindowMotion MotionHistory::windowFrom(std::size_t first, const Eigen::Vector2d& position) const {
   WindowMotion motion;
-  // The samples after `since`; one stamped at `since` (to within the tolerance) covers the time
-  // before it. The stamps only grow (a tracker resets when time goes backwards).
-  const double after = since + kDurationTolerance;
-  motion.first = static_cast<std::size_t>(
-      std::partition_point(samples_.begin(), samples_.end(),
-                           [after](const DisplacementSample& sample) { return sample.stamp <= after; }) -
-      samples_.begin());
-  // One pass over the window, in locals that stay in registers.
+  motion.first = first;
+  // One pass over the window, in locals that stay in registers. The durations of the samples but
+  // the first and the last are summed as well, for the centroid's speed below.
   const DisplacementSample* samples = samples_.data();
   const std::size_t size = samples_.size();
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  double duration_sum = 0.0, weighted_stamps = 0.0, largest_squared = -1.0;
-  std::size_t real_samples = 0, largest = motion.first;
-  for (std::size_t i = motion.first; i < size; ++i) {
+  double duration_sum = 0.0, inner_duration = 0.0, weighted_stamps = 0.0, largest_squared = -1.0;
+  std::size_t real_samples = 0, largest = first;
+  const auto add = [&](std::size_t i) {
     const DisplacementSample& sample = samples[i];
     sum += sample.displacement;
     duration_sum += sample.duration;
     weighted_stamps += sample.duration * sample.stamp;
     real_samples += sample.real ? 1 : 0;
-    const double squared = sample.displacement.squaredNorm();
-    if (squared > largest_squared) {
-      largest_squared = squared;
-      largest = i;
+    if (with_largest) {
+      const double squared = sample.displacement.squaredNorm();
+      if (squared > largest_squared) {
+        largest_squared = squared;
+        largest = i;
+      }
     }
+  };
+  if (first < size) {
+    add(first);
+    for (std::size_t i = first + 1; i + 1 < size; ++i) {
+      add(i);
+      inner_duration += samples[i].duration;
+    }
+    if (first + 1 < size) add(size - 1);
   }
   motion.sum = sum;
   motion.duration = duration_sum;
   motion.duration_weighted_stamps = weighted_stamps;
   motion.real_samples = real_samples;
-  if (largest < size) {
+  if (with_largest && largest < size) {
     motion.largest_displacement = samples[largest].displacement;
     motion.largest_duration = samples[largest].duration;
   }
-  motion.count = samples_.size() - motion.first;
+  motion.count = size - first;
   if (motion.count > 0 && motion.duration > 0.0) {
     // The positions of the window's scans are the samples' start positions, then `position`. Each
     // end is the median of its three nearest positions where there are that many, so that one
     // outlying centroid (an object first seen half hidden) does not make it move.
     const std::size_t positions = motion.count + 1;
     const auto at = [&](std::size_t i) -> Eigen::Vector2d {
-      return i < motion.count ? samples_[motion.first + i].start_position : position;
+      return i < motion.count ? samples[first + i].start_position : position;
     };
     Eigen::Vector2d start = at(0), end = position;
     double duration = motion.duration;
@@ -152,8 +176,7 @@ WindowMotion MotionHistory::window(double since, const Eigen::Vector2d& position
       // The medians stand for the second and the last but one position.
       start = medianOfThree(at(0), at(1), at(2));
       end = medianOfThree(at(positions - 3), at(positions - 2), at(positions - 1));
-      duration = 0.0;
-      for (std::size_t i = motion.first + 1; i + 1 < size; ++i) duration += samples[i].duration;
+      duration = inner_duration;
     }
     motion.centroid_speed = duration > 0.0 ? (end - start).norm() / duration : 0.0;
   }
@@ -244,7 +267,8 @@ MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& pa
                                             std::uint32_t observations, ObstacleState previous,
                                             RealSupport real_support, bool centroid_corroborates) const {
   const bool paper_mode = params.mode == ClassificationMode::PaperFaithful;
-  const WindowMotion window = this->window(since, position);
+  // (Its largest displacement is not needed.)
+  const WindowMotion window = windowFrom<false>(firstAfter(since), position);
   if (window.count == 0 || window.duration <= 0.0) return unobserved();
 
   MotionEstimate estimate;
@@ -274,20 +298,32 @@ MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& pa
   const VelocityTrend trend = paper_mode ? VelocityTrend()
                                          : velocityTrend(window, params.min_speed_significance,
                                                          centroid == CentroidAgreement::Steady);
-  Eigen::Matrix2d lag0 = Eigen::Matrix2d::Zero(), lag1 = Eigen::Matrix2d::Zero();
+  // The lag-0 sum of e_i e_i^T and the lag-1 sum of (e_i e_(i-1)^T + e_(i-1) e_i^T) / 2 are
+  // symmetric: their diagonal and one off-diagonal entry are summed (the lag-1 diagonal's halved
+  // sum of two equal products is one of them exactly).
+  double lag0_xx = 0.0, lag0_xy = 0.0, lag0_yy = 0.0, lag1_xx = 0.0, lag1_xy = 0.0, lag1_yy = 0.0;
   Eigen::Vector2d previous_residual = Eigen::Vector2d::Zero();
   for (std::size_t i = window.first; i < samples_.size(); ++i) {
     const DisplacementSample& sample = samples_[i];
     const Eigen::Vector2d expected =
         (velocity + trend.acceleration * (sample.stamp - trend.mean_time)) * sample.duration;
     const Eigen::Vector2d residual = sample.displacement - expected;
-    lag0 += residual * residual.transpose();
-    if (i > window.first)
-      lag1 += 0.5 * (residual * previous_residual.transpose() + previous_residual * residual.transpose());
+    const double x = residual.x(), y = residual.y();
+    lag0_xx += x * x;
+    lag0_xy += x * y;
+    lag0_yy += y * y;
+    if (i > window.first) {
+      const double previous_x = previous_residual.x(), previous_y = previous_residual.y();
+      lag1_xx += x * previous_x;
+      lag1_xy += 0.5 * (x * previous_y + previous_x * y);
+      lag1_yy += y * previous_y;
+    }
     previous_residual = residual;
   }
   const double position_variance = params.position_sigma * params.position_sigma;
-  Eigen::Matrix2d sum_covariance = lag0 + 2.0 * lag1;
+  Eigen::Matrix2d sum_covariance;
+  sum_covariance << lag0_xx + 2.0 * lag1_xx, lag0_xy + 2.0 * lag1_xy, lag0_xy + 2.0 * lag1_xy,
+      lag0_yy + 2.0 * lag1_yy;
   // Keep it positive: no less than the floor along either principal direction.
   const double a = sum_covariance(0, 0), b = sum_covariance(0, 1), c = sum_covariance(1, 1);
   const double smallest = 0.5 * (a + c) - std::hypot(0.5 * (a - c), b);

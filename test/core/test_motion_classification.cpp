@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <random>
 
 #include "laser_moving_obstacles/core/motion_classification.h"
 
@@ -292,7 +294,7 @@ TEST(MotionHistory, TheCentroidFitMeasuresTheCentroidsOwnVelocity) {
   EXPECT_NEAR(fit.velocity_sigma, 0.01 / std::sqrt(110 * kScanPeriod * kScanPeriod), 1e-9);
   // Five positions are too few.
   MotionHistory short_history;
-  for (int k = 0; k < 4; ++k) short_history.add(history.samples()[static_cast<std::size_t>(k)]);
+  for (int k = 0; k < 4; ++k) short_history.add(history.sample(static_cast<std::size_t>(k)));
   EXPECT_FALSE(short_history.fitCentroid(short_history.window(-1.0, position), position, 5 * kScanPeriod, 0.02).valid);
 }
 
@@ -302,10 +304,69 @@ TEST(MotionHistory, ExpiryKeepsTheGaitCycle) {
   MotionHistory history = historyOf(positions, Eigen::Vector2d::Zero());
   MotionClassificationParams params;
   history.expire(80 * kScanPeriod, params);
-  EXPECT_EQ(history.samples().size(), 48u);  // 1.2 s at 40 Hz
+  EXPECT_EQ(history.size(), 48u);  // 1.2 s at 40 Hz
   params.mode = ClassificationMode::PaperFaithful;
   history.expire(80 * kScanPeriod, params);
-  EXPECT_EQ(history.samples().size(), 10u);  // the paper's 10 scans
+  EXPECT_EQ(history.size(), 10u);  // the paper's 10 scans
+}
+
+TEST(MotionHistory, ExpiringAsItGoesKeepsWhatAFreshHistoryOfTheSameSamplesHolds) {
+  // Samples of random durations and displacements, expired every scan (the expired ones stay in
+  // store until they are as many as those kept): the windows and the classification are those of
+  // a history holding only the kept samples, bit for bit, at every scan.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> period(0.015, 0.06), step(-0.03, 0.03);
+  std::bernoulli_distribution real(0.7);
+  MotionClassificationParams params;
+  MotionHistory history;
+  std::vector<DisplacementSample> added;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  double stamp = 100.0;
+  for (int scan = 0; scan < 400; ++scan) {
+    // The paper's window of scans for a while, then the rate-independent windows again.
+    params.mode = scan >= 200 && scan < 260 ? ClassificationMode::PaperFaithful : ClassificationMode::RateIndependent;
+    DisplacementSample sample;
+    sample.duration = period(random);
+    stamp += sample.duration;
+    sample.stamp = stamp;
+    sample.displacement = Eigen::Vector2d(0.01 + step(random), step(random));
+    sample.real = real(random);
+    sample.start_position = position;
+    position += sample.displacement;
+    history.add(sample);
+    added.push_back(sample);
+    if (scan % 97 == 50) {  // re-referenced
+      history.shiftStartPositions(Eigen::Vector2d(0.1, -0.05));
+      for (DisplacementSample& earlier : added) earlier.start_position += Eigen::Vector2d(0.1, -0.05);
+    }
+    history.expire(stamp, params);
+    const std::size_t kept = history.size();
+    ASSERT_LE(kept, added.size());
+    MotionHistory fresh;
+    for (std::size_t k = added.size() - kept; k < added.size(); ++k) fresh.add(added[k]);
+    for (std::size_t k = 0; k < kept; ++k) ASSERT_EQ(history.sample(k).stamp, fresh.sample(k).stamp);
+    MotionHistory refreshed = fresh;
+    refreshed.expire(stamp, params);
+    ASSERT_EQ(refreshed.size(), kept) << scan;  // nothing more to expire
+    const double window_start = stamp - params.window_duration, gait_start = stamp - params.gait_cycle_duration;
+    for (const double since : {window_start, gait_start, -std::numeric_limits<double>::infinity()}) {
+      const WindowMotion a = history.window(since, position), b = fresh.window(since, position);
+      ASSERT_EQ(a.count, b.count);
+      ASSERT_EQ(a.sum, b.sum);
+      ASSERT_EQ(a.duration, b.duration);
+      ASSERT_EQ(a.centroid_speed, b.centroid_speed);
+      ASSERT_EQ(a.largest_displacement, b.largest_displacement);
+      ASSERT_EQ(a.speedWithoutLargest(), b.speedWithoutLargest());
+    }
+    const MotionEstimate a = history.classify(params, stamp, position, 0.0, 50, ObstacleState::Static,
+                                              RealSupport::ToBecomeAndStay, true, stamp - 0.3);
+    const MotionEstimate b = fresh.classify(params, stamp, position, 0.0, 50, ObstacleState::Static,
+                                            RealSupport::ToBecomeAndStay, true, stamp - 0.3);
+    ASSERT_EQ(a.state, b.state);
+    ASSERT_EQ(a.confidence, b.confidence);
+    ASSERT_EQ(a.velocity, b.velocity);
+    ASSERT_EQ(a.velocity_covariance, b.velocity_covariance);
+  }
 }
 
 }  // namespace

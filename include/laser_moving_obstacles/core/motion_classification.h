@@ -103,7 +103,7 @@ struct DisplacementSample {
 struct WindowMotion {
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();  ///< m, summed displacement
   double duration = 0.0;                           ///< s, covered by the samples
-  std::size_t first = 0;                           ///< index of the window's oldest sample
+  std::size_t first = 0;  ///< where the window's oldest sample is stored in the history
   std::size_t count = 0;
   std::size_t real_samples = 0;
   /// m/s, of the position from the window's start to now (each end a median of three positions
@@ -150,9 +150,14 @@ struct MotionEstimate {
 class MotionHistory {
  public:
   void add(const DisplacementSample& sample) { samples_.push_back(sample); }
-  void clear() { samples_.clear(); }
-  bool empty() const { return samples_.empty(); }
-  const std::vector<DisplacementSample>& samples() const { return samples_; }
+  void clear() {
+    samples_.clear();
+    first_kept_ = 0;
+  }
+  bool empty() const { return first_kept_ == samples_.size(); }
+  /// How many samples are kept, and the k-th oldest of them.
+  std::size_t size() const { return samples_.size() - first_kept_; }
+  const DisplacementSample& sample(std::size_t k) const { return samples_[first_kept_ + k]; }
   /// m, moves every start position: the track's position was re-referenced (a split or merge).
   void shiftStartPositions(const Eigen::Vector2d& jump);
 
@@ -181,6 +186,12 @@ class MotionHistory {
                           double position_sigma) const;
 
  private:
+  /// The index of the oldest sample stamped after `since` (s), beyond the tolerance of durations.h.
+  std::size_t firstAfter(double since) const;
+  /// The window of the samples from index `first` on (window()); the largest displacement is
+  /// found only `with_largest`.
+  template <bool with_largest>
+  WindowMotion windowFrom(std::size_t first, const Eigen::Vector2d& position) const;
   /// classify() over the samples newer than `since` (s).
   MotionEstimate classifySince(const MotionClassificationParams& params, double since, double stamp,
                                const Eigen::Vector2d& position, double first_seen,
@@ -203,7 +214,11 @@ class MotionHistory {
   CentroidAgreement centroidAgreement(const MotionClassificationParams& params, const WindowMotion& window,
                                       double stamp, const Eigen::Vector2d& position) const;
 
+  /// The samples from first_kept_ on are kept. The expired ones before it are erased all at once
+  /// when they are as many as the kept ones, so that expiring one sample per scan does not move
+  /// all the others every scan.
   std::vector<DisplacementSample> samples_;
+  std::size_t first_kept_ = 0;
 };
 
 }  // namespace laser_moving_obstacles
