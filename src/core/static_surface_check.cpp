@@ -8,6 +8,59 @@
 
 namespace laser_moving_obstacles {
 
+namespace {
+
+/// tan(pi / 8).
+constexpr double kTanEighthPi = 0.41421356237309505;
+
+/// rad, how far approximateBearing() may be off atan2: the first term its series leaves out,
+/// tan(pi / 8)^15 / 15 < 1.3e-7, and the rounding, with room to spare.
+constexpr double kBearingError = 1e-6;
+
+/// atan2(y, x) to within kBearingError, for a point other than the origin.
+double approximateBearing(double x, double y) {
+  const double ax = std::fabs(x), ay = std::fabs(y);
+  const bool steep = ay > ax;
+  const double t = steep ? ax / ay : ay / ax;  // tangent of the angle folded into [0, pi/4]
+  // Above tan(pi/8), atan t = pi/4 + atan((t - 1) / (t + 1)): the series' argument stays within
+  // tan(pi/8), where its terms fall fast.
+  const bool upper = t > kTanEighthPi;
+  const double z = upper ? (t - 1.0) / (t + 1.0) : t;
+  const double z2 = z * z;
+  // atan z = z - z^3/3 + z^5/5 - ... - z^13/13: an alternating series whose terms shrink, so it
+  // is off by less than the first term left out.
+  double angle =
+      z * (1.0 + z2 * (-1.0 / 3.0 +
+                       z2 * (1.0 / 5.0 +
+                             z2 * (-1.0 / 7.0 + z2 * (1.0 / 9.0 + z2 * (-1.0 / 11.0 + z2 * (1.0 / 13.0)))))));
+  if (upper) angle += 0.25 * M_PI;
+  if (steep) angle = 0.5 * M_PI - angle;
+  if (x < 0.0) angle = M_PI - angle;
+  return std::signbit(y) ? -angle : angle;
+}
+
+/// nearestBeam(), inlined where the check calls it.
+inline long nearestBeamOf(const ScanGeometry& geometry, const Eigen::Vector2d& point) {
+  const double increment = geometry.angle_increment;
+  if (increment > 0.0 && (point.x() != 0.0 || point.y() != 0.0)) {
+    // In beams: where the approximate bearing falls, and how far it may be from where atan2 falls
+    // (its error, the rounding of both, and a margin).
+    const double position = (approximateBearing(point.x(), point.y()) - geometry.angle_min) / increment;
+    if (std::fabs(position) < 1e6) {
+      const double uncertainty = (kBearingError + 1e-12) / increment + 1e-12 * std::fabs(position);
+      long below = static_cast<long>(position);
+      if (position < static_cast<double>(below)) --below;
+      const double fraction = position - static_cast<double>(below);
+      if (std::fabs(fraction - 0.5) > uncertainty) return fraction < 0.5 ? below : below + 1;
+    }
+  }
+  return std::lround((std::atan2(point.y(), point.x()) - geometry.angle_min) / geometry.angle_increment);
+}
+
+}  // namespace
+
+long nearestBeam(const ScanGeometry& geometry, const Eigen::Vector2d& point) { return nearestBeamOf(geometry, point); }
+
 void StaticSurfaceCheck::reset() {
   head_ = 0;
   count_ = 0;
@@ -97,6 +150,8 @@ StaticSurfaceCheck::PlaceCounts StaticSurfaceCheck::countPlaces(const Comparison
                                                                double tolerance, const RangeNoiseModel& noise,
                                                                std::size_t max_checks, double free_fraction_needed) {
   const RememberedScan& older = *comparison.older;
+  // A copy, whose rotation is worked out once for all the points.
+  const Pose2 older_from_current = comparison.older_from_current;
   const bool count_free = free_fraction_needed >= 0.0;
   const std::size_t count = object.beams.size();
   const std::size_t step = std::max<std::size_t>(1, (count + max_checks - 1) / std::max<std::size_t>(1, max_checks));
@@ -105,10 +160,9 @@ StaticSurfaceCheck::PlaceCounts StaticSurfaceCheck::countPlaces(const Comparison
   PlaceCounts counts;
   for (std::size_t i = 0; i < count; i += step) {
     const Point2& point = features.point(features.segment_beams[object.beams.begin + i]);
-    const Eigen::Vector2d in_older = comparison.older_from_current.transform(point.cast<double>());
+    const Eigen::Vector2d in_older = older_from_current.transform(point.cast<double>());
     const double range = in_older.norm();
-    const double bearing = std::atan2(in_older.y(), in_older.x());
-    const long beam = std::lround((bearing - older.geometry.angle_min) / older.geometry.angle_increment);
+    const long beam = nearestBeamOf(older.geometry, in_older);
     const double margin = tolerance + 3.0 * std::sqrt(2.0) * noise.sigma(range);
     // The two beams around the bearing, so that the point falls between them.
     double nearest_difference = std::numeric_limits<double>::infinity();
@@ -131,8 +185,8 @@ StaticSurfaceCheck::PlaceCounts StaticSurfaceCheck::countPlaces(const Comparison
     ++counts.checked;
     if (nearest_difference <= margin) {
       ++counts.surface;
-    } else if (count_free && seenEmptyAround(older.points, older.beam_status, older.geometry, range, bearing,
-                                             tolerance, margin)) {
+    } else if (count_free && seenEmptyAround(older.points, older.beam_status, older.geometry, range,
+                                             std::atan2(in_older.y(), in_older.x()), tolerance, margin)) {
       const RememberedScan& earlier = *comparison.earlier;
       const Eigen::Vector2d in_earlier = comparison.earlier_from_current.transform(point.cast<double>());
       if (seenEmptyAround(earlier.points, earlier.beam_status, earlier.geometry, in_earlier.norm(),

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
+#include <random>
 
 #include "laser_moving_obstacles/core/scan_perception.h"
 #include "laser_moving_obstacles/core/static_surface_check.h"
@@ -233,4 +235,40 @@ TEST(StaticSurfaceCheck, AThinPostMissedByOneScanDidNotEnterSpaceSeenEmpty) {
   const ScanFeatures seen = observe(scene.world, Pose2(), 3).features, missed = observe(wallAhead(), Pose2(), 1).features;
   EXPECT_FALSE(remembering(seen, missed).enteredSpaceSeenEmpty(now.features, object, Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 2));
   EXPECT_TRUE(remembering(missed, missed).enteredSpaceSeenEmpty(now.features, object, Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 2));
+}
+
+TEST(NearestBeam, IsTheBeamOfTheArcTangent) {
+  // Random points all around, and points on the bisectors of two beams and within a hair of
+  // them: the beam is that of lround((atan2(y, x) - angle_min) / angle_increment), every time.
+  ScanGeometry hokuyo;
+  hokuyo.angle_min = -2.35619449f;
+  hokuyo.angle_increment = 0.00436332313f;
+  ScanGeometry all_around;
+  all_around.angle_min = static_cast<float>(-M_PI);
+  all_around.angle_increment = static_cast<float>(2.0 * M_PI / 1440.0);
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), range(0.05, 40.0), offset(-3e-6, 3e-6);
+  std::uniform_int_distribution<int> beam(-2, 1442);
+  std::size_t checked = 0;
+  for (const ScanGeometry& geometry : {hokuyo, all_around}) {
+    const auto expected = [&](const Eigen::Vector2d& point) {
+      return std::lround((std::atan2(point.y(), point.x()) - geometry.angle_min) / geometry.angle_increment);
+    };
+    for (int k = 0; k < 100000; ++k) {
+      const double r = range(random);
+      const double a = angle(random);
+      const double bisector = geometry.angle_min + (beam(random) + 0.5) * static_cast<double>(geometry.angle_increment);
+      for (const double direction : {a, bisector, bisector + offset(random), bisector + 1e-12 * offset(random)}) {
+        const Eigen::Vector2d point(r * std::cos(direction), r * std::sin(direction));
+        ASSERT_EQ(nearestBeam(geometry, point), expected(point)) << direction;
+        ++checked;
+      }
+    }
+    // On the axes, behind the sensor, with signed zeros.
+    for (const Eigen::Vector2d& point : {Eigen::Vector2d(1.0, 0.0), Eigen::Vector2d(-1.0, 0.0), Eigen::Vector2d(-1.0, -0.0),
+                                         Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(0.0, -1.0), Eigen::Vector2d(-2.0, 2.0),
+                                         Eigen::Vector2d(3.0, -3.0), Eigen::Vector2d(-0.0, -0.0)})
+      EXPECT_EQ(nearestBeam(geometry, point), expected(point)) << point.transpose();
+  }
+  EXPECT_EQ(checked, 800000u);
 }

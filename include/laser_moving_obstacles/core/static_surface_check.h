@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <vector>
 
@@ -8,6 +9,11 @@
 #include "laser_moving_obstacles/core/scan_features.h"
 
 namespace laser_moving_obstacles {
+
+/// The beam of `geometry` whose direction is nearest to that of `point` (its sensor frame, m):
+/// lround((atan2(y, x) - angle_min) / angle_increment), without working out the arc tangent to
+/// full precision but where the point lies within a hair of the bisector of two beams.
+long nearestBeam(const ScanGeometry& geometry, const Eigen::Vector2d& point);
 
 /// Remembers the last scans, placed in the fixed frame, to tell whether an object of the current
 /// scan lies where a surface was already seen some time ago. An object whose significant points
