@@ -87,7 +87,9 @@ MotionHistory::VelocityTrend MotionHistory::velocityTrend(const WindowMotion& wi
 }
 
 void MotionHistory::shiftStartPositions(const Eigen::Vector2d& jump) {
-  for (std::size_t i = first_kept_; i < samples_.size(); ++i) samples_[i].start_position += jump;
+  const auto end = samples_.end();
+  for (auto sample = samples_.begin() + static_cast<long>(first_kept_); sample != end; ++sample)
+    sample->start_position += jump;
 }
 
 void MotionHistory::expire(double stamp, const MotionClassificationParams& params) {
@@ -110,8 +112,10 @@ std::size_t MotionHistory::firstAfter(double since) const {
   // One stamped at `since` (to within the tolerance) covers the time before it. The stamps only
   // grow (a tracker resets when time goes backwards).
   const double after = since + kDurationTolerance;
+  // The gait cycle's window holds every kept sample, as expire() keeps no older ones.
+  if (first_kept_ == samples_.size() || samples_[first_kept_].stamp > after) return first_kept_;
   return static_cast<std::size_t>(
-      std::partition_point(samples_.begin() + static_cast<long>(first_kept_), samples_.end(),
+      std::partition_point(samples_.begin() + static_cast<long>(first_kept_) + 1, samples_.end(),
                            [after](const DisplacementSample& sample) { return sample.stamp <= after; }) -
       samples_.begin());
 }
