@@ -112,7 +112,7 @@ std::size_t MotionHistory::firstAfter(double since) const {
   // One stamped at `since` (to within the tolerance) covers the time before it. The stamps only
   // grow (a tracker resets when time goes backwards).
   const double after = since + kDurationTolerance;
-  // The gait cycle's window holds every kept sample, as expire() keeps no older ones.
+  // A window as long as the history expire() keeps (the gait cycle's) holds every kept sample.
   if (first_kept_ == samples_.size() || samples_[first_kept_].stamp > after) return first_kept_;
   return static_cast<std::size_t>(
       std::partition_point(samples_.begin() + static_cast<long>(first_kept_) + 1, samples_.end(),
