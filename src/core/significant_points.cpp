@@ -154,7 +154,9 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
     // fits of the legs. The vertices are some of the object's beams, in the same order.
     const std::uint32_t* beams = features.segment_beams.data() + object.beams.begin;
     const std::size_t beam_count = object.beams.size();
-    vertex_sums.resize(count);
+    // Only grown: the loop below writes every entry the fits read, and a resize would zero the
+    // entries each larger object adds again.
+    if (vertex_sums.size() < count) vertex_sums.resize(count);
     while (reciprocals_.size() <= beam_count) {
       reciprocals_.push_back(1.0 / static_cast<double>(reciprocals_.size()));
     }
