@@ -1,6 +1,7 @@
 // Google Benchmark of the detection pipeline on a 1081-beam UTM-30LX-like scan at 40 Hz: the
-// whole pipeline (with the time of everything but ICP as a counter), laser odometry (MRPT ICP)
-// alone, and the stages after perception alone. Run with --benchmark_repetitions=N
+// whole pipeline (with the time of everything but ICP as a counter, and as a ratio to the
+// reference of benchmark_perception timed between its scans), laser odometry (MRPT ICP) alone, and
+// the stages after perception alone. Run with --benchmark_repetitions=N
 // --benchmark_report_aggregates_only=true for medians.
 
 #include <benchmark/benchmark.h>
@@ -16,6 +17,7 @@
 #include "laser_moving_obstacles/core/motion_detector.h"
 #include "laser_moving_obstacles/core/object_tracker.h"
 #include "laser_moving_obstacles/core/scan_perception.h"
+#include "polar_reference.h"
 #include "synthetic_room.h"
 
 namespace lmo = laser_moving_obstacles;
@@ -53,9 +55,16 @@ const std::vector<lmo::ScanFeatures>& perceived() {
   return features;
 }
 
-/// Seconds spent in each stage but ICP over a benchmark's iterations, reported per scan in us.
+/// The reference (benchmark_perception's BM_PointsOnly) is timed this many times after each scan
+/// of the full pipeline, on that scan.
+constexpr int kReferenceRuns = 16;
+
+/// Seconds spent in each stage but ICP over a benchmark's iterations, reported per scan in us,
+/// and in the reference runs between them.
 struct StageSums {
   double perception = 0.0, correspondence = 0.0, displacement = 0.0, tracking = 0.0;
+  double reference = 0.0;
+  long reference_runs = 0;
 
   void add(double perception_time, const lmo::StageTimings& timings) {
     perception += perception_time;
@@ -77,6 +86,14 @@ struct StageSums {
     state.counters["correspondence_us"] = perScan(correspondence);
     state.counters["displacement_us"] = perScan(displacement);
     state.counters["tracking_us"] = perScan(tracking);
+    // Under the same load as the stages, scan by scan: the ratio does not drift with the machine's
+    // speed between benchmarks, as BM_PointsOnly's, run minutes apart in another program, can.
+    if (reference_runs > 0) {
+      const double one_reference = reference / static_cast<double>(reference_runs);
+      const double scans = static_cast<double>(state.iterations());
+      state.counters["reference_ns"] = one_reference * 1e9;
+      state.counters["all_but_icp_per_reference"] = allButIcp() / scans / one_reference;
+    }
   }
 };
 
@@ -85,6 +102,7 @@ void BM_FullPipeline(benchmark::State& state) {
   lmo::ScanPerception perception;
   lmo::MotionDetector detector;
   const auto& scans = sequence();
+  lmo::testing_support::PolarReference reference(geometry(), scans.front().size());
   std::size_t k = 0;
   double loop_offset = 0.0;
   StageSums stages;
@@ -99,6 +117,15 @@ void BM_FullPipeline(benchmark::State& state) {
     const lmo::DetectionResult& result = detector.process(features, loop_offset + k / kRate);
     benchmark::DoNotOptimize(result);
     stages.add(perception_time, result.timings);
+    state.PauseTiming();
+    const auto reference_start = std::chrono::steady_clock::now();
+    for (int run = 0; run < kReferenceRuns; ++run) {
+      benchmark::DoNotOptimize(reference.convert(scans[k]).data());
+      benchmark::ClobberMemory();
+    }
+    stages.reference += std::chrono::duration<double>(std::chrono::steady_clock::now() - reference_start).count();
+    stages.reference_runs += kReferenceRuns;
+    state.ResumeTiming();
     ++k;
   }
   stages.report(state);

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "laser_moving_obstacles/core/scan_perception.h"
+#include "polar_reference.h"
 #include "synthetic_room.h"
 
 using namespace laser_moving_obstacles;
@@ -23,14 +24,9 @@ std::vector<float> furnishedRoomScan(unsigned seed) { return testing_support::of
 
 void BM_PointsOnly(benchmark::State& state) {
   const std::vector<float> ranges = furnishedRoomScan(1);
-  const ScanView scan(ranges, kUtm30lx);
-  std::vector<Point2> directions(kBeams), points(kBeams);
-  for (std::size_t beam = 0; beam < kBeams; ++beam) {
-    directions[beam] = Point2(std::cos(scan.angle(beam)), std::sin(scan.angle(beam)));
-  }
+  testing_support::PolarReference reference(kUtm30lx, kBeams);
   for (auto _ : state) {
-    for (std::size_t beam = 0; beam < kBeams; ++beam) points[beam] = directions[beam] * scan.range(beam);
-    benchmark::DoNotOptimize(points.data());
+    benchmark::DoNotOptimize(reference.convert(ranges).data());
     benchmark::ClobberMemory();
   }
 }
