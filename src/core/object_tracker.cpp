@@ -31,6 +31,11 @@ Eigen::Vector2d objectCentroid(const ScanFeatures& features, const ScanObject& o
   return count > 0 ? Eigen::Vector2d(sum / count) : sum;
 }
 
+/// m, `sigmas` standard deviations of the difference of two positions of an object standing still.
+double positionDifferenceBound(double sigmas, const ObjectTrackerParams& params) {
+  return sigmas * std::sqrt(2.0) * params.position_sigma;
+}
+
 /// m, the legs of one person lie within this of each other (the group tracker's default
 /// link_distance).
 constexpr double kLegPartnerDistance = 0.5;
@@ -86,8 +91,8 @@ bool ObjectTracker::mayBeLegSeenInMoments(const Track& track, double stamp,
       reaches(object.gait_duration, fastYoungObservationTime(params_)))
     return false;
   const WindowMotion whole = track.history.window(-INFINITY, object.position);
-  const double position_difference_noise = 2.0 * std::sqrt(2.0) * params_.position_sigma;
-  if (whole.count < 2 || whole.real_samples < whole.count || whole.sum.norm() <= position_difference_noise)
+  if (whole.count < 2 || whole.real_samples < whole.count ||
+      whole.sum.norm() <= positionDifferenceBound(2.0, params_))
     return false;
   const double distance_squared = kLegPartnerDistance * kLegPartnerDistance;
   return std::any_of(objects_.begin(), objects_.end(), [&](const TrackedObject& other) {
@@ -218,8 +223,8 @@ const std::vector<TrackedObject>& ObjectTracker::update(
     next_tracks_[object] = std::move(tracks_[static_cast<std::size_t>(object_track_[object])]);
   }
 
-  // m, how far apart two positions of an object still standing can lie (3 sigma of a difference).
-  const double position_noise = 3.0 * std::sqrt(2.0) * params_.position_sigma;
+  // m, how far apart two positions of an object still standing can lie.
+  const double position_noise = positionDifferenceBound(3.0, params_);
   // Objects and tracks whose pairs point to more than one partner split or merged: their centroid
   // jumps without the object moving.
   reshaped_objects_.assign(object_count, 0);
