@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "laser_moving_obstacles/core/object_points.h"
 #include "laser_moving_obstacles/core/simplification_error.h"
 
 namespace laser_moving_obstacles {
@@ -152,7 +153,6 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
 
     // Running sums of x, y, xx, xy, yy over the object's beams, kept at each vertex, for the line
     // fits of the legs. The vertices are some of the object's beams, in the same order.
-    const std::uint32_t* beams = features.segment_beams.data() + object.beams.begin;
     const std::size_t beam_count = object.beams.size();
     // Only grown: the loop below writes every entry the fits read, and a resize would zero the
     // entries each larger object adds again.
@@ -162,18 +162,20 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
     }
     const Point2* points = features.points.data();
     Eigen::Matrix<double, 5, 1> running = Eigen::Matrix<double, 5, 1>::Zero();
-    for (std::size_t k = 0, vertex = 0; k < beam_count; ++k) {
-      const double x = points[beams[k]].x(), y = points[beams[k]].y();
-      Eigen::Matrix<double, 5, 1> term;
-      term << x, y, x * x, x * y, y * y;
-      const bool at_vertex = vertex < count && beams[k] == vertices[vertex];
-      if (at_vertex) vertex_sums[vertex].before = running;
-      running += term;
-      if (at_vertex) {
-        vertex_sums[vertex].through = running;
-        vertex_sums[vertex++].position = k;
+    visitObjectPoints(features, object, [&](auto object_points) {
+      for (std::size_t k = 0, vertex = 0; k < beam_count; ++k) {
+        const double x = object_points[k].x(), y = object_points[k].y();
+        Eigen::Matrix<double, 5, 1> term;
+        term << x, y, x * x, x * y, y * y;
+        const bool at_vertex = vertex < count && object_points.beam(k) == vertices[vertex];
+        if (at_vertex) vertex_sums[vertex].before = running;
+        running += term;
+        if (at_vertex) {
+          vertex_sums[vertex].through = running;
+          vertex_sums[vertex++].position = k;
+        }
       }
-    }
+    });
     object.centroid = Eigen::Vector2d(running[0], running[1]) / static_cast<double>(beam_count);
     // The line through the beams from vertex `first` through vertex `last`.
     const auto fitLeg = [&](std::size_t first, std::size_t last, const Point2& from, const Point2& towards) {

@@ -3,17 +3,19 @@
 #include <algorithm>
 #include <cmath>
 
+#include "laser_moving_obstacles/core/object_points.h"
+
 namespace laser_moving_obstacles {
 
 namespace {
 
 /// The two legs around a candidate point, as indices into an object's beams. Both ends only move
 /// forwards as the candidate does, so walking an object costs O(beams).
+template <class ObjectPoints>
 class LegTracker {
  public:
-  LegTracker(const Point2* points, const std::uint32_t* beams, std::size_t count, int min_beams,
-             double min_length)
-      : points_(points), beams_(beams), count_(count), span_(static_cast<std::size_t>(std::max(min_beams, 1))),
+  LegTracker(ObjectPoints points, std::size_t count, int min_beams, double min_length)
+      : points_(points), count_(count), span_(static_cast<std::size_t>(std::max(min_beams, 1))),
         min_length_squared_(min_length * min_length) {}
 
   /// Start of the leg that arrives at `to`: the last kept point `anchor` (or `to - span` if
@@ -40,17 +42,48 @@ class LegTracker {
     return ahead_;
   }
 
-  const Point2& at(std::size_t k) const { return points_[beams_[k]]; }
+  const Point2& at(std::size_t k) const { return points_[k]; }
 
  private:
   bool longEnough(const Point2& a, const Point2& b) const { return (b - a).squaredNorm() >= min_length_squared_; }
 
-  const Point2* points_;  // of the scan's beams
-  const std::uint32_t* beams_;
+  ObjectPoints points_;
   std::size_t count_, span_;
   double min_length_squared_;
   std::size_t back_ = 0, ahead_ = 0;
 };
+
+/// Appends the kept points of one object of `count` beams to `kept`.
+template <class ObjectPoints>
+void simplifyObject(const SimplificationParams& params, float cos_threshold_squared, ObjectPoints points,
+                    std::size_t count, std::vector<std::uint32_t>& kept) {
+  if (count == 0) return;
+  kept.push_back(points.beam(0));
+  std::size_t anchor = 0;  // last kept point
+  int skipped = 0;
+  LegTracker<ObjectPoints> legs(points, count, params.angle_beams, params.min_leg_length);
+  for (std::size_t i = 1; i + 1 < count; ++i) {
+    bool keep = skipped >= params.max_skipped;
+    if (!keep) {
+      const std::size_t start = legs.backwardStart(i, anchor);
+      const std::size_t end = legs.forwardEnd(i);
+      const Point2& here = legs.at(i);
+      const Point2 arriving = here - legs.at(start);
+      const Point2 leaving = legs.at(end) - here;
+      // turn < p  <=>  cos(turn) > cos(p), squared to spare the square roots (p < 90 deg)
+      const float dot = arriving.dot(leaving);
+      keep = dot <= 0.f || dot * dot <= cos_threshold_squared * arriving.squaredNorm() * leaving.squaredNorm();
+    }
+    if (keep) {
+      kept.push_back(points.beam(i));
+      anchor = i;
+      skipped = 0;
+    } else {
+      ++skipped;
+    }
+  }
+  if (count > 1) kept.push_back(points.beam(count - 1));
+}
 
 }  // namespace
 
@@ -69,33 +102,9 @@ void simplifyObjects(const SimplificationParams& params, ScanFeatures& features)
   const float cos_threshold_squared = cos_threshold * cos_threshold;
   for (ScanObject& object : features.objects) {
     object.polyline.begin = static_cast<std::uint32_t>(features.polyline_beams.size());
-    const std::uint32_t* beams = features.segment_beams.data() + object.beams.begin;
-    const std::size_t count = object.beams.size();
-    features.polyline_beams.push_back(beams[0]);
-    std::size_t anchor = 0;  // last kept point
-    int skipped = 0;
-    LegTracker legs(features.points.data(), beams, count, params.angle_beams, params.min_leg_length);
-    for (std::size_t i = 1; i + 1 < count; ++i) {
-      bool keep = skipped >= params.max_skipped;
-      if (!keep) {
-        const std::size_t start = legs.backwardStart(i, anchor);
-        const std::size_t end = legs.forwardEnd(i);
-        const Point2& here = legs.at(i);
-        const Point2 arriving = here - legs.at(start);
-        const Point2 leaving = legs.at(end) - here;
-        // turn < p  <=>  cos(turn) > cos(p), squared to spare the square roots (p < 90 deg)
-        const float dot = arriving.dot(leaving);
-        keep = dot <= 0.f || dot * dot <= cos_threshold_squared * arriving.squaredNorm() * leaving.squaredNorm();
-      }
-      if (keep) {
-        features.polyline_beams.push_back(beams[i]);
-        anchor = i;
-        skipped = 0;
-      } else {
-        ++skipped;
-      }
-    }
-    if (count > 1) features.polyline_beams.push_back(beams[count - 1]);
+    visitObjectPoints(features, object, [&](auto points) {
+      simplifyObject(params, cos_threshold_squared, points, object.beams.size(), features.polyline_beams);
+    });
     object.polyline.end = static_cast<std::uint32_t>(features.polyline_beams.size());
   }
 }

@@ -54,6 +54,36 @@ TEST(SignificantPoints, BoxCornerAt45DegreesGivesExactlyOneInnerPointAtTheCorner
   }
 }
 
+TEST(SignificantPoints, BoxCornerSeenAcrossAGapInOneFaceKeepsItsOneInnerPoint) {
+  // The box above with a beam of one face lost: the face is merged across the gap (eq. 1), and
+  // the object's beams are no longer one run. Its polyline and corner must not notice.
+  const Eigen::Vector2d corner(2.0, 0.0);
+  const double side = 0.5 / std::sqrt(2.0);
+  const Eigen::Vector2d on_face = corner + 0.6 * Eigen::Vector2d(side, side);
+  for (unsigned seed = 1; seed <= 30; ++seed) {
+    SyntheticScanner scanner;
+    scanner.noise_sigma = 0.005;  // within which the gap is always bridged
+    scanner.seed = seed;
+    std::vector<float> ranges =
+        scanner.scan({Shape::segment(corner, corner + Eigen::Vector2d(side, -side)),
+                      Shape::segment(corner, corner + Eigen::Vector2d(side, side))});
+    const std::uint32_t gap = scanner.beamAt(std::atan2(on_face.y(), on_face.x()));
+    ranges[gap] = std::numeric_limits<float>::quiet_NaN();
+    ScanPerception perception;
+    const ScanFeatures& features = perception.process(ScanView(ranges, scanner.geometry));
+    ASSERT_EQ(features.objects.size(), 1u) << "seed " << seed;
+    const ScanObject& box = features.objects[0];
+    EXPECT_EQ(box.merged_gaps, 1u);
+    for (std::uint32_t v = box.polyline.begin; v < box.polyline.end; ++v) {
+      EXPECT_NE(features.polyline_beams[v], gap) << "seed " << seed;
+    }
+    const auto corners = pointsOfKind(features, SignificantPointKind::InnerCorner);
+    ASSERT_EQ(corners.size(), 1u) << "seed " << seed;
+    EXPECT_LT((corners[0].position.cast<double>() - corner).norm(), 0.03) << "seed " << seed;
+    EXPECT_EQ(box.significant_points.size(), 3u) << "seed " << seed;
+  }
+}
+
 TEST(SignificantPoints, PartlyHiddenObjectHasApparentPointOnTheHiddenSideOnly) {
   SyntheticScanner scanner;
   scanner.noise_sigma = 0.005;
