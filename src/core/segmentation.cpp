@@ -77,9 +77,12 @@ void ScanSegmenter::segment(const ScanView& scan, const SegmentationParams& para
   const BreakpointThreshold& neighbour_threshold = gap_thresholds_[0];
   // The statuses perception stored, where it did.
   const bool stored_status = features.beam_status.size() == scan.size();
+  // The run being walked, stored once it ends.
   bool open = false;
+  std::uint32_t run_first = 0;
   for (std::uint32_t beam = 0; beam < scan.size(); ++beam) {
     if (stored_status ? features.beam_status[beam] != BeamStatus::Valid : !scan.isValid(beam)) {
+      if (open) runs.push_back({run_first, beam - 1});
       open = false;
       continue;
     }
@@ -89,14 +92,13 @@ void ScanSegmenter::segment(const ScanView& scan, const SegmentationParams& para
       // Compared squared, without a square root per beam (the threshold is not negative).
       const double distance_squared = (features.point(beam) - features.point(previous)).squaredNorm();
       const double threshold = neighbour_threshold(range);
-      if (distance_squared <= threshold * threshold) {
-        runs.back().last = beam;
-        continue;
-      }
+      if (distance_squared <= threshold * threshold) continue;
+      runs.push_back({run_first, previous});
     }
-    runs.push_back({beam, beam});
+    run_first = beam;
     open = true;
   }
+  if (open) runs.push_back({run_first, static_cast<std::uint32_t>(scan.size() - 1)});
 
   // Chain runs across gaps of at most max_gap_beams beams (Figs. 3-5, eq. 1). What lies in the
   // gap (a chair leg in front of a wall, or no return) stays an object of its own.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "laser_moving_obstacles/core/float_bound.h"
 #include "laser_moving_obstacles/core/object_points.h"
 #include "laser_moving_obstacles/core/simplification_error.h"
 
@@ -101,7 +102,8 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
                                   const RangeNoiseModel& noise, ScanFeatures& features) {
   features.significant_points.clear();
   constexpr double continuation_sigmas = 3.0;
-  const double min_leg_squared = params.min_leg_length * params.min_leg_length;
+  // Compared with the squared lengths of float vectors, in float.
+  const float min_leg_squared = floatAtLeast(params.min_leg_length * params.min_leg_length);
   const double cos_min_angle = std::cos(params.min_corner_angle);
   const double cos_max_angle = std::cos(params.max_corner_angle);
   std::vector<CornerCandidate>& candidates = candidates_;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "laser_moving_obstacles/core/float_bound.h"
 #include "laser_moving_obstacles/core/object_points.h"
 
 namespace laser_moving_obstacles {
@@ -16,7 +17,7 @@ class LegTracker {
  public:
   LegTracker(ObjectPoints points, std::size_t count, int min_beams, double min_length)
       : points_(points), count_(count), span_(static_cast<std::size_t>(std::max(min_beams, 1))),
-        min_length_squared_(min_length * min_length) {}
+        min_length_squared_(floatAtLeast(min_length * min_length)) {}
 
   /// Start of the leg that arrives at `to`: the last kept point `anchor` (or `to - span` if
   /// nearer), or the nearest earlier beam from which the leg is at least min_length long.
@@ -49,7 +50,7 @@ class LegTracker {
 
   ObjectPoints points_;
   std::size_t count_, span_;
-  double min_length_squared_;
+  float min_length_squared_;
   std::size_t back_ = 0, ahead_ = 0;
 };
 
