@@ -155,17 +155,16 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
 
     // Running sums of x, y, xx, xy, yy over the object's beams, kept at each vertex, for the line
     // fits of the legs. The vertices are some of the object's beams, in the same order.
-    const std::size_t beam_count = object.beams.size();
     // Only grown: the loop below writes every entry the fits read, and a resize would zero the
     // entries each larger object adds again.
     if (vertex_sums.size() < count) vertex_sums.resize(count);
-    while (reciprocals_.size() <= beam_count) {
+    while (reciprocals_.size() <= object_size) {
       reciprocals_.push_back(1.0 / static_cast<double>(reciprocals_.size()));
     }
     const Point2* points = features.points.data();
     Eigen::Matrix<double, 5, 1> running = Eigen::Matrix<double, 5, 1>::Zero();
     visitObjectPoints(features, object, [&](auto object_points) {
-      for (std::size_t k = 0, vertex = 0; k < beam_count; ++k) {
+      for (std::size_t k = 0, vertex = 0; k < object_size; ++k) {
         const double x = object_points[k].x(), y = object_points[k].y();
         Eigen::Matrix<double, 5, 1> term;
         term << x, y, x * x, x * y, y * y;
@@ -178,7 +177,7 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
         }
       }
     });
-    object.centroid = Eigen::Vector2d(running[0], running[1]) / static_cast<double>(beam_count);
+    object.centroid = Eigen::Vector2d(running[0], running[1]) / static_cast<double>(object_size);
     // The line through the beams from vertex `first` through vertex `last`.
     const auto fitLeg = [&](std::size_t first, std::size_t last, const Point2& from, const Point2& towards) {
       const VertexSums &start = vertex_sums[first], &end = vertex_sums[last];

@@ -15,9 +15,10 @@ namespace {
 template <class ObjectPoints>
 class LegTracker {
  public:
-  LegTracker(ObjectPoints points, std::size_t count, int min_beams, double min_length)
+  /// `min_length_squared`: m^2, the squared minimum length of a leg, as floatAtLeast gives it.
+  LegTracker(ObjectPoints points, std::size_t count, int min_beams, float min_length_squared)
       : points_(points), count_(count), span_(static_cast<std::size_t>(std::max(min_beams, 1))),
-        min_length_squared_(floatAtLeast(min_length * min_length)) {}
+        min_length_squared_(min_length_squared) {}
 
   /// Start of the leg that arrives at `to`: the last kept point `anchor` (or `to - span` if
   /// nearer), or the nearest earlier beam from which the leg is at least min_length long.
@@ -56,13 +57,13 @@ class LegTracker {
 
 /// Appends the kept points of one object of `count` beams to `kept`.
 template <class ObjectPoints>
-void simplifyObject(const SimplificationParams& params, float cos_threshold_squared, ObjectPoints points,
-                    std::size_t count, std::vector<std::uint32_t>& kept) {
+void simplifyObject(const SimplificationParams& params, float cos_threshold_squared, float min_leg_squared,
+                    ObjectPoints points, std::size_t count, std::vector<std::uint32_t>& kept) {
   if (count == 0) return;
   kept.push_back(points.beam(0));
   std::size_t anchor = 0;  // last kept point
   int skipped = 0;
-  LegTracker<ObjectPoints> legs(points, count, params.angle_beams, params.min_leg_length);
+  LegTracker<ObjectPoints> legs(points, count, params.angle_beams, min_leg_squared);
   for (std::size_t i = 1; i + 1 < count; ++i) {
     bool keep = skipped >= params.max_skipped;
     if (!keep) {
@@ -101,10 +102,13 @@ void simplifyObjects(const SimplificationParams& params, ScanFeatures& features)
   features.polyline_beams.clear();
   const float cos_threshold = static_cast<float>(std::cos(std::min(params.angle_threshold, 0.5 * M_PI)));
   const float cos_threshold_squared = cos_threshold * cos_threshold;
+  // Compared with the squared lengths of float vectors, in float.
+  const float min_leg_squared = floatAtLeast(params.min_leg_length * params.min_leg_length);
   for (ScanObject& object : features.objects) {
     object.polyline.begin = static_cast<std::uint32_t>(features.polyline_beams.size());
     visitObjectPoints(features, object, [&](auto points) {
-      simplifyObject(params, cos_threshold_squared, points, object.beams.size(), features.polyline_beams);
+      simplifyObject(params, cos_threshold_squared, min_leg_squared, points, object.beams.size(),
+                     features.polyline_beams);
     });
     object.polyline.end = static_cast<std::uint32_t>(features.polyline_beams.size());
   }
