@@ -45,6 +45,10 @@ def summary_lines(metrics):
         lines.append('moving objects (gate %.2f m): precision %s, recall %s, F1 %s; MOTA %s; MOVING reports on a '
                      'moving object %s' % (first['gate_m'], first['precision'], first['recall'], first['f1'],
                                            detection['clear_mot']['mota'], first['report_precision']))
+        static = detection['static_scenes']
+        lines.append('false MOVING per 1000 scans without motion: %s (%d MOVING reports in %d scans)' % (
+            '%.1f' % static['per_1000_scans'] if static['per_1000_scans'] is not None else 'n/a',
+            static['false_moving'], static['static_scans']))
     return lines
 
 

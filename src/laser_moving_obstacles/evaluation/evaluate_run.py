@@ -9,7 +9,7 @@ from . import plots
 from .detection import DEFAULT_GATES, DEFAULT_MOT_GATE, evaluate_detection
 from .loaders import (bag_topics, outlines_in_sensor_frame, read_bag_topics, read_object_csv,
                       read_tum, sensor_frame_objects, trajectory_from_messages)
-from .objects import pair_scans
+from .objects import ScanObjects, pair_scans
 from .odometry_error import (DEFAULT_MAX_TIME_DIFFERENCE, DEFAULT_SEGMENT_LENGTH,
                              absolute_trajectory_error, relative_error)
 from .report import markdown_report, write_json
@@ -151,7 +151,12 @@ def evaluate(run_path, ground_truth_path, out_dir, options=None, command=''):
             plot_files['displacement'] = os.path.basename(plots.plot_displacements(
                 os.path.join(out_dir, 'displacement.png'), object_tracks(arrays)))
         if truth['objects'] is not None:
-            pairs = pair_scans(detections, truth['objects'], options.max_time_difference)
+            truth_objects = truth['objects']
+            if not truth_objects:
+                truth_objects = [ScanObjects(detected.stamp) for detected in detections]
+                metrics['notes'].append('the ground truth has no object at all: every scan of the run is '
+                                        'one where nothing moves')
+            pairs = pair_scans(detections, truth_objects, options.max_time_difference)
             metrics['detection'] = evaluate_detection(pairs, options.gates, options.mot_gate, options.thresholds)
             if truth.get('all_visible'):
                 metrics['notes'].append('ground truth gives no beam counts: every true object counted as visible')

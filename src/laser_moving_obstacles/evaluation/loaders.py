@@ -40,7 +40,7 @@ def read_tum(path):
 def read_object_csv(path):
     """CSV with header ``stamp,id,x,y`` and optional ``moving`` (0/1), ``beams`` (0 = hidden),
     ``vx,vy`` (m/s, sensor axes): one ScanObjects per stamp, sensor frame. Without ``moving`` every
-    object counts as moving."""
+    object counts as moving. A row with a stamp and no id is a scan without any object."""
     by_stamp = {}
     with open(str(path), newline='') as stream:
         reader = csv.DictReader(stream)
@@ -50,6 +50,9 @@ def read_object_csv(path):
         has_velocity = {'vx', 'vy'} <= set(reader.fieldnames)
         for number, row in enumerate(reader, start=2):
             try:
+                if not (row.get('id') or '').strip():
+                    by_stamp.setdefault(float(row['stamp']), [])
+                    continue
                 entry = (int(row['id']), float(row['x']), float(row['y']),
                          bool(int(row.get('moving') or 1)), int(row.get('beams') or 1) > 0,
                          float(row['vx']) if has_velocity else 0.0, float(row['vy']) if has_velocity else 0.0)
