@@ -152,6 +152,11 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(scan_pipeline_tests laser_moving_obstacles_nodelet ${catkin_LIBRARIES})
   add_dependencies(scan_pipeline_tests ${PROJECT_NAME}_generate_messages_cpp)
 
+  # ScanPipeline against fuzzed scans and TF, and the recorded streams that once crashed it.
+  catkin_add_gtest(scan_pipeline_fuzz_tests test/ros/scan_pipeline_fuzz_test.cpp)
+  target_link_libraries(scan_pipeline_fuzz_tests laser_moving_obstacles_nodelet ${catkin_LIBRARIES})
+  add_dependencies(scan_pipeline_fuzz_tests ${PROJECT_NAME}_generate_messages_cpp)
+
   # Zero-copy check: a gtest that loads the detector nodelet into its own process;
   # test/ros/zero_copy.test (found by the rostest glob above) runs it.
   catkin_add_executable_with_gtest(zero_copy_test test/ros/zero_copy_test.cpp EXCLUDE_FROM_ALL)

@@ -4,6 +4,10 @@
 # Returns nearer than this are the robot itself: read as too close (below range_min), they form
 # no object and give the odometry no point. 0 keeps every return the scanner reports.
 min_range: 0.0                 # m
+# The robot's own body, learned: returns that keep their range while the scanner travels 1 m or
+# turns a quarter turn, no farther than body_max_range, are read as too close from then on.
+learn_body_mask: true
+body_max_range: 1.0            # m
 
 # Range noise of the scanner: sigma rises linearly from noise_sigma_near at noise_near_range to
 # noise_sigma_far at noise_far_range (Hokuyo UTM-30LX datasheet: < 10 mm to 10 m, < 30 mm to 30 m).

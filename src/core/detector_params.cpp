@@ -32,6 +32,8 @@ std::string describeDetectorParamsProblem(const DetectorParams& params) {
   Checker check;
   const PerceptionParams& perception = params.perception;
   check.require(nonNegative(perception.min_range), "min_range", perception.min_range, "must be >= 0 m");
+  check.require(nonNegative(perception.body_mask.max_range) && perception.body_mask.max_range <= kMaxPhysicalRange,
+                "body_max_range", perception.body_mask.max_range, "must be in [0, 1000] m");
 
   const RangeNoiseModel& noise = perception.noise;
   check.require(positive(noise.sigma_near), "noise_sigma_near", noise.sigma_near, "must be > 0 m");

@@ -7,6 +7,7 @@
 #include <mrpt/version.h>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 // The CICP, CSimplePointsMap and CPosePDFGaussian calls used here are the same from MRPT 2.0
@@ -136,8 +137,10 @@ struct LaserOdometry::Matcher {
   std::size_t load(const Point2* points, std::size_t count) {
     used.assign(count, 0);
     std::size_t usable = 0;
+    constexpr float kMaxSquaredRange = kMaxPhysicalRange * kMaxPhysicalRange;
     for (std::size_t i = 0; i < count; ++i) {
-      used[i] = points[i].allFinite();
+      // Finite, and within the physical range: MRPT's matching overflows on astronomic points.
+      used[i] = points[i].allFinite() && points[i].squaredNorm() <= kMaxSquaredRange;
       usable += used[i];
     }
     mrpt::maps::CSimplePointsMap& map = currentMap();
@@ -193,8 +196,50 @@ bool LaserOdometry::tooAbrupt(const Pose2& difference, const Eigen::Matrix3d& pr
          std::fabs(difference.yaw) > params_.max_angular_acceleration * dt * dt + 3.0 * sigma_yaw;
 }
 
+bool LaserOdometry::plausiblePrior(const Pose2& motion, double dt) const {
+  // Wheel odometry may run somewhat faster than max_speed (a tight setting, stamp jitter): only
+  // a prior beyond twice the limits, and never a non-finite one, is corrupt data.
+  constexpr double kTolerance = 2.0;
+  if (!std::isfinite(motion.x) || !std::isfinite(motion.y) || !std::isfinite(motion.yaw)) return false;
+  return motion.distance() <= kTolerance * params_.max_speed * dt + 3.0 * params_.prior_sigma_xy &&
+         std::fabs(motion.yaw) <= kTolerance * params_.max_yaw_rate * dt + 3.0 * params_.prior_sigma_yaw;
+}
+
+OdometryStatus LaserOdometry::align(const Pose2& relative_guess, std::size_t usable, Pose2& pose,
+                                    Eigen::Matrix3d& covariance, double& goodness, unsigned& iterations) {
+  Matcher& matcher = *matcher_;
+  std::size_t decimation = std::max<std::size_t>(1, params_.decimation);
+  if (params_.max_icp_points > 0)
+    decimation = std::max(decimation, (usable + params_.max_icp_points - 1) / params_.max_icp_points);
+  matcher.icp.options.corresponding_points_decimation = static_cast<std::uint32_t>(decimation);
+  mrpt::slam::CICP::TReturnInfo info;
+  const mrpt::poses::CPosePDF::Ptr result = matcher.icp.Align(
+      &matcher.keyMap(), &matcher.currentMap(),
+      mrpt::poses::CPose2D(relative_guess.x, relative_guess.y, relative_guess.yaw), info);
+  goodness = info.goodness;
+  iterations = info.nIterations;
+  const auto* gaussian = dynamic_cast<const mrpt::poses::CPosePDFGaussian*>(result.get());
+  if (!gaussian) return OdometryStatus::NoResult;
+  const Pose2 relative(gaussian->mean.x(), gaussian->mean.y(), gaussian->mean.phi());
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) covariance(r, c) = gaussian->cov(r, c);
+  // Degenerate points (all at one place) leave MRPT's covariance NaN.
+  if (!std::isfinite(relative.x) || !std::isfinite(relative.y) || !std::isfinite(relative.yaw) ||
+      !covariance.allFinite())
+    return OdometryStatus::NoResult;
+  if (goodness < params_.min_goodness) return OdometryStatus::LowGoodness;
+  pose = key_pose_ * relative;
+  covariance = rotateCovariance(covariance, key_pose_.yaw);  // key frame -> odom axes
+  const double floor_xy = params_.min_icp_sigma_xy * params_.min_icp_sigma_xy;
+  const double floor_yaw = params_.min_icp_sigma_yaw * params_.min_icp_sigma_yaw;
+  covariance += Eigen::Vector3d(floor_xy, floor_xy, floor_yaw).asDiagonal();
+  return OdometryStatus::Ok;
+}
+
 const OdometryEstimate& LaserOdometry::update(const Point2* points, std::size_t count, double stamp,
                                               const std::optional<Pose2>& prior_motion) {
+  assert(std::isfinite(stamp));
+  assert(points != nullptr || count == 0);
   Matcher& matcher = *matcher_;
   const std::size_t usable = matcher.load(points, count);
   const std::size_t key_points = matcher.keyMap().size();
@@ -213,7 +258,8 @@ const OdometryEstimate& LaserOdometry::update(const Point2* points, std::size_t 
 
   const double dt = std::max(stamp - last_stamp_, 1e-6);
   last_stamp_ = stamp;
-  const bool from_wheels = prior_motion.has_value();
+  estimate_.prior_refused = prior_motion && !plausiblePrior(*prior_motion, dt);
+  const bool from_wheels = prior_motion && !estimate_.prior_refused;
   const Eigen::Vector3d& velocity = estimate_.velocity;
   const Pose2 prior = from_wheels ? *prior_motion
                                   : Pose2(velocity.x() * dt, velocity.y() * dt, velocity.z() * dt);
@@ -228,61 +274,40 @@ const OdometryEstimate& LaserOdometry::update(const Point2* points, std::size_t 
   Eigen::Matrix3d motion_covariance = prior_covariance;
   double goodness = 0.0;
   unsigned iterations = 0;
+  Pose2 icp_pose;
+  Eigen::Matrix3d icp_covariance;
   if (usable < params_.min_points || key_points < params_.min_points) {
     status = OdometryStatus::TooFewPoints;
   } else {
-    const Pose2 relative_guess = key_pose_.inverse() * guess;
-    std::size_t decimation = std::max<std::size_t>(1, params_.decimation);
-    if (params_.max_icp_points > 0)
-      decimation = std::max(decimation, (usable + params_.max_icp_points - 1) / params_.max_icp_points);
-    matcher.icp.options.corresponding_points_decimation = static_cast<std::uint32_t>(decimation);
-    mrpt::slam::CICP::TReturnInfo info;
-    const mrpt::poses::CPosePDF::Ptr result = matcher.icp.Align(
-        &matcher.keyMap(), &matcher.currentMap(),
-        mrpt::poses::CPose2D(relative_guess.x, relative_guess.y, relative_guess.yaw), info);
-    goodness = info.goodness;
-    iterations = info.nIterations;
-    const auto* gaussian = dynamic_cast<const mrpt::poses::CPosePDFGaussian*>(result.get());
+    status = align(key_pose_.inverse() * guess, usable, icp_pose, icp_covariance, goodness, iterations);
     estimate_.converged = iterations < params_.max_iterations;
-    if (!gaussian) {
-      status = OdometryStatus::NoResult;
-    } else if (goodness < params_.min_goodness) {
-      status = OdometryStatus::LowGoodness;
+  }
+  if (status == OdometryStatus::Ok) {
+    if (matcher.key_constraint.ratio < params_.min_constraint_ratio) {
+      // Along the free direction (in odom axes) ICP only follows its initial guess: use the prior.
+      const Eigen::Vector2d weak = key_pose_.rotate(matcher.key_constraint.weak_direction);
+      const Eigen::Vector2d icp_xy(icp_pose.x, icp_pose.y), guess_xy(guess.x, guess.y);
+      const Eigen::Vector2d corrected = icp_xy + weak * weak.dot(guess_xy - icp_xy);
+      icp_pose.x = corrected.x();
+      icp_pose.y = corrected.y();
+      const Eigen::Matrix3d prior_in_odom = rotateCovariance(prior_covariance, previous_pose.yaw);
+      const double along = weak.dot(prior_in_odom.topLeftCorner<2, 2>() * weak);
+      icp_covariance.topLeftCorner<2, 2>() += along * weak * weak.transpose();
+      status = OdometryStatus::Degenerate;
+    }
+    const Pose2 icp_motion = previous_pose.inverse() * icp_pose;
+    const Pose2 difference = prior.inverse() * icp_motion;
+    if (from_wheels && (difference.distance() > params_.max_prior_difference_distance ||
+                        std::fabs(difference.yaw) > params_.max_prior_difference_angle)) {
+      status = OdometryStatus::PriorDisagreement;
+    } else if (icp_motion.distance() / dt > params_.max_speed ||
+               std::fabs(icp_motion.yaw) / dt > params_.max_yaw_rate) {
+      status = OdometryStatus::TooFast;
+    } else if (!from_wheels && velocity_known_ && tooAbrupt(difference, prior_covariance, dt)) {
+      status = OdometryStatus::TooAbrupt;
     } else {
-      Pose2 icp_pose = key_pose_ * Pose2(gaussian->mean.x(), gaussian->mean.y(), gaussian->mean.phi());
-      Eigen::Matrix3d icp_covariance;
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) icp_covariance(r, c) = gaussian->cov(r, c);
-      icp_covariance = rotateCovariance(icp_covariance, key_pose_.yaw);  // key frame -> odom axes
-      const double floor_xy = params_.min_icp_sigma_xy * params_.min_icp_sigma_xy;
-      const double floor_yaw = params_.min_icp_sigma_yaw * params_.min_icp_sigma_yaw;
-      icp_covariance += Eigen::Vector3d(floor_xy, floor_xy, floor_yaw).asDiagonal();
-      if (matcher.key_constraint.ratio < params_.min_constraint_ratio) {
-        // Along the free direction (in odom axes) ICP only follows its initial guess: use the prior.
-        const Eigen::Vector2d weak = key_pose_.rotate(matcher.key_constraint.weak_direction);
-        const Eigen::Vector2d icp_xy(icp_pose.x, icp_pose.y), guess_xy(guess.x, guess.y);
-        const Eigen::Vector2d corrected = icp_xy + weak * weak.dot(guess_xy - icp_xy);
-        icp_pose.x = corrected.x();
-        icp_pose.y = corrected.y();
-        const Eigen::Matrix3d prior_in_odom = rotateCovariance(prior_covariance, previous_pose.yaw);
-        const double along = weak.dot(prior_in_odom.topLeftCorner<2, 2>() * weak);
-        icp_covariance.topLeftCorner<2, 2>() += along * weak * weak.transpose();
-        status = OdometryStatus::Degenerate;
-      }
-      const Pose2 icp_motion = previous_pose.inverse() * icp_pose;
-      const Pose2 difference = prior.inverse() * icp_motion;
-      if (from_wheels && (difference.distance() > params_.max_prior_difference_distance ||
-                          std::fabs(difference.yaw) > params_.max_prior_difference_angle)) {
-        status = OdometryStatus::PriorDisagreement;
-      } else if (icp_motion.distance() / dt > params_.max_speed ||
-                 std::fabs(icp_motion.yaw) / dt > params_.max_yaw_rate) {
-        status = OdometryStatus::TooFast;
-      } else if (!from_wheels && velocity_known_ && tooAbrupt(difference, prior_covariance, dt)) {
-        status = OdometryStatus::TooAbrupt;
-      } else {
-        motion = icp_motion;
-        motion_covariance = rotateCovariance(icp_covariance, -previous_pose.yaw);  // previous frame
-      }
+      motion = icp_motion;
+      motion_covariance = rotateCovariance(icp_covariance, -previous_pose.yaw);  // previous frame
     }
   }
 
@@ -292,6 +317,9 @@ const OdometryEstimate& LaserOdometry::update(const Point2* points, std::size_t 
   estimate_.pose = previous_pose * motion;
   estimate_.covariance = wrt_previous * previous_covariance * wrt_previous.transpose() +
                          wrt_motion * motion_covariance * wrt_motion.transpose();
+  estimate_.covariance_reset = !estimate_.covariance.allFinite();
+  if (estimate_.covariance_reset) estimate_.covariance = Eigen::Matrix3d::Identity() * kUnknownVariance;
+  assert(std::isfinite(estimate_.pose.x) && std::isfinite(estimate_.pose.y) && std::isfinite(estimate_.pose.yaw));
   estimate_.motion = motion;
   estimate_.motion_covariance = motion_covariance;
   if (!fallback || from_wheels) estimate_.velocity = Eigen::Vector3d(motion.x, motion.y, motion.yaw) / dt;

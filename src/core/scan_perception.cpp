@@ -33,13 +33,22 @@ void ScanPerception::computePoints(const ScanView& scan) {
   }
 }
 
+ScanView ScanPerception::withoutBody(const ScanView& scan) {
+  if (body_ranges_.size() != scan.size()) return scan;
+  masked_ranges_.assign(scan.data(), scan.data() + scan.size());
+  for (std::size_t beam = 0; beam < scan.size(); ++beam) {
+    if (body_ranges_[beam] > 0.f && masked_ranges_[beam] <= body_ranges_[beam]) masked_ranges_[beam] = -std::numeric_limits<float>::infinity();
+  }
+  return ScanView(masked_ranges_.data(), masked_ranges_.size(), scan.geometry());
+}
+
 const ScanFeatures& ScanPerception::process(const ScanView& input) {
   features_.clear();
   features_.geometry = input.geometry();
   if (!describeScanProblem(input.geometry(), input.size()).empty()) return features_;
   // Returns from the robot itself read as too close.
   features_.geometry.range_min = std::max(features_.geometry.range_min, static_cast<float>(params_.min_range));
-  const ScanView scan(input.data(), input.size(), features_.geometry);
+  const ScanView scan = withoutBody(ScanView(input.data(), input.size(), features_.geometry));
   updateBeamDirections(scan);
   computePoints(scan);
   segmenter_.segment(scan, params_.segmentation, params_.noise, features_);

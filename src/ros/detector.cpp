@@ -140,6 +140,21 @@ void Detector::logNotes(const sensor_msgs::LaserScan& scan) {
     ROS_INFO("[%s] found TF %s -> %s: odometry and tracks start over from the current pose", name,
              settings.base_frame.c_str(), pipeline_->frames().sensor_frame.c_str());
   }
+  if (!notes.bad_transform.empty() && transform_warnings_.shouldLog()) {
+    ROS_WARN("[%s] refused a corrupt transform, treated as missing: %s", name, notes.bad_transform.c_str());
+  }
+  if (notes.wheel_prior_refused && refused_prior_warnings_.shouldLog()) {
+    ROS_WARN("[%s] wheel odometry (TF %s -> %s) moved faster than the robot can at %.3f: ignored for "
+             "this scan", name, settings.odom_frame.c_str(), settings.base_frame.c_str(), scan.header.stamp.toSec());
+  }
+  if (!notes.body_masked.empty()) {
+    if (notes.body_mask_first) {
+      ROS_INFO("[%s] learned the robot's own body in scan frame %s: %s; returns there are ignored", name,
+               pipeline_->frames().sensor_frame.c_str(), notes.body_masked.c_str());
+    } else {
+      ROS_DEBUG("[%s] robot body mask renewed: %s", name, notes.body_masked.c_str());
+    }
+  }
   if (notes.size_changed) ROS_WARN("[%s] scan size changed to %zu beams", name, scan.ranges.size());
   if (notes.angles_disagree && angle_warnings_.shouldLog()) {
     ROS_WARN("[%s] scans have %zu ranges but their angle fields announce %ld; using angle_min and "
@@ -155,10 +170,28 @@ void Detector::logNotes(const sensor_msgs::LaserScan& scan) {
   }
 }
 
+void Detector::countDropped(const sensor_msgs::LaserScan& scan) {
+  // Drivers number their scans; a forward gap of a few thousand at most is scans lost on the way
+  // (a larger one, or one backwards, is a restarted driver or a replayed bag).
+  constexpr std::uint32_t kMaxGap = 10000;
+  if (last_seq_ && scan.header.seq > *last_seq_ && scan.header.seq - *last_seq_ <= kMaxGap) {
+    const std::size_t lost = scan.header.seq - *last_seq_ - 1;
+    dropped_ += lost;
+    if (lost > 0 && dropped_warnings_.shouldLog()) {
+      ROS_WARN("[%s] %zu scans before seq %u never reached the detector (queue full or network); %zu in all",
+               name_.c_str(), lost, scan.header.seq, dropped_);
+    }
+  }
+  last_seq_ = scan.header.seq;
+}
+
 void Detector::processScan(const sensor_msgs::LaserScan& scan) {
   const auto start = std::chrono::steady_clock::now();
+  countDropped(scan);
   decideTfOwnership(scan.header.stamp);
   const bool processed = pipeline_->process(scan, tf_buffer_, tf_owner_ != TfOwner::Us);
+  bad_transforms_ += !pipeline_->notes().bad_transform.empty();
+  refused_priors_ += pipeline_->notes().wheel_prior_refused;
   if (pipeline_->notes().time_went_backwards) {
     tf_buffer_.clear();  // its history belongs to the other timeline
     scan_stamps_.clear();
@@ -228,6 +261,9 @@ void Detector::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
   status.add("laser odometry", last_odometry_status_);
   status.add("ICP goodness", last_goodness_);
   status.add("odometry fallbacks", fallbacks_);
+  status.add("scans dropped before the detector", dropped_);
+  status.add("corrupt transforms refused", bad_transforms_);
+  status.add("implausible wheel priors refused", refused_priors_);
   status.add("TF owner", tf_owner_ == TfOwner::Us ? "this node" : tf_owner_ == TfOwner::Other ? "another node" : "undecided");
 }
 

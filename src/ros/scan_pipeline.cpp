@@ -1,8 +1,9 @@
 #include "laser_moving_obstacles/ros/scan_pipeline.h"
 
-#include <tf2/exceptions.h>
+#include <exception>
 
 #include "laser_moving_obstacles/ros/scan_conversion.h"
+#include "laser_moving_obstacles/ros/transform_check.h"
 
 namespace laser_moving_obstacles {
 
@@ -18,7 +19,8 @@ MotionDetectorParams detectionParams(const DetectorParams& params) {
 }  // namespace
 
 ScanPipeline::ScanPipeline(const DetectorParams& params, const PipelineSettings& settings)
-    : params_(params), settings_(settings), perception_(params.perception), detector_(detectionParams(params)) {
+    : params_(params), settings_(settings), perception_(params.perception), detector_(detectionParams(params)),
+      body_mask_(params.perception.body_mask) {
   frames_.fixed_frame = settings_.odom_frame;
   frames_.base_frame = settings_.base_frame;
 }
@@ -27,11 +29,31 @@ void ScanPipeline::setParams(const DetectorParams& params) {
   params_ = params;
   perception_.setParams(params.perception);
   detector_.setParams(detectionParams(params));
+  const bool was_learned = body_mask_.learned();
+  body_mask_.setParams(params.perception.body_mask);
+  if (was_learned && !body_mask_.learned()) perception_.setBodyRanges({});
+}
+
+void ScanPipeline::learnBody(const ScanView& scan) {
+  const bool first = !body_mask_.learned();
+  if (body_mask_.observe(scan, detector_.result().odometry.pose, params_.perception.noise)) {
+    perception_.setBodyRanges(body_mask_.bodyRanges());
+    notes_.body_masked = body_mask_.describe(scan.geometry());
+    notes_.body_mask_first = first;
+  }
+}
+
+void ScanPipeline::forgetBody() {
+  body_mask_.reset();
+  perception_.setBodyRanges({});
 }
 
 void ScanPipeline::reset() {
   detector_.reset();
+  // The odometry starts over at the origin: the body's window of motion starts over with it.
+  body_mask_.restartWindow();
   started_ = false;
+  restarting_ = false;
   anchored_to_wheel_odometry_ = false;
   start_base_pose_ = Pose2();
   previous_wheel_sensor_pose_.reset();
@@ -41,17 +63,26 @@ void ScanPipeline::reset() {
 
 void ScanPipeline::restartFromCurrentBasePose() {
   const Pose2 base_pose = frames_.basePose(detector_.result());
+  const bool anchored = anchored_to_wheel_odometry_;
   reset();
   start_base_pose_ = base_pose;
+  anchored_to_wheel_odometry_ = anchored;
+  restarting_ = true;
 }
 
 std::optional<geometry_msgs::Transform> ScanPipeline::lookup(const tf2::BufferCore& tf, const std::string& target,
-                                                            const std::string& source, const ros::Time& stamp) const {
+                                                            const std::string& source, const ros::Time& stamp) {
+  geometry_msgs::Transform transform;
   try {
-    return tf.lookupTransform(target, source, stamp).transform;
-  } catch (const tf2::TransformException&) {
+    transform = tf.lookupTransform(target, source, stamp).transform;
+  } catch (const std::exception&) {
+    // Not in TF; or a stamp so far from TF's that tf2's duration arithmetic throws.
     return std::nullopt;
   }
+  const std::string problem = describeTransformProblem(transform);
+  if (problem.empty()) return transform;
+  notes_.bad_transform = target + " -> " + source + ": " + problem;
+  return std::nullopt;
 }
 
 bool ScanPipeline::process(const sensor_msgs::LaserScan& scan, const tf2::BufferCore& tf,
@@ -65,6 +96,7 @@ bool ScanPipeline::process(const sensor_msgs::LaserScan& scan, const tf2::Buffer
   if (started_) {
     notes_.frame_changed = frame != frames_.sensor_frame;
     notes_.size_changed = scan.ranges.size() != previous_size_;
+    if (notes_.frame_changed || notes_.size_changed) forgetBody();  // another scanner, or another geometry
     if (scan.header.stamp < previous_stamp_) {
       // A bag looping or a clock reset: odometry and tracks start over.
       notes_.time_went_backwards = true;
@@ -83,6 +115,7 @@ bool ScanPipeline::process(const sensor_msgs::LaserScan& scan, const tf2::Buffer
       // continuous.
       notes_.mounting_found = !notes_.frame_changed;
       restartFromCurrentBasePose();
+      forgetBody();  // the beams may now be read in the other order (upside down)
     }
     frames_.sensor_frame = frame;
     // Upside down, the planar mounting is that of the frame turned upright, whose x axis (and so
@@ -102,25 +135,34 @@ bool ScanPipeline::process(const sensor_msgs::LaserScan& scan, const tf2::Buffer
   }
   std::optional<Pose2> prior;
   if (wheel_sensor_pose && previous_wheel_sensor_pose_) {
-    prior = previous_wheel_sensor_pose_->inverse() * *wheel_sensor_pose;
+    // The wheels' increment since they were last seen, from where the laser odometry was then,
+    // as a motion since the previous scan (the same thing when they were seen there).
+    const Pose2 previous_pose = detector_.result().odometry.pose;
+    prior = previous_pose.inverse() * wheel_anchor_pose_ * previous_wheel_sensor_pose_->inverse() *
+            *wheel_sensor_pose;
   }
 
   if (!started_) {
     // Place the core's origin (the sensor at the first scan) in the fixed frame: where wheel
     // odometry says the sensor is, or with base_frame where it was last (the fixed frame's origin
-    // on the very first scan).
-    anchored_to_wheel_odometry_ = wheel_sensor_pose.has_value();
-    frames_.fixed_from_origin = wheel_sensor_pose.value_or(start_base_pose_ * frames_.base_from_sensor);
+    // on the very first scan). A restart keeps base_frame where it was: re-anchoring to the
+    // wheels would make the pose jump by their accumulated difference from the laser.
+    if (!restarting_) anchored_to_wheel_odometry_ = wheel_sensor_pose.has_value();
+    frames_.fixed_from_origin = restarting_ || !wheel_sensor_pose ? start_base_pose_ * frames_.base_from_sensor
+                                                                  : *wheel_sensor_pose;
+    restarting_ = false;
   }
 
   // The core reads the beams counter-clockwise about an upward axis.
   orientation_ = orientationOf(scan, frames_.sensor_upside_down);
-  perception_.process(viewOf(scan, orientation_, reversed_ranges_));
+  const ScanView view = viewOf(scan, orientation_, reversed_ranges_);
+  perception_.process(view);
   const DetectionResult& result = detector_.process(perception_.features(), scan.header.stamp.toSec(), prior);
   if (result.skipped) {
     notes_.skipped = "same stamp as the previous scan";
     return false;
   }
+  learnBody(view);
   // In the message's beam order, still ascending.
   moving_beams_.clear();
   if (orientation_.reversed) {
@@ -129,11 +171,16 @@ bool ScanPipeline::process(const sensor_msgs::LaserScan& scan, const tf2::Buffer
   } else {
     moving_beams_ = result.moving_beams;
   }
-  interval_ = started_ ? (scan.header.stamp - previous_stamp_).toSec() : 0.0;
+  notes_.wheel_prior_refused = result.odometry.prior_refused;
+  // In seconds of double: ros::Duration throws beyond 2^31 s.
+  interval_ = started_ ? scan.header.stamp.toSec() - previous_stamp_.toSec() : 0.0;
   started_ = true;
   previous_stamp_ = scan.header.stamp;
   previous_size_ = scan.ranges.size();
-  if (wheel_sensor_pose) previous_wheel_sensor_pose_ = wheel_sensor_pose;
+  if (wheel_sensor_pose) {
+    previous_wheel_sensor_pose_ = wheel_sensor_pose;
+    wheel_anchor_pose_ = result.odometry.pose;
+  }
   return true;
 }
 

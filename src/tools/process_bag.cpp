@@ -144,7 +144,10 @@ int main(int argc, char** argv) {
       return 1;
     }
     rosbag::View whole(input);
-    tf2::BufferCore transforms(whole.getEndTime() - whole.getBeginTime() + ros::Duration(10.0));
+    // Every transform of the bag stays available; in seconds of double, as a bag whose stamps
+    // span more than 2^31 s would overflow ros::Duration's arithmetic.
+    const double span = std::min(whole.getEndTime().toSec() - whole.getBeginTime().toSec(), 2e9);
+    tf2::BufferCore transforms(ros::Duration(span + 10.0));
     loadTransforms(input, transforms);
 
     rosbag::Bag output;
@@ -152,7 +155,8 @@ int main(int argc, char** argv) {
 
     ScanPipeline pipeline(params, options.settings);
     std::vector<double> microseconds;
-    std::size_t skipped = 0, resets = 0, fallbacks = 0, moving_reports = 0;
+    std::size_t skipped = 0, resets = 0, fallbacks = 0, moving_reports = 0, bad_transforms = 0, refused_priors = 0;
+    std::string first_bad_transform;
     const auto wall_start = std::chrono::steady_clock::now();
     rosbag::View view(input, rosbag::TopicQuery(options.scan_topic));
     for (const rosbag::MessageInstance& message : view) {
@@ -164,6 +168,12 @@ int main(int argc, char** argv) {
       const double elapsed =
           std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
       resets += pipeline.notes().time_went_backwards;
+      if (pipeline.notes().body_mask_first)
+        std::fprintf(stderr, "robot body learned at scan %zu (t=%.3f): %s\n", microseconds.size(), scan->header.stamp.toSec(),
+                     pipeline.notes().body_masked.c_str());
+      refused_priors += pipeline.notes().wheel_prior_refused;
+      if (!pipeline.notes().bad_transform.empty() && bad_transforms++ == 0)
+        first_bad_transform = pipeline.notes().bad_transform;
       if (!processed) {
         if (skipped++ == 0) {
           std::fprintf(stderr, "skipping scan at %.3f: %s\n", scan->header.stamp.toSec(),
@@ -209,6 +219,11 @@ int main(int argc, char** argv) {
     const double wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     if (skipped > 0) std::fprintf(stderr, "%zu scans skipped\n", skipped);
     if (resets > 0) std::fprintf(stderr, "time went backwards %zu times: the pipeline started over\n", resets);
+    if (bad_transforms > 0)
+      std::fprintf(stderr, "%zu scans met a corrupt transform, treated as missing (first: %s)\n", bad_transforms,
+                   first_bad_transform.c_str());
+    if (refused_priors > 0)
+      std::fprintf(stderr, "%zu wheel odometry motions faster than the robot can move were ignored\n", refused_priors);
     if (microseconds.empty()) {
       std::fprintf(stderr, "no scan processed on %s\n", options.scan_topic.c_str());
       return 1;

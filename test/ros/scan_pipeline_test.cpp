@@ -140,6 +140,55 @@ TEST(ScanPipelineOrientation, AnUpsideDownScannerGivesWhatTheUprightOneGives) {
               std::atan2(2.0 * (r.w * r.z + r.x * r.y), 1.0 - 2.0 * (r.y * r.y + r.z * r.z)), 1e-4);
 }
 
+/// odom -> base_link from wheels that read `scale` times the true travel since the start.
+void addWheelOdometry(int k, double scale, tf2::BufferCore& tf) {
+  const Pose2 start = testing_support::officeWithWalkers(0.0).sensor_pose;
+  const Pose2 truth = testing_support::officeWithWalkers(k / kRate).sensor_pose;
+  geometry_msgs::TransformStamped transform;
+  transform.header.stamp = ros::Time(100.0 + k / kRate);
+  transform.header.frame_id = "odom";
+  transform.child_frame_id = "base_link";
+  transform.transform.translation.x = start.x + scale * (truth.x - start.x);
+  transform.transform.translation.y = start.y + scale * (truth.y - start.y);
+  transform.transform.rotation.z = std::sin(0.5 * truth.yaw);
+  transform.transform.rotation.w = std::cos(0.5 * truth.yaw);
+  tf.setTransform(transform, "test", false);
+}
+
+/// The largest step of laser_odom between two scans over a run of the office, every `stride`-th
+/// scan of 40 Hz (the robot moves 1.25 cm per 40 Hz scan), in which TF gets the wheel odometry
+/// scan by scan, as a live node does, except while `wheels(k)` is false; the scan frame becomes
+/// `laser2` at scan `frame_change`.
+template <class WheelsSeen>
+double largestOdometryStep(int stride, double wheel_scale, WheelsSeen wheels, int frame_change) {
+  tf2::BufferCore tf;
+  ScanPipeline pipeline{DetectorParams(), PipelineSettings()};
+  double largest = 0.0;
+  geometry_msgs::Point previous;
+  for (int k = 0; k < 200; k += stride) {
+    if (wheels(k)) addWheelOdometry(k, wheel_scale, tf);
+    sensor_msgs::LaserScanPtr scan = officeLaserScan(k, Mounting::Upright);
+    if (k >= frame_change) scan->header.frame_id = "laser2";
+    EXPECT_TRUE(pipeline.process(*scan, tf, true)) << pipeline.notes().skipped;
+    const geometry_msgs::Point position = pipeline.makeOdometry(scan->header.stamp)->pose.pose.position;
+    if (k > 0) largest = std::max(largest, std::hypot(position.x - previous.x, position.y - previous.y));
+    previous = position;
+  }
+  return largest;
+}
+
+// When the wheel odometry of a 10 Hz scanner stops for 1 s (0.5 m of travel) and comes back, its
+// travel during the outage is not added again on top of what the laser odometry measured meanwhile.
+TEST(ScanPipelineContinuity, TheWheelOdometryReturningAfterAnOutageMakesNoJump) {
+  EXPECT_LT(largestOdometryStep(4, 1.0, [](int k) { return k < 40 || k >= 80; }, 1000), 0.1);
+}
+
+// A changed scan frame restarts the odometry from base_frame's current pose, not from where
+// wheels that read 20 % long put it (0.2 m apart after 1 m).
+TEST(ScanPipelineContinuity, AFrameChangeKeepsTheOdometryWhereItWas) {
+  EXPECT_LT(largestOdometryStep(1, 1.2, [](int) { return true; }, 100), 0.03);
+}
+
 TEST(ScanConversion, OrientationAndUprightAngles) {
   sensor_msgs::LaserScan scan;
   scan.ranges.assign(5, 1.f);

@@ -22,6 +22,8 @@ template <class Visitor>
 void forEachParameter(DetectorParams& params, Visitor&& visit) {
   PerceptionParams& p = params.perception;
   visit("min_range", p.min_range);
+  visit("learn_body_mask", p.body_mask.learn);
+  visit("body_max_range", p.body_mask.max_range);
   visit("noise_sigma_near", p.noise.sigma_near);
   visit("noise_near_range", p.noise.near_range);
   visit("noise_sigma_far", p.noise.sigma_far);

@@ -98,7 +98,15 @@ struct OdometryEstimate {
   double constraint_ratio = 0.0;  ///< of the key scan, see min_constraint_ratio
   bool key_scan_renewed = false;
   std::size_t points = 0;     ///< points of the scan used
+  /// The prior motion given was not finite or faster than the robot can move (twice max_speed or
+  /// max_yaw_rate): the constant-velocity guess was used instead.
+  bool prior_refused = false;
+  /// The covariance could not be propagated (it overflowed): it restarted at kUnknownVariance.
+  bool covariance_reset = false;
 };
+
+/// m^2 and rad^2: the variance reported for a pose whose uncertainty could not be computed.
+constexpr double kUnknownVariance = 1e6;
 
 /// Laser odometry with MRPT's CICP, against a key scan or the previous scan, with a prior from
 /// wheel odometry or a constant-velocity guess. A failed match never makes the pose jump: it
@@ -132,6 +140,12 @@ class LaserOdometry {
   struct Matcher;
 
   Eigen::Matrix3d priorCovariance(const Pose2& motion, bool from_wheels) const;
+  /// Whether a prior motion over `dt` seconds is finite and within what the robot can do.
+  bool plausiblePrior(const Pose2& motion, double dt) const;
+  /// ICP against the key scan from `relative_guess` (the current scan in the key scan's frame);
+  /// the status when it cannot be used, else Ok with `pose` and `covariance` in odom axes.
+  OdometryStatus align(const Pose2& relative_guess, std::size_t usable, Pose2& pose,
+                       Eigen::Matrix3d& covariance, double& goodness, unsigned& iterations);
   /// Whether ICP's motion departs from the constant-velocity guess (of covariance
   /// `prior_covariance`) by `difference` (guess to ICP) more than an acceleration within the
   /// limits explains over `dt` seconds.

@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "laser_moving_obstacles/core/body_mask.h"
 #include "laser_moving_obstacles/core/range_noise_model.h"
 #include "laser_moving_obstacles/core/scan_features.h"
 #include "laser_moving_obstacles/core/scan_view.h"
@@ -15,6 +16,8 @@ struct PerceptionParams {
   /// m, nearer returns are the robot itself: read as too close (below range_min), so that they
   /// form no object, give the odometry no point, and hide what lies behind them.
   double min_range = 0.0;
+  /// The robot's own body, learned from the first motion (BodyMask), read as too close too.
+  BodyMaskParams body_mask;
   RangeNoiseModel noise;
   SegmentationParams segmentation;
   SimplificationParams simplification;
@@ -36,7 +39,14 @@ class ScanPerception {
   const ScanFeatures& process(const ScanView& scan);
   const ScanFeatures& features() const { return features_; }
 
+  /// Per beam, m: returns at or nearer than this are the robot (BodyMask::bodyRanges()); applied to
+  /// scans of as many beams; empty for none.
+  void setBodyRanges(const std::vector<float>& ranges) { body_ranges_ = ranges; }
+
  private:
+  /// `scan` with its returns on the robot's body turned into too-close readings (-inf, REP-117),
+  /// in a buffer of the perception's; `scan` itself when there is no body to mask.
+  ScanView withoutBody(const ScanView& scan);
   void updateBeamDirections(const ScanView& scan);
   void computePoints(const ScanView& scan);
 
@@ -46,6 +56,8 @@ class ScanPerception {
   ScanFeatures features_;
   std::vector<Point2> beam_directions_;  // unit vectors, one per beam
   ScanGeometry directions_geometry_;
+  std::vector<float> body_ranges_;
+  std::vector<float> masked_ranges_;
 };
 
 }  // namespace laser_moving_obstacles

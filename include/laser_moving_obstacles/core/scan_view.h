@@ -10,10 +10,15 @@ namespace laser_moving_obstacles {
 /// What a beam's range says, following REP-117.
 enum class BeamStatus : std::uint8_t {
   Valid,     ///< range_min <= r < range_max: a point on a surface
-  NoReturn,  ///< +inf, or r >= range_max (legacy drivers report range_max for "nothing seen")
+  NoReturn,  ///< +inf, or r >= range_max (legacy drivers report range_max for "nothing seen"),
+             ///< or beyond kMaxPhysicalRange
   TooClose,  ///< -inf, or r < range_min: something is nearer than the sensor can measure
   Invalid,   ///< NaN: an erroneous or missing measurement
 };
+
+/// m: no planar laser scanner measures farther. The view treats a range beyond it as no return,
+/// so that no point's squared coordinates overflow a float (MRPT's matching crashes on those).
+constexpr float kMaxPhysicalRange = 1000.f;
 
 /// Angles and limits of a scan, the fields of sensor_msgs/LaserScan that the core needs.
 struct ScanGeometry {
@@ -32,7 +37,9 @@ class ScanView {
  public:
   ScanView() = default;
   ScanView(const float* ranges, std::size_t beam_count, const ScanGeometry& geometry)
-      : ranges_(ranges), size_(beam_count), geometry_(geometry) {}
+      : ranges_(ranges), size_(beam_count), geometry_(geometry) {
+    if (geometry_.range_max > kMaxPhysicalRange) geometry_.range_max = kMaxPhysicalRange;
+  }
   template <class Container>
   ScanView(const Container& ranges, const ScanGeometry& geometry)
       : ScanView(ranges.data(), ranges.size(), geometry) {}

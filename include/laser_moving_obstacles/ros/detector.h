@@ -11,6 +11,7 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "laser_moving_obstacles/DetectorConfig.h"
@@ -31,6 +32,8 @@ class Detector {
 
  private:
   void scanCallback(const sensor_msgs::LaserScan::ConstPtr& scan);
+  /// Counts the scans missing between this one and the previous (gaps in header.seq).
+  void countDropped(const sensor_msgs::LaserScan& scan);
   void processScan(const sensor_msgs::LaserScan& scan);
   void logNotes(const sensor_msgs::LaserScan& scan);
   /// Decides, over the first `tf_ownership_wait` seconds of scans, whether another node owns
@@ -64,6 +67,7 @@ class Detector {
   // Repeated warnings: per reason, per frame, once
   WarningThrottle skip_warnings_{5.0}, mounting_warnings_{10.0}, prior_warnings_{10.0};
   WarningThrottle angle_warnings_ = WarningThrottle::once();
+  WarningThrottle transform_warnings_{5.0}, refused_prior_warnings_{5.0}, dropped_warnings_{10.0};
 
   // TF ownership
   enum class TfOwner { Undecided, Us, Other } tf_owner_ = TfOwner::Undecided;
@@ -73,6 +77,10 @@ class Detector {
   std::deque<double> processing_ms_;  // last 100 scans
   std::deque<double> scan_stamps_;    // last 100 scans
   std::size_t scans_ = 0, skipped_ = 0, fallbacks_ = 0;
+  /// Transforms refused as corrupt, wheel priors refused as implausible, and scans lost before
+  /// they reached the callback (gaps in header.seq: a full subscriber queue or network).
+  std::size_t bad_transforms_ = 0, refused_priors_ = 0, dropped_ = 0;
+  std::optional<std::uint32_t> last_seq_;
   std::string last_odometry_status_ = "no scan yet";
   double last_goodness_ = 0.0;
 };

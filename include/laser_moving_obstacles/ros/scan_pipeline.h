@@ -37,6 +37,16 @@ struct PipelineNotes {
   bool mounting_found = false;  ///< TF base_frame -> scan frame appeared: restarted the same way
   bool size_changed = false;
   bool angles_disagree = false;  ///< ranges.size() differs from what the angle fields announce
+  /// A transform TF holds but that cannot be used (non-finite, astronomically far, not a rotation),
+  /// with the frames: treated as missing.
+  std::string bad_transform;
+  /// The wheel odometry's motion since the previous scan is faster than the robot can move: the
+  /// laser odometry ignored it (OdometryEstimate::prior_refused).
+  bool wheel_prior_refused = false;
+  /// The mask of the robot's own body changed on this scan: what is masked, in words
+  /// (BodyMask::describe); body_mask_first on the first one.
+  std::string body_masked;
+  bool body_mask_first = false;
 };
 
 /// One scan through the whole detector: the perception (segments, polylines, significant points),
@@ -79,13 +89,18 @@ class ScanPipeline {
  private:
   /// Forgets odometry and tracks, but the next scan starts where base_frame is now.
   void restartFromCurrentBasePose();
+  /// Learns the robot's body from this scan while it is not known, and masks it once it is.
+  void learnBody(const ScanView& scan);
+  void forgetBody();
+  /// The transform, or nothing when TF lacks it or holds a corrupt one (noted in bad_transform).
   std::optional<geometry_msgs::Transform> lookup(const tf2::BufferCore& tf, const std::string& target,
-                                                const std::string& source, const ros::Time& stamp) const;
+                                                const std::string& source, const ros::Time& stamp);
 
   DetectorParams params_;
   PipelineSettings settings_;
   ScanPerception perception_;
   MotionDetector detector_;
+  BodyMask body_mask_;
   DetectorFrames frames_;
   PipelineNotes notes_;
   ScanOrientation orientation_;
@@ -93,10 +108,17 @@ class ScanPipeline {
   std::vector<std::uint32_t> moving_beams_;
 
   bool started_ = false;
+  /// After a frame change or a late mounting: the next start keeps base_frame where it is instead
+  /// of re-anchoring to the wheel odometry, so laser_odom stays continuous.
+  bool restarting_ = false;
   bool anchored_to_wheel_odometry_ = false;
   bool mounting_known_ = false;  ///< base_from_sensor comes from TF (else: sensor at base_frame)
   Pose2 start_base_pose_;        ///< base_frame in the fixed frame when the odometry (re)starts
+  /// Wheel odometry of the sensor at the last scan where TF had it, and the laser odometry's pose
+  /// (core origin frame) at that scan: after an outage, the wheels' increment since then is
+  /// applied from there, so their travel during the outage is not counted twice.
   std::optional<Pose2> previous_wheel_sensor_pose_;
+  Pose2 wheel_anchor_pose_;
   ros::Time previous_stamp_;
   std::size_t previous_size_ = 0;
   double interval_ = 0.0;
