@@ -32,7 +32,7 @@ find_package(nanoflann QUIET)
 
 catkin_python_setup()
 
-add_message_files(FILES MovingObstacle.msg MovingObstacleArray.msg)
+add_message_files(FILES MovingObstacle.msg MovingObstacleArray.msg MovingObstaclePart.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 generate_dynamic_reconfigure_options(cfg/Detector.cfg)
 
@@ -151,6 +151,12 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(scan_pipeline_tests PRIVATE ${PROJECT_SOURCE_DIR}/test/support)
   target_link_libraries(scan_pipeline_tests laser_moving_obstacles_nodelet ${catkin_LIBRARIES})
   add_dependencies(scan_pipeline_tests ${PROJECT_NAME}_generate_messages_cpp)
+
+  # The messages built from a detection: one obstacle per person, markers.
+  catkin_add_gtest(detection_messages_tests test/ros/detection_messages_test.cpp)
+  target_include_directories(detection_messages_tests PRIVATE ${PROJECT_SOURCE_DIR}/test/core)
+  target_link_libraries(detection_messages_tests laser_moving_obstacles_nodelet ${catkin_LIBRARIES})
+  add_dependencies(detection_messages_tests ${PROJECT_NAME}_generate_messages_cpp)
 
   # ScanPipeline against fuzzed scans and TF, and the recorded streams that once crashed it.
   catkin_add_gtest(scan_pipeline_fuzz_tests test/ros/scan_pipeline_fuzz_test.cpp)

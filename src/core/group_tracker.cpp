@@ -38,6 +38,7 @@ void GroupTracker::reset() {
   tracks_.clear();
   next_tracks_.clear();
   groups_.clear();
+  people_.clear();
 }
 
 void GroupTracker::formGroups(const ScanFeatures& features, const MotionClassificationParams& motion,
@@ -127,8 +128,8 @@ void GroupTracker::associate(double stamp, const std::vector<TrackedObject>& obj
   }
 }
 
-void GroupTracker::update(double stamp, const ScanFeatures& features,
-                          const MotionClassificationParams& motion, std::vector<TrackedObject>& objects) {
+void GroupTracker::update(double stamp, const ScanFeatures& features, const MotionClassificationParams& motion,
+                          std::vector<TrackedObject>& objects, TrackIds& ids) {
   if (!params_.enabled || motion.mode != ClassificationMode::RateIndependent) {
     reset();
     return;
@@ -153,6 +154,7 @@ void GroupTracker::update(double stamp, const ScanFeatures& features,
     track.group.position = groups_[g].position;
     track.group.all_still = groups_[g].all_still;
     advance(track, previous_position, stamp, motion, objects);
+    findParts(track, stamp, motion, objects, ids);
     groups_[g] = track.group;
   }
   // A person whose legs are hidden for a moment, or merged with something larger, is expected
@@ -162,6 +164,64 @@ void GroupTracker::update(double stamp, const ScanFeatures& features,
       next_tracks_.push_back(std::move(tracks_[t]));
   }
   tracks_.swap(next_tracks_);
+  people_.clear();
+  for (std::size_t t = 0; t < tracks_.size(); ++t) {
+    if (tracks_[t].person.id == 0) continue;
+    people_.push_back(tracks_[t].person);
+    people_.back().group = t < groups_.size() ? static_cast<std::int32_t>(t) : -1;
+    if (t >= groups_.size()) people_.back().parts.clear();
+  }
+}
+
+void GroupTracker::recordPart(GroupTrack& track, std::uint32_t id, double stamp) {
+  std::vector<std::uint32_t>& part_ids = track.person.part_ids;
+  const auto at = std::lower_bound(part_ids.begin(), part_ids.end(), id);
+  const std::size_t k = static_cast<std::size_t>(at - part_ids.begin());
+  if (at == part_ids.end() || *at != id) {
+    part_ids.insert(at, id);
+    track.part_last_seen.insert(track.part_last_seen.begin() + static_cast<std::ptrdiff_t>(k), stamp);
+  }
+  track.part_last_seen[k] = stamp;
+}
+
+// A group is a person from its first scan MOVING on. Its parts are the members that move by
+// their own tracks, or have been its parts lately (a leg standing while the person waits), or,
+// while it moves, are too young to tell (a leg seen again). A member that stood still while it
+// moved is not one: a chair leg the person passes.
+void GroupTracker::findParts(GroupTrack& track, double stamp, const MotionClassificationParams& motion,
+                             const std::vector<TrackedObject>& objects, TrackIds& ids) {
+  PersonTrack& person = track.person;
+  const bool moving = track.group.motion.state == ObstacleState::Moving;
+  if (person.id == 0 && !moving) return;
+  if (person.id == 0) {
+    person.id = ids.take();
+    person.first_seen = track.first_seen;
+  }
+  person.motion = track.group.motion;
+  person.observations = track.observations;
+  person.parts.clear();
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (const std::uint32_t i : track.group.members) {
+    const TrackedObject& object = objects[i];
+    const bool known = std::binary_search(person.part_ids.begin(), person.part_ids.end(), object.id);
+    const bool moves = object.state == ObstacleState::Moving || movedByItsTrack(object, motion);
+    const bool young = object.gait_duration <= 0.0;
+    if (moving && stoodStill(object, motion)) continue;
+    if (!moves && !known && !(moving && young)) continue;
+    if (moves || known) recordPart(track, object.id, stamp);
+    person.parts.push_back(i);
+    sum += object.position;
+  }
+  if (!person.parts.empty()) person.position = sum / static_cast<double>(person.parts.size());
+  // Parts not seen as such over the last gait cycle are forgotten.
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < person.part_ids.size(); ++k) {
+    if (!within(stamp - track.part_last_seen[k], motion.gait_cycle_duration)) continue;
+    person.part_ids[kept] = person.part_ids[k];
+    track.part_last_seen[kept++] = track.part_last_seen[k];
+  }
+  person.part_ids.resize(kept);
+  track.part_last_seen.resize(kept);
 }
 
 void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_position, double stamp,

@@ -39,6 +39,18 @@ double secondsBetween(Clock::time_point from, Clock::time_point to) {
 
 }  // namespace
 
+std::size_t DetectionResult::visibleMovingObstacles() const {
+  std::size_t moving = 0;
+  for (const TrackedObject& object : objects) moving += object.state == ObstacleState::Moving;
+  for (const TrackedPerson& person : people) {
+    std::size_t moving_parts = 0;
+    for (const std::uint32_t i : person.parts) moving_parts += objects[i].state == ObstacleState::Moving;
+    moving -= moving_parts;
+    moving += person.track.state == ObstacleState::Moving && !person.parts.empty();
+  }
+  return moving;
+}
+
 MotionDetector::MotionDetector(const MotionDetectorParams& params)
     : params_(params), odometry_(params.odometry), tracker_(params.tracker), groups_(params.groups) {}
 
@@ -129,6 +141,24 @@ void MotionDetector::reportFreeSpaceEntries(const ScanFeatures& features, double
   }
 }
 
+// A part of a MOVING person is on something moving, whatever its own state.
+void MotionDetector::collectMovingBeams(const ScanFeatures& features) {
+  result_.moving_beams.clear();
+  const auto addBeams = [&](const TrackedObject& object) {
+    const IndexRange& beams = features.objects[object.object].beams;
+    result_.moving_beams.insert(result_.moving_beams.end(), features.segment_beams.begin() + beams.begin,
+                                features.segment_beams.begin() + beams.end);
+  };
+  for (const TrackedPerson& person : result_.people) {
+    if (person.track.state != ObstacleState::Moving) continue;
+    for (const std::uint32_t i : person.parts)
+      if (result_.objects[i].state != ObstacleState::Moving) addBeams(result_.objects[i]);
+  }
+  for (const TrackedObject& object : result_.objects)
+    if (object.state == ObstacleState::Moving) addBeams(object);
+  std::sort(result_.moving_beams.begin(), result_.moving_beams.end());
+}
+
 const DetectionResult& MotionDetector::process(const ScanFeatures& features, double stamp,
                                                const std::optional<Pose2>& prior_motion) {
   result_.reset = DetectorReset::None;
@@ -175,26 +205,22 @@ const DetectionResult& MotionDetector::process(const ScanFeatures& features, dou
   if (params_.tracker.mode == ClassificationMode::RateIndependent) {
     reportFreeSpaceEntries(features, stamp);
     checkStaticSurfaces(features, stamp, false);
-    groups_.update(stamp, features, params_.tracker, result_.objects);
+    groups_.update(stamp, features, params_.tracker, result_.objects, tracker_.ids());
     checkStaticSurfaces(features, stamp, true);
     const ScanVisibility visibility(features, result_.odometry.pose);
     result_.hidden_objects = hidden_.update(stamp, result_.objects, params_.hidden, &visibility);
+    assemblePeople(groups_.people(), result_.objects, result_.hidden_objects, params_.groups.max_span,
+                   result_.people);
   } else {
     groups_.reset();  // eq. 16 classifies objects alone
     hidden_.reset();
     result_.hidden_objects.clear();
+    result_.people.clear();
   }
   const double memory = std::max({params_.tracker.window_duration, params_.tracker.gait_cycle_duration,
                                   kFreeSpaceEntryMaxAgeRatio * params_.free_space_entry_age});
   static_surfaces_.remember(stamp, result_.odometry.pose, features, memory);
-  result_.moving_beams.clear();
-  for (const TrackedObject& object : result_.objects) {
-    if (object.state != ObstacleState::Moving) continue;
-    const IndexRange& beams = features.objects[object.object].beams;
-    result_.moving_beams.insert(result_.moving_beams.end(), features.segment_beams.begin() + beams.begin,
-                                features.segment_beams.begin() + beams.end);
-  }
-  std::sort(result_.moving_beams.begin(), result_.moving_beams.end());
+  collectMovingBeams(features);
   const Clock::time_point tracking_done = Clock::now();
 
   result_.stamp = stamp;

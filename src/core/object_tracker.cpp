@@ -216,7 +216,7 @@ const std::vector<TrackedObject>& ObjectTracker::update(
       track.object.first_seen = stamp;
       track.last_stamp = stamp;
     }
-    track.object.id = next_id_++;
+    track.object.id = ids_.take();
   }
   for (std::uint32_t object = 0; object < object_count; ++object) {
     if (object_track_[object] < 0) continue;

@@ -81,27 +81,57 @@ MovingObstacleArrayPtr makeObstacleArray(const ScanFeatures& features, const Det
     obstacle.first_seen = ros::Time(std::max(0.0, tracked.first_seen));
   };
 
-  array->obstacles.resize(result.objects.size() + result.hidden_objects.size());
-  for (std::size_t i = 0; i < result.objects.size(); ++i) {
-    const TrackedObject& tracked = result.objects[i];
-    MovingObstacle& obstacle = array->obstacles[i];
-    trackedObstacle(tracked, obstacle);
+  const auto appendOutline = [&](const ScanObject& object, std::vector<geometry_msgs::Point>& outline) {
+    for (std::uint32_t k = object.polyline.begin; k < object.polyline.end; ++k)
+      outline.push_back(toPointMessage(sensor_pose.transform(features.point(features.polyline_beams[k]).cast<double>())));
+  };
+  // What the scan shows of an object: its significant points and outline.
+  const auto seenObject = [&](const TrackedObject& tracked, MovingObstacle& obstacle) {
     const ScanObject& object = features.objects[tracked.object];
-    obstacle.significant_points.reserve(object.significant_points.size());
-    obstacle.apparent.reserve(object.significant_points.size());
     for (std::uint32_t k = object.significant_points.begin; k < object.significant_points.end; ++k) {
       const SignificantPoint& point = features.significant_points[k];
       obstacle.significant_points.push_back(toPointMessage(sensor_pose.transform(point.position.cast<double>())));
       obstacle.apparent.push_back(point.apparent);
     }
-    obstacle.outline.reserve(object.polyline.size());
-    for (std::uint32_t k = object.polyline.begin; k < object.polyline.end; ++k) {
-      obstacle.outline.push_back(
-          toPointMessage(sensor_pose.transform(features.point(features.polyline_beams[k]).cast<double>())));
-    }
+    appendOutline(object, obstacle.outline);
+  };
+  const auto part = [&](const TrackedObject& tracked, bool seen) {
+    MovingObstaclePart message;
+    message.id = tracked.id;
+    message.state = static_cast<std::uint8_t>(tracked.state);
+    message.position = toPointMessage(frames.fixed_from_origin.transform(tracked.position));
+    if (seen) appendOutline(features.objects[tracked.object], message.outline);
+    return message;
+  };
+
+  // A person is one obstacle; the objects that are its parts are not reported on their own.
+  std::vector<std::uint8_t> is_part(result.objects.size(), 0), is_hidden_part(result.hidden_objects.size(), 0);
+  for (const TrackedPerson& person : result.people) {
+    for (const std::uint32_t i : person.parts) is_part[i] = 1;
+    for (const std::uint32_t i : person.hidden_parts) is_hidden_part[i] = 1;
   }
-  for (std::size_t i = 0; i < result.hidden_objects.size(); ++i)
-    trackedObstacle(result.hidden_objects[i], array->obstacles[result.objects.size() + i]);
+  array->obstacles.reserve(result.objects.size() + result.hidden_objects.size());
+  for (std::size_t i = 0; i < result.objects.size(); ++i) {
+    if (is_part[i]) continue;
+    array->obstacles.emplace_back();
+    trackedObstacle(result.objects[i], array->obstacles.back());
+    seenObject(result.objects[i], array->obstacles.back());
+  }
+  for (const TrackedPerson& person : result.people) {
+    array->obstacles.emplace_back();
+    MovingObstacle& obstacle = array->obstacles.back();
+    trackedObstacle(person.track, obstacle);
+    for (const std::uint32_t i : person.parts) {
+      seenObject(result.objects[i], obstacle);
+      obstacle.parts.push_back(part(result.objects[i], true));
+    }
+    for (const std::uint32_t i : person.hidden_parts) obstacle.parts.push_back(part(result.hidden_objects[i], false));
+  }
+  for (std::size_t i = 0; i < result.hidden_objects.size(); ++i) {
+    if (is_hidden_part[i]) continue;
+    array->obstacles.emplace_back();
+    trackedObstacle(result.hidden_objects[i], array->obstacles.back());
+  }
   return array;
 }
 
@@ -181,12 +211,17 @@ void appendObstacleMarkers(const MovingObstacleArray& obstacles, double lifetime
   int next_id = 1;
   for (const MovingObstacle& obstacle : obstacles.obstacles) {
     const std_msgs::ColorRGBA& colour = state_colours[std::min<int>(obstacle.state, 2)];
-    for (std::size_t k = 0; k + 1 < obstacle.outline.size(); ++k) {
-      outlines.points.push_back(obstacle.outline[k]);
-      outlines.points.push_back(obstacle.outline[k + 1]);
-      outlines.colors.push_back(colour);
-      outlines.colors.push_back(colour);
-    }
+    const auto drawOutline = [&](const std::vector<geometry_msgs::Point>& outline) {
+      for (std::size_t k = 0; k + 1 < outline.size(); ++k) {
+        outlines.points.push_back(outline[k]);
+        outlines.points.push_back(outline[k + 1]);
+        outlines.colors.push_back(colour);
+        outlines.colors.push_back(colour);
+      }
+    };
+    // A person's outline joins its legs' outlines: each leg is drawn on its own.
+    if (obstacle.parts.empty()) drawOutline(obstacle.outline);
+    for (const MovingObstaclePart& part : obstacle.parts) drawOutline(part.outline);
     if (obstacle.state != MovingObstacle::MOVING) continue;
     visualization_msgs::Marker arrow = outlines;
     arrow.id = next_id++;

@@ -179,7 +179,7 @@ void BM_MatchingAndTracking(benchmark::State& state) {
     const auto& displacements = estimator.estimate(previous, matcher.movedPrevious(), features[k], pairs,
                                                    &support.previous(), &current_support);
     objects = tracker.update(stamp, lmo::Pose2(), features[k], previous, pairs, displacements);
-    groups.update(stamp, features[k], tracker.params(), objects);
+    groups.update(stamp, features[k], tracker.params(), objects, tracker.ids());
     benchmark::DoNotOptimize(objects.data());
     ++k;
   }

@@ -184,8 +184,7 @@ int main(int argc, char** argv) {
       microseconds.push_back(elapsed);
       const DetectionResult& result = pipeline.result();
       fallbacks += isFallback(result.odometry.status);
-      std::size_t moving = 0;
-      for (const TrackedObject& object : result.objects) moving += object.state == ObstacleState::Moving;
+      const std::size_t moving = result.visibleMovingObstacles();
       moving_reports += moving;
 
       if (options.per_scan) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -57,12 +58,13 @@ class GroupTrackerTest : public ::testing::Test {
       objects.push_back(object);
     }
     features_ = makeFeatures(world);
-    groups_.update(stamp, features_, rules_, objects);
+    groups_.update(stamp, features_, rules_, objects, ids_);
     return objects;
   }
 
   MotionClassificationParams rules_;
   GroupTracker groups_;
+  TrackIds ids_;
   ScanFeatures features_;
 };
 
@@ -143,6 +145,9 @@ TEST_F(GroupTrackerTest, AnObjectThatStoodStillOverTheGaitCycleIsNotCarriedAlong
   EXPECT_EQ(objects[1].state, ObstacleState::Moving);
   EXPECT_EQ(objects[2].state, ObstacleState::Static);
   EXPECT_FALSE(objects[2].moving_with_group);
+  // The person is the two legs: the chair leg is an object of its own.
+  ASSERT_EQ(groups_.people().size(), 1u);
+  EXPECT_EQ(groups_.people()[0].parts, (std::vector<std::uint32_t>{0, 1}));
 }
 
 TEST_F(GroupTrackerTest, AGroupWithoutAMovingMemberNeverMoves) {
@@ -281,6 +286,79 @@ TEST_F(GroupTrackerTest, TheGroupKeepsItsIdWhenLegTracksRestart) {
     EXPECT_EQ(groups_.groups()[0].id, group_id) << "scan " << k;
   }
   EXPECT_EQ(groups_.groups()[0].motion.state, ObstacleState::Moving);
+}
+
+TEST_F(GroupTrackerTest, AWalkingPersonIsOnePersonWithBothLegsAsPartsAndOneIdWhileLegTracksRestart) {
+  Walker walker;
+  std::uint32_t next_leg_id = 1;
+  std::uint32_t left_id = next_leg_id++, right_id = next_leg_id++;
+  std::uint32_t person_id = 0;
+  std::vector<TrackedObject> objects;
+  for (int k = 0; k < 80; ++k) {
+    const Eigen::Vector2d left = walker.left, right = walker.right;
+    walker.advance(kScanPeriod);
+    if (k % 10 == 9) left_id = next_leg_id++;  // the left leg hid behind the right one
+    objects = scan((k + 1) * kScanPeriod, {{left_id, walker.left, walker.left - left, ObstacleState::Moving, 1.0},
+                                           {right_id, walker.right, walker.right - right, ObstacleState::Static, 1.0}});
+    if (groups_.people().empty()) continue;
+    ASSERT_EQ(groups_.people().size(), 1u) << "scan " << k;
+    const PersonTrack& person = groups_.people()[0];
+    if (person_id == 0) person_id = person.id;
+    EXPECT_EQ(person.id, person_id) << "scan " << k;
+    EXPECT_EQ(person.group, 0);
+  }
+  ASSERT_NE(person_id, 0u);
+  const PersonTrack& person = groups_.people()[0];
+  EXPECT_EQ(person.parts, (std::vector<std::uint32_t>{0, 1}));
+  EXPECT_TRUE((person.position - 0.5 * (walker.left + walker.right)).norm() < 1e-9);
+  EXPECT_TRUE(std::binary_search(person.part_ids.begin(), person.part_ids.end(), left_id));
+  EXPECT_TRUE(std::binary_search(person.part_ids.begin(), person.part_ids.end(), right_id));
+}
+
+TEST_F(GroupTrackerTest, APersonWhoStopsStaysOnePersonWithItsLegs) {
+  Walker walker;
+  for (int k = 0; k < 60; ++k) scan((k + 1) * kScanPeriod, walker.step(true));
+  ASSERT_EQ(groups_.people().size(), 1u);
+  const std::uint32_t person_id = groups_.people()[0].id;
+  // Standing for two gait cycles: the legs stand still by their own tracks.
+  for (int k = 60; k < 60 + static_cast<int>(2.0 * rules_.gait_cycle_duration / kScanPeriod); ++k) {
+    scan((k + 1) * kScanPeriod, {{1, walker.left, Eigen::Vector2d::Zero(), ObstacleState::Static, 0.0},
+                                 {2, walker.right, Eigen::Vector2d::Zero(), ObstacleState::Static, 0.0}});
+  }
+  ASSERT_EQ(groups_.people().size(), 1u);
+  EXPECT_EQ(groups_.people()[0].id, person_id);
+  EXPECT_EQ(groups_.people()[0].parts.size(), 2u);
+  EXPECT_NE(groups_.people()[0].motion.state, ObstacleState::Moving);
+}
+
+TEST_F(GroupTrackerTest, TwoPeoplePassingEachOtherStayTwoPeople) {
+  // Two walkers pass each other 0.8 m apart across, walking in opposite directions, each with
+  // legs 0.2 m apart.
+  Walker east, west;
+  west.left = Eigen::Vector2d(1.8, 0.9);  // behind, for a walker heading west
+  west.right = Eigen::Vector2d(1.5, 0.7);
+  for (int k = 0; k < 120; ++k) {
+    std::vector<ObjectSays> says = east.step(true);
+    const Eigen::Vector2d left = west.left, right = west.right;
+    west.advance(kScanPeriod);
+    // The simulated walk goes along +x; mirror the second walker's progress onto -x.
+    const Eigen::Vector2d left_step = west.left - left, right_step = west.right - right;
+    west.left -= 2.0 * left_step;
+    west.right -= 2.0 * right_step;
+    says.push_back({3, west.left, -left_step, west.left_swings ? ObstacleState::Moving : ObstacleState::Static, 1.0});
+    says.push_back({4, west.right, -right_step, west.left_swings ? ObstacleState::Static : ObstacleState::Moving, 1.0});
+    scan((k + 1) * kScanPeriod, says);
+    EXPECT_LE(groups_.people().size(), 2u) << "scan " << k;
+
+    for (const PersonTrack& person : groups_.people()) EXPECT_LE(person.parts.size(), 2u) << "scan " << k;
+  }
+  ASSERT_EQ(groups_.people().size(), 2u);
+  EXPECT_NE(groups_.people()[0].id, groups_.people()[1].id);
+  // Each at its own walker's velocity: 1 m/s east, 1 m/s west.
+  std::vector<double> speeds = {groups_.people()[0].motion.velocity.x(), groups_.people()[1].motion.velocity.x()};
+  std::sort(speeds.begin(), speeds.end());
+  EXPECT_NEAR(speeds[0], -1.0, 0.1);
+  EXPECT_NEAR(speeds[1], 1.0, 0.1);
 }
 
 TEST_F(GroupTrackerTest, AGroupLostForAMomentContinuesWhereItWasHeading) {

@@ -7,6 +7,7 @@
 #include "laser_moving_obstacles/core/motion_classification.h"
 #include "laser_moving_obstacles/core/object_tracker.h"
 #include "laser_moving_obstacles/core/scan_features.h"
+#include "laser_moving_obstacles/core/track_ids.h"
 
 namespace laser_moving_obstacles {
 
@@ -41,6 +42,24 @@ struct ObjectGroup {
   bool all_still = false;
 };
 
+/// A group track that has been MOVING: a person (or anything that moves in parts close together).
+/// It is published as one obstacle made of its parts (see assemblePeople).
+struct PersonTrack {
+  std::uint32_t id = 0;      ///< from the detector's TrackIds, taken when it first moved
+  std::int32_t group = -1;   ///< index into GroupTracker::groups() while in this scan, else -1
+  MotionEstimate motion;     ///< the group's
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< m, fixed frame: mean of its parts
+  std::uint32_t observations = 0;  ///< scans in which the group was seen
+  double first_seen = 0.0;         ///< s
+  /// Indices into the scan's TrackedObjects of the members that are its parts (empty while not
+  /// in this scan). A member that stood still while the group moved (a chair leg the person
+  /// passes) is an object of its own.
+  std::vector<std::uint32_t> parts;
+  /// Ids of the objects that have been its parts within the last gait cycle, ascending: a leg
+  /// hidden for a moment is still the person's (HiddenObstacles reports it).
+  std::vector<std::uint32_t> part_ids;
+};
+
 /// Small objects close together move as one: the two legs of a walking person. Tracked leg by
 /// leg, the leg that stands while the other swings is rightly static, a leg hidden behind the
 /// other ends its track and starts a new one when it reappears, so a person would be MOVING only
@@ -65,10 +84,13 @@ class GroupTracker {
   /// One scan: groups the small objects of `objects` (the ObjectTracker's result for `features`,
   /// in object order) and raises members of MOVING groups to MOVING. `motion` holds the
   /// classification rules. Does nothing in the paper-faithful mode or when disabled.
+  /// Person ids are taken from `ids`, those of the tracker that made `objects`.
   void update(double stamp, const ScanFeatures& features, const MotionClassificationParams& motion,
-              std::vector<TrackedObject>& objects);
+              std::vector<TrackedObject>& objects, TrackIds& ids);
 
   const std::vector<ObjectGroup>& groups() const { return groups_; }
+  /// The groups of this scan, and those lost within the memory, that are people.
+  const std::vector<PersonTrack>& people() const { return people_; }
   /// Forgets every group (ids keep increasing).
   void reset();
 
@@ -84,6 +106,9 @@ class GroupTracker {
     double last_pair = -INFINITY;
     std::uint32_t observations = 0;
     MotionHistory history;
+    /// Its person while it is one (id 0 before); parts, position and part ids as last seen.
+    PersonTrack person;
+    std::vector<double> part_last_seen;  ///< s, per person.part_ids
   };
   struct Candidate {
     std::uint32_t group = 0;  ///< current group
@@ -101,12 +126,18 @@ class GroupTracker {
   /// stood at `previous_position` (unused for a new track), classifies it and raises its members.
   void advance(GroupTrack& track, const Eigen::Vector2d& previous_position, double stamp,
                const MotionClassificationParams& motion, std::vector<TrackedObject>& objects);
+  /// Makes a track that moved a person and finds its parts among its members.
+  static void findParts(GroupTrack& track, double stamp, const MotionClassificationParams& motion,
+                        const std::vector<TrackedObject>& objects, TrackIds& ids);
+  /// Adds `id` as a part seen at `stamp`, or refreshes it.
+  static void recordPart(GroupTrack& track, std::uint32_t id, double stamp);
 
   GroupTrackerParams params_;
   std::uint32_t next_id_ = 1;
   std::vector<GroupTrack> tracks_;       ///< the previous scan's groups, then those lost lately
   std::vector<GroupTrack> next_tracks_;
   std::vector<ObjectGroup> groups_;
+  std::vector<PersonTrack> people_;
   std::vector<std::int32_t> group_track_;  ///< per current group: continued track, or -1
   std::vector<std::uint8_t> track_continued_;  ///< per track
   std::vector<std::uint32_t> parent_;      ///< union-find over objects

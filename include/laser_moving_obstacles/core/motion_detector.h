@@ -15,6 +15,7 @@
 #include "laser_moving_obstacles/core/range_noise_model.h"
 #include "laser_moving_obstacles/core/scan_features.h"
 #include "laser_moving_obstacles/core/static_surface_check.h"
+#include "laser_moving_obstacles/core/tracked_people.h"
 
 namespace laser_moving_obstacles {
 
@@ -71,11 +72,18 @@ struct DetectionResult {
   /// MOVING objects of earlier scans that this scan does not show, reported for up to
   /// hidden.memory at their predicted positions (HiddenObstacles; default rule only).
   std::vector<TrackedObject> hidden_objects;
-  std::vector<std::uint32_t> moving_beams;  ///< beams on MOVING objects, ascending
+  /// People: each is reported as one obstacle instead of the objects and hidden objects that are
+  /// its parts (default rule only).
+  std::vector<TrackedPerson> people;
+  std::vector<std::uint32_t> moving_beams;  ///< beams on MOVING objects and people, ascending
   StageTimings timings;
   DetectorReset reset = DetectorReset::None;
   /// True when the scan had the previous scan's stamp: it was ignored, the rest is unchanged.
   bool skipped = false;
+
+  /// MOVING obstacles that the scan shows: objects that are no person's part, and people with a
+  /// part in the scan.
+  std::size_t visibleMovingObstacles() const;
 };
 
 /// The second half of the paper for one scan: laser odometry, correspondence of significant
@@ -107,6 +115,8 @@ class MotionDetector {
   void reportFreeSpaceEntries(const ScanFeatures& features, double stamp);
   /// Forgets tracks, groups and the scans kept for comparison; the odometry goes on.
   void forgetTracks();
+  /// result_.moving_beams: the beams of the MOVING objects and of the parts of MOVING people.
+  void collectMovingBeams(const ScanFeatures& features);
 
   MotionDetectorParams params_;
   LaserOdometry odometry_;

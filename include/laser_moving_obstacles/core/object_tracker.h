@@ -10,6 +10,7 @@
 #include "laser_moving_obstacles/core/motion_classification.h"
 #include "laser_moving_obstacles/core/pose2.h"
 #include "laser_moving_obstacles/core/scan_features.h"
+#include "laser_moving_obstacles/core/track_ids.h"
 
 namespace laser_moving_obstacles {
 
@@ -80,6 +81,8 @@ class ObjectTracker {
                                            const std::vector<ObjectDisplacement>& displacements);
 
   const std::vector<TrackedObject>& objects() const { return objects_; }
+  /// Where its tracks' ids come from; other trackers of the same detector take theirs here too.
+  TrackIds& ids() { return ids_; }
   /// Forgets every track (ids keep increasing).
   void reset();
 
@@ -123,7 +126,7 @@ class ObjectTracker {
   void classify(Track& track, double stamp, bool centroid_corroborates) const;
 
   ObjectTrackerParams params_;
-  std::uint32_t next_id_ = 1;
+  TrackIds ids_;
   std::vector<Track> tracks_;           ///< one per object of the previous scan, in its order
   std::vector<Track> next_tracks_;      ///< being built for the current scan
   std::vector<Track> lost_tracks_;      ///< MOVING tracks that ended lately

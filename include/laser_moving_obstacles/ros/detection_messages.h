@@ -41,9 +41,11 @@ struct DetectorFrames {
   Pose2 basePose(const DetectionResult& result) const { return sensorPose(result) * base_from_sensor.inverse(); }
 };
 
-/// Every tracked object of the scan in the fixed frame, with the sensor's pose, then the MOVING
-/// objects hidden in this scan (DetectionResult::hidden_objects), without significant points or
-/// outline.
+/// Every tracked object of the scan in the fixed frame, with the sensor's pose, then the people
+/// (DetectionResult::people: one obstacle each, with the significant points and outlines of its
+/// parts and the parts themselves), then the MOVING objects hidden in this scan
+/// (DetectionResult::hidden_objects), without significant points or outline. An object or hidden
+/// object that is a person's part is only reported as that part.
 MovingObstacleArrayPtr makeObstacleArray(const ScanFeatures& features, const DetectionResult& result,
                                          const DetectorFrames& frames, const ros::Time& stamp);
 
@@ -58,8 +60,8 @@ nav_msgs::OdometryPtr makeLaserOdometry(const DetectionResult& result, const Det
 sensor_msgs::LaserScanPtr makeStaticScan(const sensor_msgs::LaserScan& scan,
                                          const std::vector<std::uint32_t>& moving_beams);
 
-/// Markers of the tracked objects in the fixed frame: outlines coloured by state (grey unknown,
-/// blue static, red moving), velocity arrows and ids of moving objects.
+/// Markers of the tracked objects in the fixed frame: outlines (a person's leg by leg) coloured by
+/// state (grey unknown, blue static, red moving), velocity arrows and ids of moving objects.
 void appendObstacleMarkers(const MovingObstacleArray& obstacles, double lifetime_seconds,
                            visualization_msgs::MarkerArray& markers);
 

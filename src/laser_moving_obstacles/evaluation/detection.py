@@ -263,9 +263,9 @@ def moving_reports_on_static_things(pairs, clearance, settle):
     """Per scan, (MOVING detections farther than `clearance` (m) from every object that moves at
     some time of the run: structure reported as moving; MOVING detections within `clearance` of
     such an object while it has stood still for at least `settle` s and farther than `clearance`
-    from every object moving now: a person reported moving after they stopped). A person is two
-    leg objects, so the evaluation's one-to-one matching would count the second leg as a false
-    alarm; this does not."""
+    from every object moving now: a person reported moving after they stopped). Several MOVING
+    reports near one moving object (a person's leg reported on its own beside the person) are
+    not counted here, as the one-to-one matching counts them."""
     movers = {int(i) for _, truth in pairs for i, moving in zip(truth.ids, truth.moving) if moving}
     still_since = {}
     structure, standing = [], []

@@ -90,13 +90,15 @@ def sensor_frame_objects(array_message, truth=False):
 
 
 def outlines_in_sensor_frame(array_message):
-    """(id, outline N x 2) of every obstacle in the sensor frame."""
+    """(id, outline N x 2) of every obstacle in the sensor frame; of an obstacle seen in parts (a
+    person), one per part, with the part's id: a person's outline joins its legs'."""
     pose = array_message.sensor_pose
     yaw = yaw_of(pose.orientation)
     rotation_transposed = np.array([[math.cos(yaw), math.sin(yaw)], [-math.sin(yaw), math.cos(yaw)]])
     origin = np.array([pose.position.x, pose.position.y])
-    return [(o.id, (np.array([[p.x, p.y] for p in o.outline]).reshape(-1, 2) - origin) @ rotation_transposed.T)
-            for o in array_message.obstacles]
+    pieces = [piece for o in array_message.obstacles for piece in (getattr(o, 'parts', None) or [o])]
+    return [(piece.id, (np.array([[p.x, p.y] for p in piece.outline]).reshape(-1, 2) - origin) @ rotation_transposed.T)
+            for piece in pieces]
 
 
 def trajectory_from_messages(messages):

@@ -67,8 +67,8 @@ def _experiment_lines(results):
                 number(run['speed'].get('us_per_scan_median', 0.0) / 1000.0, 2)))
     lines += ['', 'Precision, recall and F1: per scan, MOVING objects against the truly moving person while beams '
               'hit it, Hungarian matching within 0.5 m. MOVING reports on the person: the share of MOVING objects '
-              'within 0.5 m of it. The detector reports each leg, so a walking person is often two MOVING objects, '
-              'and the one-to-one precision counts the second as a false positive. Latency: from the start of the motion to the first '
+              'within 0.5 m of it (a second report of the person, such as a leg reported on its own, is a false positive '
+              'of the one-to-one precision, not of this share). Latency: from the start of the motion to the first '
               'matched MOVING report. Coverage: the share of the scans, from 0.5 s after the motion was first seen, '
               'in which the moving person is matched by a MOVING report. False MOVING per 1000 static scans: MOVING reports in the scans where '
               'nothing moves nor moved in the last 0.5 s (the whole run in the static scenes). ms/scan: median of process_bag.', '',

@@ -13,6 +13,7 @@ from .stamps import split_time
 _OBSTACLE_HEAD = struct.Struct('<IBf3d3d4f')
 _COUNT = struct.Struct('<I')
 _TAIL = struct.Struct('<If2I')
+_NO_PARTS = struct.pack('<I', 0)  # a true object is whole: no parts
 _HEADER = struct.Struct('<3I')
 _POSE = struct.Struct('<7d')
 
@@ -42,7 +43,7 @@ class GroundTruthSerializer:
         self.frame_id = _COUNT.pack(len(frame_id)) + frame_id
         self.static_heads = [_obstacle_head(o.id, False, o.position, (0.0, 0.0), o.outline)
                              for o in static_objects]
-        self.static_tail = struct.pack('<f2I', 0.0, *split_time(time_origin))
+        self.static_tail = struct.pack('<f2I', 0.0, *split_time(time_origin)) + _NO_PARTS
 
     @property
     def message_type(self):
@@ -68,4 +69,5 @@ class GroundTruthSerializer:
                                         truth.velocities[k], truth.outlines[k]))
             parts.append(_TAIL.pack(beams[k], float(truth.displacements[k]),
                                     *split_time(self.time_origin + float(truth.first_seen[k]))))
+            parts.append(_NO_PARTS)
         return b''.join(parts)

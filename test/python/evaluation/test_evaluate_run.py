@@ -134,3 +134,21 @@ def test_wheel_odometry_of_the_figure_eight_against_its_reference(tmp_path):
     assert wheel['absolute']['poses'] == 342
     assert wheel['absolute']['rmse_m'] == pytest.approx(0.39, abs=0.02)
     assert 50.0 < wheel['relative']['distance_travelled_m'] < 150.0
+
+
+def test_a_person_gives_the_outlines_of_its_legs_not_one_joining_them():
+    from laser_moving_obstacles.evaluation.loaders import outlines_in_sensor_frame
+    from laser_moving_obstacles.msg import MovingObstaclePart
+    array = MovingObstacleArray()
+    array.sensor_pose.position.x = 1.0
+    array.sensor_pose.orientation.w = 1.0
+    person = MovingObstacle(id=7, outline=[Point(3.0, 0.0, 0.0), Point(3.0, 0.1, 0.0),
+                                           Point(3.0, 0.3, 0.0), Point(3.0, 0.4, 0.0)])
+    person.parts = [MovingObstaclePart(id=1, outline=[Point(3.0, 0.0, 0.0), Point(3.0, 0.1, 0.0)]),
+                    MovingObstaclePart(id=2, outline=[Point(3.0, 0.3, 0.0), Point(3.0, 0.4, 0.0)])]
+    wall = MovingObstacle(id=3, outline=[Point(5.0, -1.0, 0.0), Point(5.0, 1.0, 0.0)])
+    array.obstacles = [person, wall]
+    outlines = outlines_in_sensor_frame(array)
+    assert [i for i, _ in outlines] == [1, 2, 3]
+    np.testing.assert_allclose(outlines[1][1], [[2.0, 0.3], [2.0, 0.4]])
+    np.testing.assert_allclose(outlines[2][1], [[4.0, -1.0], [4.0, 1.0]])

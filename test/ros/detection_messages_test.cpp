@@ -1,0 +1,107 @@
+// The obstacle array as users read it: one obstacle per person, with its legs as parts.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "feature_builder.h"
+#include "laser_moving_obstacles/ros/detection_messages.h"
+
+namespace laser_moving_obstacles {
+namespace {
+
+using testing_support::makeFeatures;
+using testing_support::realObject;
+
+/// Two legs and a wall, each with a polyline through its significant points.
+ScanFeatures legsAndWall() {
+  ScanFeatures features = makeFeatures({realObject({{2.0, -0.05}, {2.0, 0.05}}),
+                                        realObject({{2.0, 0.25}, {2.0, 0.35}}),
+                                        realObject({{5.0, -1.0}, {5.0, 0.0}, {5.0, 1.0}})});
+  for (ScanObject& object : features.objects) {
+    object.polyline.begin = static_cast<std::uint32_t>(features.polyline_beams.size());
+    for (std::uint32_t k = object.significant_points.begin; k < object.significant_points.end; ++k) {
+      const SignificantPoint& point = features.significant_points[k];
+      if (features.points.size() <= point.beam) features.points.resize(point.beam + 1);
+      features.points[point.beam] = point.position;
+      features.polyline_beams.push_back(point.beam);
+    }
+    object.polyline.end = static_cast<std::uint32_t>(features.polyline_beams.size());
+  }
+  return features;
+}
+
+TrackedObject tracked(std::uint32_t id, std::uint32_t object, ObstacleState state, const Eigen::Vector2d& position) {
+  TrackedObject result;
+  result.id = id;
+  result.object = object;
+  result.state = state;
+  result.position = position;
+  return result;
+}
+
+class DetectionMessagesTest : public ::testing::Test {
+ protected:
+  DetectionMessagesTest() : features_(legsAndWall()) {
+    frames_.fixed_frame = "odom";
+    result_.objects = {tracked(1, 0, ObstacleState::Moving, {2.0, 0.0}),
+                       tracked(2, 1, ObstacleState::Moving, {2.0, 0.3}),
+                       tracked(3, 2, ObstacleState::Static, {5.0, 0.0})};
+    result_.hidden_objects = {tracked(4, 0, ObstacleState::Moving, {2.1, 0.1}),
+                              tracked(5, 0, ObstacleState::Moving, {7.0, 0.0})};
+    TrackedPerson person;
+    person.track = tracked(10, 0, ObstacleState::Moving, {2.0, 0.15});
+    person.track.velocity = Eigen::Vector2d(1.0, 0.0);
+    person.parts = {0, 1};
+    person.hidden_parts = {0};
+    result_.people = {person};
+  }
+
+  ScanFeatures features_;
+  DetectionResult result_;
+  DetectorFrames frames_;
+};
+
+TEST_F(DetectionMessagesTest, APersonIsOneObstacleAndItsLegsAreOnlyItsParts) {
+  const MovingObstacleArrayPtr array = makeObstacleArray(features_, result_, frames_, ros::Time(3.0));
+  std::vector<std::uint32_t> ids;
+  for (const MovingObstacle& obstacle : array->obstacles) ids.push_back(obstacle.id);
+  EXPECT_EQ(ids, (std::vector<std::uint32_t>{3, 10, 5}));
+
+  const MovingObstacle& person = array->obstacles[1];
+  EXPECT_EQ(person.state, MovingObstacle::MOVING);
+  EXPECT_DOUBLE_EQ(person.position.y, 0.15);
+  EXPECT_DOUBLE_EQ(person.velocity.x, 1.0);
+  ASSERT_EQ(person.parts.size(), 3u);
+  EXPECT_EQ(person.parts[0].id, 1u);
+  EXPECT_EQ(person.parts[1].id, 2u);
+  EXPECT_EQ(person.parts[2].id, 4u);
+  EXPECT_EQ(person.parts[0].outline.size(), 2u);
+  EXPECT_TRUE(person.parts[2].outline.empty()) << "a hidden leg has no outline";
+  EXPECT_EQ(person.significant_points.size(), 4u) << "both legs' significant points";
+  EXPECT_EQ(person.apparent.size(), person.significant_points.size());
+  EXPECT_EQ(person.outline.size(), 4u);
+  EXPECT_EQ(array->obstacles[0].parts.size(), 0u);
+  EXPECT_EQ(array->obstacles[0].outline.size(), 3u);
+  EXPECT_TRUE(array->obstacles[2].outline.empty());
+}
+
+TEST_F(DetectionMessagesTest, MarkersDrawEachLegOfAPersonOnItsOwn) {
+  const MovingObstacleArrayPtr array = makeObstacleArray(features_, result_, frames_, ros::Time(3.0));
+  visualization_msgs::MarkerArray markers;
+  appendObstacleMarkers(*array, 0.0, markers);
+  const auto outlines = std::find_if(markers.markers.begin(), markers.markers.end(), [](const visualization_msgs::Marker& m) {
+    return m.type == visualization_msgs::Marker::LINE_LIST;
+  });
+  ASSERT_NE(outlines, markers.markers.end());
+  // Wall: two segments; each leg: one; nothing joins the legs.
+  EXPECT_EQ(outlines->points.size(), 2u * (2 + 1 + 1));
+}
+
+}  // namespace
+}  // namespace laser_moving_obstacles
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
