@@ -47,7 +47,9 @@ std::string describeDetectorParamsProblem(const DetectorParams& params) {
                 "break_grazing_angle", segmentation.break_grazing_angle, "must be in (0, pi/2) rad");
   check.require(nonNegative(segmentation.break_noise_sigmas), "break_noise_sigmas",
                 segmentation.break_noise_sigmas, "must be >= 0");
-  check.require(segmentation.max_gap_beams >= 0, "max_gap_beams", segmentation.max_gap_beams, "must be >= 0");
+  // Segmentation keeps a threshold per gap size: a gap is small, a few beams (the paper's 3).
+  check.require(segmentation.max_gap_beams >= 0 && segmentation.max_gap_beams <= 1000, "max_gap_beams",
+                segmentation.max_gap_beams, "must be 0-1000 beams");
   check.require(positive(segmentation.gap_ellipse_sigmas), "gap_ellipse_sigmas",
                 segmentation.gap_ellipse_sigmas, "must be > 0");
   check.require(segmentation.min_object_beams >= 1, "min_object_beams", segmentation.min_object_beams,
@@ -128,7 +130,8 @@ std::string describeDetectorParamsProblem(const DetectorParams& params) {
                 "must be >= 0 m");
 
   const LaserOdometryParams& o = d.odometry;
-  check.require(o.max_iterations >= 1, "icp_max_iterations", o.max_iterations, "must be >= 1");
+  check.require(o.max_iterations >= 1 && o.max_iterations <= 100000, "icp_max_iterations", o.max_iterations,
+                "must be 1-100000");
   check.require(positive(o.initial_match_distance), "icp_initial_match_distance", o.initial_match_distance,
                 "must be > 0 m");
   check.require(positive(o.final_match_distance) && o.final_match_distance <= o.initial_match_distance,

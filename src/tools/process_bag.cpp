@@ -15,13 +15,16 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "laser_moving_obstacles/core/detector_params_file.h"
+#include "laser_moving_obstacles/core/error_message.h"
 #include "laser_moving_obstacles/ros/scan_conversion.h"
 #include "laser_moving_obstacles/ros/scan_markers.h"
 #include "laser_moving_obstacles/ros/scan_pipeline.h"
@@ -133,15 +136,23 @@ int main(int argc, char** argv) {
     }
     const std::string problem = describeDetectorParamsProblem(params);
     if (!problem.empty()) {
-      std::fprintf(stderr, "process_bag: invalid parameter %s\n", problem.c_str());
+      std::fprintf(stderr, "process_bag: %s%sinvalid parameter %s\n", options.params.c_str(),
+                   options.params.empty() ? "" : ": ", problem.c_str());
       return 2;
     }
 
-    rosbag::Bag input(options.input, rosbag::bagmode::Read);
+    rosbag::Bag input;
+    try {
+      input.open(options.input, rosbag::bagmode::Read);
+    } catch (const std::exception& error) {
+      std::fprintf(stderr, "process_bag: %s: not a readable bag: %s\n", options.input.c_str(),
+                   conciseErrorMessage(error.what()).c_str());
+      return 2;
+    }
     if (options.scan_topic.empty()) options.scan_topic = firstLaserScanTopic(input);
     if (options.scan_topic.empty()) {
-      std::fprintf(stderr, "%s holds no sensor_msgs/LaserScan topic\n", options.input.c_str());
-      return 1;
+      std::fprintf(stderr, "process_bag: %s: holds no sensor_msgs/LaserScan topic\n", options.input.c_str());
+      return 2;
     }
     rosbag::View whole(input);
     // Every transform of the bag stays available; in seconds of double, as a bag whose stamps
@@ -151,7 +162,9 @@ int main(int argc, char** argv) {
     loadTransforms(input, transforms);
 
     rosbag::Bag output;
-    if (!options.output.empty()) output.open(options.output, rosbag::bagmode::Write);
+    // Written under a temporary name, renamed once complete: a failed run leaves no bag that looks whole.
+    const std::string partial_output = options.output + ".partial";
+    if (!options.output.empty()) output.open(partial_output, rosbag::bagmode::Write);
 
     ScanPipeline pipeline(params, options.settings);
     std::vector<double> microseconds;
@@ -216,6 +229,16 @@ int main(int argc, char** argv) {
       }
     }
     const double wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    if (!options.output.empty()) {
+      output.close();
+      if (microseconds.empty()) {
+        std::remove(partial_output.c_str());
+      } else if (std::rename(partial_output.c_str(), options.output.c_str()) != 0) {
+        std::fprintf(stderr, "process_bag: %s: %s\n", options.output.c_str(), std::strerror(errno));
+        std::remove(partial_output.c_str());
+        return 2;
+      }
+    }
     if (skipped > 0) std::fprintf(stderr, "%zu scans skipped\n", skipped);
     if (resets > 0) std::fprintf(stderr, "time went backwards %zu times: the pipeline started over\n", resets);
     if (bad_transforms > 0)
@@ -224,8 +247,8 @@ int main(int argc, char** argv) {
     if (refused_priors > 0)
       std::fprintf(stderr, "%zu wheel odometry motions faster than the robot can move were ignored\n", refused_priors);
     if (microseconds.empty()) {
-      std::fprintf(stderr, "no scan processed on %s\n", options.scan_topic.c_str());
-      return 1;
+      std::fprintf(stderr, "process_bag: %s: no scan processed on %s\n", options.input.c_str(), options.scan_topic.c_str());
+      return 2;
     }
     std::fprintf(stderr, "odometry: %s (%s), %zu fallbacks; %zu MOVING reports\n",
                  pipeline.anchoredToWheelOdometry() ? "wheel odometry prior" : "constant-velocity prior",
@@ -236,8 +259,9 @@ int main(int argc, char** argv) {
     std::printf("%zu scans, %.0f scans/s, %.1f us/scan median\n", microseconds.size(),
                 microseconds.size() / wall_seconds, sorted[sorted.size() / 2]);
   } catch (const std::exception& error) {
-    std::fprintf(stderr, "process_bag: %s\n", error.what());
-    return 1;
+    std::fprintf(stderr, "process_bag: %s: %s\n", options.input.c_str(), conciseErrorMessage(error.what()).c_str());
+    if (!options.output.empty()) std::remove((options.output + ".partial").c_str());
+    return 2;
   }
   return 0;
 }

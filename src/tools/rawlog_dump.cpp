@@ -28,6 +28,8 @@
 #include <exception>
 #include <string>
 
+#include "laser_moving_obstacles/core/error_message.h"
+
 namespace {
 
 std::string withoutSpaces(std::string text) {
@@ -94,11 +96,6 @@ void writeObject(std::size_t entry, const mrpt::serialization::CSerializable::Pt
   }
 }
 
-std::string oneLine(const std::string& text) {
-  std::string line;
-  for (char c : text) line += (c == '\n' || c == '\r') ? ' ' : c;
-  return line;
-}
 
 }  // namespace
 
@@ -123,7 +120,7 @@ int main(int argc, char** argv) {
       break;
     } catch (const std::exception& error) {
       // A truncated last object reads as a plain error in some MRPT versions: report it as such.
-      std::printf("ERROR %zu %s\n", entry, oneLine(error.what()).c_str());
+      std::printf("ERROR %zu %s\n", entry, laser_moving_obstacles::conciseErrorMessage(error.what()).c_str());
       std::fflush(stdout);
       return 3;
     }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <string>
@@ -40,4 +41,43 @@ TEST(DefaultParameters, BrokenFilesAreReportedWithTheirPath) {
   DetectorParams params;
   const ParamsFileResult missing = loadDetectorParamsFile("/nonexistent/params.yaml", params);
   EXPECT_NE(missing.error.find("/nonexistent/params.yaml"), std::string::npos);
+}
+
+namespace {
+
+/// Reads `text` as a parameter file; returns the error.
+std::string errorOf(const std::string& text, DetectorParams& params) {
+  const std::string path = ::testing::TempDir() + "/lmo_params_test.yaml";
+  std::FILE* file = std::fopen(path.c_str(), "wb");
+  std::fwrite(text.data(), 1, text.size(), file);
+  std::fclose(file);
+  return loadDetectorParamsFile(path, params).error;
+}
+
+}  // namespace
+
+TEST(DefaultParameters, AValueOfTheWrongKindIsRefusedWithItsLineAndName) {
+  DetectorParams params;
+  const std::map<std::string, std::string> cases = {
+      {"# comment\nmin_range: [1, 2]\n", ":2: min_range: expected a single value"},
+      {"min_range: .inf\n", ":1: min_range: expected a finite number"},
+      {"min_range: abc\n", ":1: min_range: expected a number, not 'abc'"},
+      {"learn_body_mask: 7\n", ":1: learn_body_mask: expected true or false, not '7'"},
+      {"icp_max_iterations: 4294967297\n", ":1: icp_max_iterations: '4294967297' is out of range"},
+      {"icp_max_iterations: -1\n", ":1: icp_max_iterations: '-1' is out of range"},
+      {"max_gap_beams: 3.5\n", ":1: max_gap_beams: expected an integer, not '3.5'"},
+      {"min_range: 0.1\nmin_range: 0.2\n", ":2: min_range is set twice (first on line 1)"},
+      {std::string("min_range: 0.1\0\n", 16), "not a text file"},
+      {"- 1\n- 2\n", "not a map of parameter names to values"},
+  };
+  for (const auto& [text, expected] : cases) {
+    const std::string error = errorOf(text, params);
+    EXPECT_NE(error.find(expected), std::string::npos) << text << " gave: " << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  }
+  // Values as written in config/default.yaml's style are read, quoted or not, comments aside.
+  EXPECT_EQ(errorOf("min_range: 0.25   # m\nlearn_body_mask: false\nmax_gap_beams: \"4\"\n", params), "");
+  EXPECT_DOUBLE_EQ(params.perception.min_range, 0.25);
+  EXPECT_FALSE(params.perception.body_mask.learn);
+  EXPECT_EQ(params.perception.segmentation.max_gap_beams, 4);
 }

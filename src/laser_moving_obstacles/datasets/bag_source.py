@@ -1,4 +1,6 @@
 """ROS bags as a message source: topic selection and remapping."""
+import struct
+
 import rosbag
 
 from .errors import DatasetError
@@ -19,16 +21,21 @@ def absolute_name(name):
     return name if name.startswith('/') else '/' + name
 
 
+def open_bag(path):
+    """The bag at `path`, opened for reading; DatasetError naming it when it is not a readable bag
+    (missing, empty, truncated, unindexed, or another kind of file)."""
+    try:
+        return rosbag.Bag(str(path))
+    except (rosbag.ROSBagException, OSError, UnicodeDecodeError, ValueError, struct.error) as error:
+        raise DatasetError(path, '', 'not a readable bag: %s' % (error.strerror if isinstance(error, OSError) and error.strerror else error))
+
+
 def bag_messages(path, topics=None, remappings=None):
     """(topic, message, stamp) of a bag in time order, only ``topics`` when given (names before
     remapping), topics renamed by ``remappings``."""
     remappings = remappings or {}
     selected = [absolute_name(topic) for topic in topics] if topics else None
-    try:
-        bag = rosbag.Bag(str(path))
-    except (rosbag.ROSBagException, OSError) as error:
-        raise DatasetError(path, '', 'not a readable bag: %s' % error)
-    with bag:
+    with open_bag(path) as bag:
         available = set(bag.get_type_and_topic_info().topics)
         missing = [topic for topic in selected or [] if topic not in available]
         if missing:

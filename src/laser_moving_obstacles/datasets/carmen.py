@@ -24,6 +24,8 @@ import math
 
 import numpy as np
 
+from laser_moving_obstacles.limits import MAX_BEAMS
+
 from .errors import DatasetError, SkippedRecord
 from .records import LaserLog, LaserScanRecord, PoseRecord, relative
 
@@ -47,12 +49,30 @@ def _floats(fields, what):
         raise _LineError('%s: %s' % (what, error))
 
 
+def _finite_floats(fields, what):
+    values = _floats(fields, what)
+    if not all(math.isfinite(value) for value in values):
+        raise _LineError('%s: not a finite number' % what)
+    return values
+
+
+def _count(field, what):
+    """A count of beams or remissions: a whole number, 0 to MAX_BEAMS."""
+    value = _finite_floats([field], what)[0]
+    if value != int(value) or not 0 <= value <= MAX_BEAMS:
+        raise _LineError('%s: %r is not a whole number from 0 to %d' % (what, field, MAX_BEAMS))
+    return int(value)
+
+
 def _timestamp(tail, keyword):
-    """The IPC timestamp from the fields after the poses: ``t`` or ``t host logger_t``."""
+    """The IPC timestamp from the fields after the poses: ``t`` or ``t host logger_t``; a ROS time."""
     if len(tail) not in (1, 3):
         raise _LineError('%s: expected 1 or 3 time fields after the poses, found %d'
                          % (keyword, len(tail)))
-    return _floats(tail[:1], keyword + ' timestamp')[0]
+    stamp = _finite_floats(tail[:1], keyword + ' timestamp')[0]
+    if not 0.0 <= stamp < 2.0 ** 32:
+        raise _LineError('%s timestamp: %r is not a ROS time (0 to 2^32 s)' % (keyword, tail[0]))
+    return stamp
 
 
 def _ranges_array(values, max_range):
@@ -76,7 +96,7 @@ class CarmenReader:
         side = _LASER_SIDES[keyword]
         if not fields:
             raise _LineError('%s: no beam count' % keyword)
-        count = int(_floats(fields[:1], keyword + ' beam count')[0])
+        count = _count(fields[0], keyword + ' beam count')
         if count < 2:
             raise _LineError('%s: beam count %d, need at least 2' % (keyword, count))
         expected = 1 + count + 6
@@ -84,7 +104,7 @@ class CarmenReader:
             raise _LineError('%s: %d beams need at least %d fields, found %d (truncated line?)'
                              % (keyword, count, expected + 1, len(fields)))
         ranges = _floats(fields[1:1 + count], keyword + ' ranges')
-        poses = _floats(fields[1 + count:expected], keyword + ' poses')
+        poses = _finite_floats(fields[1 + count:expected], keyword + ' poses')
         stamp = _timestamp(fields[expected:], keyword)
         prefix = 'laser_%s_laser_' % side['name']
         fov = math.radians(self._param(prefix + 'fov', DEFAULT_FIELD_OF_VIEW_DEG))
@@ -102,9 +122,9 @@ class CarmenReader:
     def _robotlaser(self, keyword, fields):
         if len(fields) < 8:
             raise _LineError('%s: %d fields, need at least 8 before the ranges' % (keyword, len(fields)))
-        header = _floats(fields[:8], keyword + ' header')
+        header = _finite_floats(fields[:7], keyword + ' header')
         start_angle, fov, resolution, max_range = header[1:5]
-        count = int(header[7])
+        count = _count(fields[7], keyword + ' beam count')
         if count < 2:
             raise _LineError('%s: beam count %d, need at least 2' % (keyword, count))
         remission_index = 8 + count
@@ -112,15 +132,14 @@ class CarmenReader:
             raise _LineError('%s: %d beams, only %d fields (truncated line?)'
                              % (keyword, count, len(fields)))
         ranges = _floats(fields[8:remission_index], keyword + ' ranges')
-        remissions = int(_floats(fields[remission_index:remission_index + 1],
-                                 keyword + ' remission count')[0])
+        remissions = _count(fields[remission_index], keyword + ' remission count')
         pose_index = remission_index + 1 + remissions
         time_index = pose_index + 11
         if len(fields) < time_index + 1:
             raise _LineError('%s: %d beams and %d remissions need at least %d fields, found %d '
                              '(truncated line?)' % (keyword, count, remissions, time_index + 1,
                                                     len(fields)))
-        poses = _floats(fields[pose_index:pose_index + 6], keyword + ' poses')
+        poses = _finite_floats(fields[pose_index:pose_index + 6], keyword + ' poses')
         stamp = _timestamp(fields[time_index:], keyword)
         increment = resolution if resolution > 0.0 else fov / (count - 1)
         laser_pose, robot_pose = tuple(poses[0:3]), tuple(poses[3:6])
@@ -133,14 +152,14 @@ class CarmenReader:
     def _odom(self, keyword, fields):
         if len(fields) < 7:
             raise _LineError('%s: %d fields, need at least 7' % (keyword, len(fields)))
-        pose = _floats(fields[:3], keyword + ' pose')
-        _floats(fields[3:6], keyword + ' velocities')
+        pose = _finite_floats(fields[:3], keyword + ' pose')
+        _finite_floats(fields[3:6], keyword + ' velocities')
         self.log.odometry.append(PoseRecord(_timestamp(fields[6:], keyword), *pose))
 
     def _truepos(self, keyword, fields):
         if len(fields) < 7:
             raise _LineError('%s: %d fields, need at least 7' % (keyword, len(fields)))
-        poses = _floats(fields[:6], keyword + ' poses')
+        poses = _finite_floats(fields[:6], keyword + ' poses')
         self.log.reference.append(PoseRecord(_timestamp(fields[6:], keyword), *poses[:3]))
 
     def _parameter(self, keyword, fields):

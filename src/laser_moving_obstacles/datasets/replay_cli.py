@@ -1,6 +1,7 @@
 """Command line of ``replay_dataset``: play a dataset with /clock, or convert it to a bag."""
-import argparse
 import sys
+
+from laser_moving_obstacles.tool_errors import ArgumentParser, report_failure
 
 from .bag_output import write_bag
 from .bag_source import parse_remappings
@@ -9,7 +10,7 @@ from .source import open_dataset
 
 
 def build_parser():
-    parser = argparse.ArgumentParser(
+    parser = ArgumentParser(
         prog='replay_dataset',
         description='Plays a ROS bag, CARMEN log (.clf/.log) or MRPT rawlog (.rawlog) as ROS topics '
                     'with /clock (scan, odom, /tf, /tf_static, reference_pose), or converts it '
@@ -52,9 +53,8 @@ def run(arguments, stdout=sys.stdout, stderr=sys.stderr):
         player.play()
         rospy.loginfo('replay_dataset: %d messages in %d pass(es)', player.published, player.passes)
         return 0
-    except (DatasetError, ValueError) as error:
-        stderr.write('replay_dataset: error: %s\n' % error)
-        return 2
+    except (DatasetError, ValueError, OSError) as error:
+        return report_failure('replay_dataset', error, stderr)
 
 
 def main(argv=None):

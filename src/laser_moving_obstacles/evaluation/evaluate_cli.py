@@ -1,13 +1,16 @@
 """Command line of ``evaluate``."""
-import argparse
 import os
 import sys
+
+from laser_moving_obstacles.tool_errors import ArgumentParser, report_failure
+
+from laser_moving_obstacles.datasets.errors import DatasetError
 
 from .evaluate_run import EvaluationOptions, evaluate
 
 
 def build_parser():
-    parser = argparse.ArgumentParser(
+    parser = ArgumentParser(
         prog='evaluate',
         description='Evaluates a run (bag with moving_obstacles and laser_odom) against ground truth '
                     '(simulator bag, TUM trajectory or CSV stamp,id,x,y[,moving,beams]). Writes '
@@ -62,9 +65,8 @@ def main(argv=None):
     command = 'evaluate ' + ' '.join((sys.argv if argv is None else argv)[1:])
     try:
         metrics = evaluate(arguments.run, arguments.ground_truth, arguments.out, options, command)
-    except (OSError, ValueError) as error:
-        sys.stderr.write('evaluate: error: %s\n' % error)
-        return 2
+    except (OSError, ValueError, DatasetError) as error:
+        return report_failure('evaluate', error, sys.stderr)
     for line in summary_lines(metrics):
         print(line)
     print('report: %s' % os.path.join(arguments.out, 'report.md'))

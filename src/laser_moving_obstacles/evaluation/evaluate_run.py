@@ -109,10 +109,15 @@ def object_tracks(arrays):
 def evaluate(run_path, ground_truth_path, out_dir, options=None, command=''):
     """Runs every metric the inputs allow; returns the metrics dict (also written to out_dir)."""
     options = options or EvaluationOptions()
-    os.makedirs(str(out_dir), exist_ok=True)
     truth = load_ground_truth(ground_truth_path, options)
     available = bag_topics(run_path)
     wanted = [t for t in (options.obstacles_topic,) + tuple(options.odometry_topics) if t in available]
+    if not wanted:
+        raise ValueError('%s: no %s: not a detector run (process_bag --output writes one)'
+                         % (run_path, ' or '.join((options.obstacles_topic,) + tuple(options.odometry_topics))))
+    if truth['trajectory'] is None and truth['objects'] is None:
+        raise ValueError('%s: holds no ground truth (reference poses or objects)' % ground_truth_path)
+    os.makedirs(str(out_dir), exist_ok=True)
     run = read_bag_topics(run_path, wanted)
     parameters = {key: value for key, value in vars(options).items() if key != 'plots'}
     metrics = {'inputs': {'run': str(run_path), 'ground_truth': str(ground_truth_path),

@@ -1,8 +1,9 @@
 """Command line of ``make_ground_truth``: ground truth of moving objects for a real recording,
 without hand annotation, as the CSV ``evaluate`` reads."""
-import argparse
 import os
 import sys
+
+from laser_moving_obstacles.tool_errors import ArgumentParser, report_failure
 
 from ..datasets.errors import DatasetError
 from .background_truth import BackgroundParameters, static_robot_truth
@@ -15,7 +16,7 @@ from .truth_tracks import TrackParameters
 
 
 def build_parser():
-    parser = argparse.ArgumentParser(
+    parser = ArgumentParser(
         prog='make_ground_truth',
         description='Ground truth of moving objects of a recording (CSV stamp,id,x,y,moving,beams in the '
                     'sensor frame, for evaluate). Without --reference-topic the robot must stand still: '
@@ -93,14 +94,13 @@ def run(arguments, stdout=None, stderr=None):
         truth, write_plots = make_truth(arguments)
         write_object_csv(arguments.output, truth.stamps, truth.rows)
     except DatasetError as error:
-        stderr.write('make_ground_truth: %s\n' % error)
-        return 2
+        return report_failure('make_ground_truth', error, stderr)
     except ValueError as error:
-        stderr.write('make_ground_truth: %s: %s\n' % (arguments.input, error))
-        return 2
+        return report_failure('make_ground_truth', ValueError('%s: %s' % (arguments.input, error)), stderr)
     except OSError as error:
-        stderr.write('make_ground_truth: %s: %s\n' % (error.filename or arguments.output, error.strerror or error))
-        return 2
+        if not error.filename:
+            error.filename = arguments.output
+        return report_failure('make_ground_truth', error, stderr)
     for note in truth.notes:
         stdout.write('note: %s\n' % note)
     stdout.write(summary_line(arguments.output, truth) + '\n')

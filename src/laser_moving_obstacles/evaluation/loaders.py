@@ -113,18 +113,21 @@ def trajectory_from_messages(messages):
 
 
 def read_bag_topics(path, topics):
-    """{topic: [messages]} of the given topics (absolute names), in bag order."""
-    import rosbag
+    """{topic: [messages]} of the given topics (absolute names), in bag order; DatasetError for a
+    file that is not a readable bag."""
+    from laser_moving_obstacles.datasets.bag_source import open_bag
     found = {topic: [] for topic in topics}
-    with rosbag.Bag(str(path)) as bag:
+    if not found:
+        return found  # rosbag reads every topic when given none
+    with open_bag(path) as bag:
         for topic, message, _ in bag.read_messages(topics=list(topics)):
             found[topic].append(message)
     return found
 
 
 def bag_topics(path):
-    import rosbag
-    with rosbag.Bag(str(path)) as bag:
+    from laser_moving_obstacles.datasets.bag_source import open_bag
+    with open_bag(path) as bag:
         return set(bag.get_type_and_topic_info().topics)
 
 

@@ -1,8 +1,9 @@
 """The evaluation the demo ends with: one simulated run (moving robot, one walking person, 20 s)
 through process_bag, evaluated against its ground truth; a short table and the report's path."""
-import argparse
 import os
 import sys
+
+from laser_moving_obstacles.tool_errors import ArgumentParser
 
 from .detection_summary import detection_summary, number
 from .odometry_comparison import WHEEL_ODOMETRY_LABEL, read_truth_and_wheel_odometry, trajectory_errors
@@ -53,7 +54,7 @@ def format_table(figures):
 
 
 def build_parser():
-    parser = argparse.ArgumentParser(
+    parser = ArgumentParser(
         prog='demo_evaluation',
         description='Simulates %s (moving robot, one walking person), runs process_bag over it, evaluates the '
                     'output and prints a short table and the path of the report.' % DEMO_SCENE.world)

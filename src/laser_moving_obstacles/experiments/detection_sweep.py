@@ -5,7 +5,6 @@ standing person MOVING; per static scene, the false MOVING reports per 1000 scan
 the README's "What it reaches" come from it. With --json the figures are also written to a file, and
 with --compare an earlier such file is set against this run, run by run: how a parameter file or a
 change of the code moves them."""
-import argparse
 import json
 import multiprocessing
 import os
@@ -13,6 +12,8 @@ import sys
 import tempfile
 
 import numpy as np
+
+from laser_moving_obstacles.tool_errors import ArgumentParser
 
 from laser_moving_obstacles.evaluation.detection import (false_moving_in_static_scenes, moving_coverage,
                                                          moving_reports_on_static_things, onset_latencies)
@@ -189,7 +190,7 @@ def _seed_list(text):
 
 
 def build_parser():
-    parser = argparse.ArgumentParser(
+    parser = ArgumentParser(
         prog='detection_sweep',
         description='Simulates the walking person of the paper\'s experiments 3 and 4 at several seeds, and '
                     'the static scenes of experiments 1 and 2, runs process_bag over each, and prints what '

@@ -1,11 +1,12 @@
 """The whole reproduction: Table 2 on its scene, the four experiments with each localisation mode,
 the real figure-eight recording; writes docs/results.md and its figures in docs/results/."""
-import argparse
 import os
 import shutil
 import sys
 import tempfile
 import time
+
+from laser_moving_obstacles.tool_errors import ArgumentParser
 
 from laser_moving_obstacles.evaluation.report import write_json
 
@@ -142,7 +143,7 @@ def reproduce(docs_dir, work_dir, params=None, data_dir=None, log=print):
 
 
 def build_parser():
-    parser = argparse.ArgumentParser(
+    parser = ArgumentParser(
         prog='reproduce_paper',
         description='Reproduces Dekan et al. (2018): Table 2 and the four experiments of "Verification and '
                     'experiments" on simulated runs, and the laser odometry on the real figure-eight recording. '

@@ -1,6 +1,10 @@
 """Command line of hokuyo_sim: live node, offline bag generator and benchmark."""
 import argparse
+import math
+import os
 import sys
+
+from laser_moving_obstacles.tool_errors import ArgumentParser
 
 from .ros_messages import FrameNames
 from .scanner import SCANNER_FIELDS
@@ -19,7 +23,20 @@ def parse_scanner_parameter(text):
         number = float(value)
     except ValueError:
         raise argparse.ArgumentTypeError('%s: %r is not a number' % (name, value))
+    if not math.isfinite(number):
+        raise argparse.ArgumentTypeError('%s: %r is not a finite number' % (name, value))
     return name, int(number) if name == 'beams' else number
+
+
+def time_origin(text):
+    """Seconds of the first scan's stamp: a ROS time, 0 to 2^31 s."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError('%r is not a number of seconds' % text)
+    if not 0.0 <= value < 2.0 ** 31:
+        raise argparse.ArgumentTypeError('%r is not a ROS time (0 to 2^31 s)' % text)
+    return value
 
 
 def preset_name(text):
@@ -45,7 +62,7 @@ def optional_seconds(text):
 
 
 def argument_parser():
-    parser = argparse.ArgumentParser(
+    parser = ArgumentParser(
         prog='hokuyo_sim', description='Simulates a planar laser scanner (default Hokuyo UTM-30LX) in a '
         'world file, live on ROS topics with /clock, or into a bag with --output.')
     parser.add_argument('--world', help='world YAML file or the name of a shipped world')
@@ -58,7 +75,7 @@ def argument_parser():
     parser.add_argument('--duration', type=optional_seconds,
                         help="seconds to simulate (offline default: the world's duration; live: forever)")
     parser.add_argument('--rate', type=float, default=1.0, help='live speed, multiple of real time (default 1)')
-    parser.add_argument('--time-origin', type=float, default=1.0,
+    parser.add_argument('--time-origin', type=time_origin, default=1.0,
                         help='ROS time (s) of the scenario start (default 1; 0 means "no time" in ROS)')
     parser.add_argument('--world-frame', default='world')
     parser.add_argument('--odom-frame', default='odom')
@@ -99,6 +116,9 @@ def main(argv=None):
     if args.benchmark:
         print(format_benchmark(benchmark(world, args.benchmark_scans, args.seed)))
         return 0
+    if args.output and not os.path.isdir(os.path.dirname(os.path.abspath(args.output))):
+        print('hokuyo_sim: %s: its folder does not exist' % args.output, file=sys.stderr)
+        return 2
     if args.output:
         from .bag_output import write_bag
         duration = args.duration if args.duration is not None else world.duration

@@ -2,6 +2,8 @@
 from dataclasses import dataclass, fields, replace
 import numpy as np
 
+from laser_moving_obstacles.limits import MAX_BEAMS
+
 
 @dataclass(frozen=True)
 class ScannerModel:
@@ -51,3 +53,22 @@ class ScannerModel:
 
 
 SCANNER_FIELDS = tuple(f.name for f in fields(ScannerModel))
+
+
+def scanner_problem(scanner):
+    """What makes `scanner` unusable, or None: a field that is not a finite number, a beam count
+    outside 1-MAX_BEAMS, a zero angle increment, ranges that are not 0 <= range_min < range_max, or
+    a scan time that is not positive."""
+    for field in fields(scanner):
+        value = getattr(scanner, field.name)
+        if field.name != 'name' and not np.isfinite(value):
+            return '%s: %r is not a finite number' % (field.name, value)
+    if not 1 <= scanner.beams <= MAX_BEAMS:
+        return 'beams: %r is not 1-%d' % (scanner.beams, MAX_BEAMS)
+    if scanner.angle_increment == 0.0:
+        return 'angle_increment: must not be 0'
+    if not 0.0 <= scanner.range_min < scanner.range_max:
+        return 'range_min %r and range_max %r: need 0 <= range_min < range_max' % (scanner.range_min, scanner.range_max)
+    if scanner.scan_time <= 0.0:
+        return 'scan_time: must be positive, got %r' % scanner.scan_time
+    return None

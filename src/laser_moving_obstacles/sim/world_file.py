@@ -10,7 +10,7 @@ from .located_yaml import LocatedDict, LocatedList, load_located_yaml
 from .materials import MATERIAL_NAMES
 from .moving_obstacles import RigidObstacle, WalkingPerson
 from .robot_trajectory import ProfilePiece, RobotTrajectory, pieces_from_waypoints
-from .scanner import SCANNER_FIELDS
+from .scanner import SCANNER_FIELDS, scanner_problem
 from .scanner_presets import DEFAULT_PRESET, PRESET_NAMES, PRESETS
 from .shapes import box_corners, box_segments, leg_circles, polyline_segments
 from .waypoint_path import WaypointPath
@@ -251,6 +251,9 @@ def _scanner(root, preset_override, parameter_overrides):
         overrides[key] = int(parameters.number(key, positive=True)) if key == 'beams' else parameters.number(key)
     overrides.update(parameter_overrides or {})
     scanner = PRESETS[preset].with_overrides(overrides)
+    problem = scanner_problem(scanner)
+    if problem:
+        raise WorldFileError('%s: scanner: %s' % (root.source, problem))
     mount_node = node.child('mount', {'x', 'y', 'yaw'})
     loose = node.child('loose_mount', {'sigma_xy', 'sigma_yaw'})
     mount = SensorMount(mount_node.number('x', 0.0, unit='m'), mount_node.number('y', 0.0, unit='m'),
@@ -394,5 +397,13 @@ def resolve_world_path(world):
 def load_world(world, preset=None, scanner_parameters=None):
     """A World from a file path or a shipped world's name."""
     path = resolve_world_path(world)
-    with open(path) as handle:
-        return parse_world(handle.read(), path, preset, scanner_parameters)
+    try:
+        with open(path, encoding='utf-8') as handle:
+            text = handle.read()
+    except UnicodeDecodeError:
+        raise WorldFileError('%s: not a text file (binary, or not UTF-8)' % path)
+    except OSError as error:
+        raise WorldFileError('%s: %s' % (path, error.strerror or error))
+    if '\0' in text:
+        raise WorldFileError('%s: not a text file (binary, or not UTF-8)' % path)
+    return parse_world(text, path, preset, scanner_parameters)
