@@ -34,8 +34,12 @@ const std::vector<std::uint8_t>& MotionSupport::update(const ScanFeatures& curre
   const double translation = std::hypot(motion.x, motion.y);
   // The previous scan's beam that looked the way a current beam looks: the sensor turned since.
   long beam_shift = 0;
-  if (comparable && current.geometry.angle_increment > 0.f)
-    beam_shift = std::lround((poses_.back().pose.inverse() * sensor_pose).yaw / current.geometry.angle_increment);
+  if (comparable && current.geometry.angle_increment > 0.f) {
+    const double shift = (poses_.back().pose.inverse() * sensor_pose).yaw / current.geometry.angle_increment;
+    // Turned by more than the scan holds (beams a hair apart): no previous beam looked that way.
+    const double beyond = static_cast<double>(previous_beams_.size()) + 1.0;
+    beam_shift = std::fabs(shift) < beyond ? std::lround(shift) : static_cast<long>(beyond);
+  }
   const auto previous_beam = [&](std::uint32_t beam) -> const Point2* {
     const long before = static_cast<long>(beam) + beam_shift;
     if (before < 0 || before >= static_cast<long>(previous_beams_.size())) return nullptr;

@@ -54,7 +54,10 @@ inline long nearestBeamOf(const ScanGeometry& geometry, const Eigen::Vector2d& p
       if (std::fabs(fraction - 0.5) > uncertainty) return fraction < 0.5 ? below : below + 1;
     }
   }
-  return std::lround((std::atan2(point.y(), point.x()) - geometry.angle_min) / geometry.angle_increment);
+  const double position = (std::atan2(point.y(), point.x()) - geometry.angle_min) / geometry.angle_increment;
+  // A point of no direction (NaN), or a bearing millions of beams away: no beam is near it.
+  if (!(std::fabs(position) < kFarFromEveryBeam)) return kNoNearBeam;
+  return std::lround(position);
 }
 
 }  // namespace

@@ -271,4 +271,9 @@ TEST(NearestBeam, IsTheBeamOfTheArcTangent) {
       EXPECT_EQ(nearestBeam(geometry, point), expected(point)) << point.transpose();
   }
   EXPECT_EQ(checked, 800000u);
+  // No direction, or a beam spacing so fine that the bearing lies beyond any count of beams.
+  EXPECT_EQ(nearestBeam(hokuyo, Eigen::Vector2d(std::nan(""), 1.0)), kNoNearBeam);
+  ScanGeometry hair_spaced = hokuyo;
+  hair_spaced.angle_increment = 1e-30f;
+  EXPECT_EQ(nearestBeam(hair_spaced, Eigen::Vector2d(-1.0, 1.0)), kNoNearBeam);
 }

@@ -10,9 +10,15 @@
 
 namespace laser_moving_obstacles {
 
+/// Beams from which no beam of a scan is nearer than that (a point of no direction).
+constexpr double kFarFromEveryBeam = 1e12;
+/// What nearestBeam() returns then: it and its neighbours lie before the first beam.
+constexpr long kNoNearBeam = -2;
+
 /// The beam of `geometry` whose direction is nearest to that of `point` (its sensor frame, m):
 /// lround((atan2(y, x) - angle_min) / angle_increment), without working out the arc tangent to
-/// full precision but where the point lies within a hair of the bisector of two beams.
+/// full precision but where the point lies within a hair of the bisector of two beams;
+/// kNoNearBeam for a point of NaN coordinates or more than kFarFromEveryBeam beams away.
 long nearestBeam(const ScanGeometry& geometry, const Eigen::Vector2d& point);
 
 /// Remembers the last scans, placed in the fixed frame, to tell whether an object of the current
