@@ -36,7 +36,11 @@ std::string conciseErrorMessage(const std::string& what) {
     if (line.empty() || message.find(line) != std::string::npos) continue;
     message += (message.empty() ? "" : "; ") + line;
   }
-  return message.empty() ? trimmedLine(what) : message;
+  if (message.empty()) message = trimmedLine(what);
+  // A corrupt file's bytes quoted in the message (a class name read from it) stay on the line.
+  for (char& c : message)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  return message;
 }
 
 }  // namespace laser_moving_obstacles

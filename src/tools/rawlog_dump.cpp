@@ -13,7 +13,10 @@
 //   END <entries read>
 // <entry> counts the serialized objects of the file from 0. Beams are written right to left
 // (counter-clockwise), whatever the order of the file. Exit status: 0 on a clean end, 2 when the
-// file cannot be opened, 3 after an ERROR line.
+// file cannot be opened, 3 after an ERROR line; killed by a signal (MRPT crashing on a corrupt
+// entry), the lines written before stand. Memory beyond what the program has loaded is limited
+// to kMemoryBase plus kMemoryPerFileByte per byte of the file: a corrupt length that announces
+// gigabytes ends the stream with an ERROR line (std::bad_alloc) instead of exhausting the machine.
 
 #include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/obs/CActionCollection.h>
@@ -23,14 +26,36 @@
 #include <mrpt/serialization/CArchive.h>
 #include <mrpt/core/Clock.h>
 
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <exception>
 #include <string>
 
 #include "laser_moving_obstacles/core/error_message.h"
 
 namespace {
+
+constexpr rlim_t kMemoryBase = 256ul << 20;  // bytes: decoding buffers, MRPT's object registry
+constexpr rlim_t kMemoryPerFileByte = 64;    // a compressed rawlog holds at most this much per byte
+
+/// Caps the address space at what is mapped now plus the budget for a file of `file_bytes`.
+void limitMemory(off_t file_bytes) {
+  std::ifstream statm("/proc/self/statm");
+  rlim_t mapped_pages = 0;
+  if (!(statm >> mapped_pages)) return;
+  const rlim_t limit = mapped_pages * static_cast<rlim_t>(sysconf(_SC_PAGESIZE)) + kMemoryBase +
+                       kMemoryPerFileByte * static_cast<rlim_t>(std::max<off_t>(file_bytes, 0));
+  rlimit current{};
+  if (getrlimit(RLIMIT_AS, &current) != 0 || current.rlim_cur <= limit) return;
+  const rlimit capped{limit, current.rlim_max};
+  setrlimit(RLIMIT_AS, &capped);
+}
 
 std::string withoutSpaces(std::string text) {
   for (char& c : text) {
@@ -109,7 +134,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "rawlog_dump: cannot open %s\n", argv[1]);
     return 2;
   }
+  struct stat file_status{};
+  if (stat(argv[1], &file_status) == 0) limitMemory(file_status.st_size);
   auto archive = mrpt::serialization::archiveFrom(file);
+  // Line by line: when MRPT's deserializer crashes on a corrupt entry, the lines before are out.
+  std::setvbuf(stdout, nullptr, _IOLBF, 1 << 16);
   std::printf("RAWLOG_DUMP 1\n");
   std::size_t entry = 0;
   for (;; ++entry) {

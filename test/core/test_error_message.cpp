@@ -19,6 +19,7 @@ TEST(ConciseErrorMessage, AnMrptExceptionIsItsMessagesWithoutBannerLocationOrSta
 TEST(ConciseErrorMessage, OtherTextIsJoinedOnOneLine) {
   EXPECT_EQ(conciseErrorMessage("Error reading version line"), "Error reading version line");
   EXPECT_EQ(conciseErrorMessage("first\nsecond\n"), "first; second");
+  EXPECT_EQ(conciseErrorMessage("class 'a\rb\x0b' is not registered"), "class 'a?b?' is not registered");
 }
 
 }  // namespace

@@ -112,11 +112,19 @@ def read_rawlog(path, helper=None):
         raise DatasetError(path, '', 'no such file')
     helper = helper or find_helper()
     try:
-        result = subprocess.run([helper, str(path)], stdout=subprocess.PIPE,
-                                stderr=subprocess.PIPE, universal_newlines=True, check=False)
+        # A corrupt file's bytes may reach the output (a class name read from it): never a decode error.
+        result = subprocess.run([helper, str(path)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                encoding='utf-8', errors='replace', check=False)
     except OSError as error:
         raise DatasetError(path, '', 'cannot run %s: %s' % (helper, error))
-    if result.returncode not in (0, 3):
+    lines = result.stdout.splitlines()
+    if result.returncode < 0:
+        # Killed by a signal: MRPT's deserializer crashed on a corrupt entry. What it wrote before
+        # is kept; the entry after the last one written is where it stopped.
+        last = lines[-1].split() if len(lines) > 1 else []
+        entry = int(last[1]) + 1 if len(last) > 1 and last[1].isdigit() else 0
+        lines.append('ERROR %d %s crashed (signal %d) reading it' % (entry, HELPER_NAME, -result.returncode))
+    elif result.returncode not in (0, 3):
         raise DatasetError(path, '', '%s failed (exit %d): %s'
                            % (HELPER_NAME, result.returncode, result.stderr.strip()))
-    return parse_dump(result.stdout.splitlines(), path)
+    return parse_dump(lines, path)
