@@ -11,7 +11,7 @@ from laser_moving_obstacles.experiments.pipeline_runs import find_process_bag
 
 REPOSITORY = pathlib.Path(__file__).resolve().parents[3]
 TOOLS = REPOSITORY / 'scripts' / 'tools'
-REAL = REPOSITORY.parent / 'shared' / 'data' / 'real'
+REAL = pathlib.Path(os.environ.get('LMO_SHARED', REPOSITORY.parent / 'shared')) / 'data' / 'real'
 A_BAG = REAL / 'urg_moving_sensor_scan_tools_demo.bag'
 
 

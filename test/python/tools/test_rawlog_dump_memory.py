@@ -2,6 +2,7 @@
 allocating gigabytes (it caps its memory at what it has loaded plus a budget for the file), and
 where MRPT's deserializer crashes on a corrupt entry the reader keeps what came before."""
 import gzip
+import os
 import pathlib
 import random
 import resource
@@ -10,7 +11,9 @@ import subprocess
 from laser_moving_obstacles.datasets.errors import DatasetError
 from laser_moving_obstacles.datasets.rawlog import find_helper, read_rawlog
 
-RAWLOG = pathlib.Path(__file__).resolve().parents[4] / 'shared' / 'data' / 'real' / 'uwb_ro-localization_demo.rawlog'
+REPOSITORY = pathlib.Path(__file__).resolve().parents[3]
+RAWLOG = (pathlib.Path(os.environ.get('LMO_SHARED', REPOSITORY.parent / 'shared')) / 'data' / 'real'
+          / 'uwb_ro-localization_demo.rawlog')
 MUTANTS = 120
 MAX_RESIDENT_KB = 600 * 1024  # the clean file needs about 100 MB; unlimited, one mutant took 773 MB
 
