@@ -1,6 +1,7 @@
 #include "laser_moving_obstacles/core/correspondence.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <nanoflann.hpp>
@@ -98,6 +99,7 @@ SignificantPointMatcher::~SignificantPointMatcher() = default;
 const std::vector<SignificantPointPair>& SignificantPointMatcher::match(
     const std::vector<SignificantPoint>& previous, const Pose2& motion,
     const std::vector<SignificantPoint>& current, double gate_distance, PointRoles roles) {
+  assert(std::isfinite(gate_distance) && gate_distance >= 0.0);
   pairs_.clear();
   candidates_.clear();
   moved_previous_.resize(previous.size());

@@ -1,6 +1,7 @@
 #include "laser_moving_obstacles/core/motion_detector.h"
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 
@@ -161,6 +162,10 @@ void MotionDetector::collectMovingBeams(const ScanFeatures& features) {
 
 const DetectionResult& MotionDetector::process(const ScanFeatures& features, double stamp,
                                                const std::optional<Pose2>& prior_motion) {
+  // The pipeline refuses non-finite stamps and priors before they reach the core.
+  assert(std::isfinite(stamp));
+  assert(!prior_motion || (std::isfinite(prior_motion->x) && std::isfinite(prior_motion->y) &&
+                           std::isfinite(prior_motion->yaw)));
   result_.reset = DetectorReset::None;
   result_.skipped = false;
   if (has_previous_ && stamp == previous_stamp_) {

@@ -1,6 +1,7 @@
 #include "laser_moving_obstacles/core/object_tracker.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "laser_moving_obstacles/core/durations.h"
@@ -170,6 +171,7 @@ const std::vector<TrackedObject>& ObjectTracker::update(
     const std::vector<SignificantPointPair>& pairs,
     const std::vector<ObjectDisplacement>& displacements) {
   const std::size_t object_count = current.objects.size();
+  assert(displacements.size() == object_count);  // one per current object
   countVotes(current, previous_points, pairs);
 
   // Each track continues in at most one object and each object continues at most one track.

@@ -1,6 +1,7 @@
 #include "laser_moving_obstacles/core/tracked_people.h"
 
 #include <algorithm>
+#include <cassert>
 
 namespace laser_moving_obstacles {
 
@@ -48,6 +49,7 @@ void assemblePeople(const std::vector<PersonTrack>& person_tracks, const std::ve
   for (const PersonTrack& person : person_tracks) {
     TrackedPerson report;
     report.parts = person.parts;
+    assert(std::all_of(report.parts.begin(), report.parts.end(), [&](std::uint32_t i) { return i < objects.size(); }));
     std::sort(report.parts.begin(), report.parts.end());
     for (std::uint32_t k = 0; k < hidden.size(); ++k) {
       if (hidden_taken[k] ||
