@@ -38,7 +38,7 @@ def format_table(figures):
         ('moving person: precision / recall / F1 (gate %s m)' % number(detection.get('gate_m'), 2),
          '%s / %s / %s' % (number(detection.get('precision')), number(detection.get('recall')),
                            number(detection.get('f1')))),
-        ('MOVING reports on the moving person (one per leg counts)', number(detection.get('report_precision'))),
+        ('MOVING reports on the moving person (several may count)', number(detection.get('report_precision'))),
         ('latency from motion onset to MOVING', '%s s (%s of %s onsets detected)' % (
             number(detection.get('latency_mean_s'), 2), number(detection.get('onsets_detected')),
             number(detection.get('onsets')))),
