@@ -58,13 +58,18 @@ lmo_install_dependencies() {
   "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${available[@]}"
 }
 
-lmo_build() {
-  mkdir -p "$LMO_WS/src"
-  local link="$LMO_WS/src/laser_moving_obstacles"
+# Makes the catkin workspace $1 build this checkout.
+lmo_link_source() {
+  mkdir -p "$1/src"
+  local link="$1/src/laser_moving_obstacles"
   if [ "$(readlink "$link" 2>/dev/null || true)" != "$LMO_REPO" ]; then
     rm -f "$link"
     ln -s "$LMO_REPO" "$link"
   fi
+}
+
+lmo_build() {
+  lmo_link_source "$LMO_WS"
   lmo_log "building in $LMO_WS"
   (cd "$LMO_WS" && catkin_make -DCMAKE_BUILD_TYPE=Release -j"$(nproc)" "$@" >"$LMO_WS/build.log" 2>&1) || {
     tail -n 60 "$LMO_WS/build.log" >&2

@@ -164,13 +164,16 @@ void GroupTracker::update(double stamp, const ScanFeatures& features, const Moti
       next_tracks_.push_back(std::move(tracks_[t]));
   }
   tracks_.swap(next_tracks_);
-  people_.clear();
+  // Assigned in place: the vectors of the entries keep their capacity from scan to scan.
+  std::size_t people = 0;
   for (std::size_t t = 0; t < tracks_.size(); ++t) {
     if (tracks_[t].person.id == 0) continue;
-    people_.push_back(tracks_[t].person);
-    people_.back().group = t < groups_.size() ? static_cast<std::int32_t>(t) : -1;
-    if (t >= groups_.size()) people_.back().parts.clear();
+    if (people == people_.size()) people_.emplace_back();
+    PersonTrack& person = people_[people++];
+    person = tracks_[t].person;
+    if (t >= groups_.size()) person.parts.clear();  // lost within the memory: not in this scan
   }
+  people_.resize(people);
 }
 
 void GroupTracker::recordPart(GroupTrack& track, std::uint32_t id, double stamp) {
@@ -200,7 +203,6 @@ void GroupTracker::findParts(GroupTrack& track, double stamp, const MotionClassi
   person.motion = track.group.motion;
   person.observations = track.observations;
   person.parts.clear();
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   for (const std::uint32_t i : track.group.members) {
     const TrackedObject& object = objects[i];
     const bool known = std::binary_search(person.part_ids.begin(), person.part_ids.end(), object.id);
@@ -210,9 +212,7 @@ void GroupTracker::findParts(GroupTrack& track, double stamp, const MotionClassi
     if (!moves && !known && !(moving && young)) continue;
     if (moves || known) recordPart(track, object.id, stamp);
     person.parts.push_back(i);
-    sum += object.position;
   }
-  if (!person.parts.empty()) person.position = sum / static_cast<double>(person.parts.size());
   // Parts not seen as such over the last gait cycle are forgotten.
   std::size_t kept = 0;
   for (std::size_t k = 0; k < person.part_ids.size(); ++k) {

@@ -44,35 +44,43 @@ void classifyPerson(const PersonTrack& person, const std::vector<TrackedObject>&
 
 void assemblePeople(const std::vector<PersonTrack>& person_tracks, const std::vector<TrackedObject>& objects,
                     const std::vector<TrackedObject>& hidden, double max_span, std::vector<TrackedPerson>& people) {
-  people.clear();
   std::vector<std::uint8_t> hidden_taken(hidden.size(), 0);
+  std::size_t count = 0;
   for (const PersonTrack& person : person_tracks) {
-    TrackedPerson report;
-    report.parts = person.parts;
+    // Assigned in place: the vectors of the entries keep their capacity from scan to scan.
+    if (count == people.size()) people.emplace_back();
+    TrackedPerson& report = people[count];
+    report.parts = person.parts;  // ascending, as the group's members
+    report.hidden_parts.clear();
+    assert(std::is_sorted(report.parts.begin(), report.parts.end()));
     assert(std::all_of(report.parts.begin(), report.parts.end(), [&](std::uint32_t i) { return i < objects.size(); }));
-    std::sort(report.parts.begin(), report.parts.end());
+    Eigen::Vector2d seen = Eigen::Vector2d::Zero();
+    for (const std::uint32_t i : report.parts) seen += objects[i].position;
+    if (!report.parts.empty()) seen /= static_cast<double>(report.parts.size());
     for (std::uint32_t k = 0; k < hidden.size(); ++k) {
       if (hidden_taken[k] ||
           !std::binary_search(person.part_ids.begin(), person.part_ids.end(), hidden[k].id))
         continue;
       // A leg is within a stride of the other: a group that went on without it is something else.
-      if (!report.parts.empty() && (hidden[k].position - person.position).norm() > max_span) continue;
+      if (!report.parts.empty() && (hidden[k].position - seen).norm() > max_span) continue;
       hidden_taken[k] = 1;
       report.hidden_parts.push_back(k);
     }
     if (report.parts.empty() && report.hidden_parts.empty()) continue;
     TrackedObject& track = report.track;
+    track = TrackedObject();
     track.id = person.id;
     track.observations = person.observations;
     track.first_seen = person.first_seen;
     track.displacement = person.motion.displacement;
     // Between its legs, those seen and those hidden where they are expected.
-    for (const std::uint32_t i : report.parts) track.position += objects[i].position;
+    track.position = seen * static_cast<double>(report.parts.size());
     for (const std::uint32_t k : report.hidden_parts) track.position += hidden[k].position;
     track.position /= static_cast<double>(report.parts.size() + report.hidden_parts.size());
     classifyPerson(person, objects, hidden, report);
-    people.push_back(std::move(report));
+    ++count;
   }
+  people.resize(count);
 }
 
 }  // namespace laser_moving_obstacles

@@ -6,6 +6,7 @@
 
 #include "feature_builder.h"
 #include "laser_moving_obstacles/core/group_tracker.h"
+#include "laser_moving_obstacles/core/tracked_people.h"
 
 namespace laser_moving_obstacles {
 namespace {
@@ -305,12 +306,15 @@ TEST_F(GroupTrackerTest, AWalkingPersonIsOnePersonWithBothLegsAsPartsAndOneIdWhi
     const PersonTrack& person = groups_.people()[0];
     if (person_id == 0) person_id = person.id;
     EXPECT_EQ(person.id, person_id) << "scan " << k;
-    EXPECT_EQ(person.group, 0);
+    EXPECT_EQ(person.parts.size(), 2u) << "in this scan, with both legs";
   }
   ASSERT_NE(person_id, 0u);
   const PersonTrack& person = groups_.people()[0];
   EXPECT_EQ(person.parts, (std::vector<std::uint32_t>{0, 1}));
-  EXPECT_TRUE((person.position - 0.5 * (walker.left + walker.right)).norm() < 1e-9);
+  std::vector<TrackedPerson> reports;
+  assemblePeople(groups_.people(), objects, {}, GroupTrackerParams().max_span, reports);
+  ASSERT_EQ(reports.size(), 1u);
+  EXPECT_TRUE((reports[0].track.position - 0.5 * (walker.left + walker.right)).norm() < 1e-9);
   EXPECT_TRUE(std::binary_search(person.part_ids.begin(), person.part_ids.end(), left_id));
   EXPECT_TRUE(std::binary_search(person.part_ids.begin(), person.part_ids.end(), right_id));
 }

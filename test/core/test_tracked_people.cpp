@@ -33,9 +33,7 @@ PersonTrack walkingPerson() {
 
 TEST(AssemblePeople, ALegHiddenBehindTheOtherIsPartOfThePersonSeen) {
   PersonTrack person = walkingPerson();
-  person.group = 0;
   person.parts = {0};
-  person.position = Eigen::Vector2d(2.0, 0.0);
   const std::vector<TrackedObject> objects = {leg(1, {2.0, 0.0}, ObstacleState::Moving),
                                               leg(7, {5.0, 0.0}, ObstacleState::Static)};
   const std::vector<TrackedObject> hidden = {leg(2, {2.2, 0.0}, ObstacleState::Moving),
@@ -77,7 +75,6 @@ TEST(AssemblePeople, APersonWhoseLegsAreAllHiddenIsMovingBetweenThem) {
 
 TEST(AssemblePeople, AGroupWhoseRaisedPartsLieOnAStaticSurfaceIsStatic) {
   PersonTrack person = walkingPerson();
-  person.group = 0;
   person.parts = {0, 1};
   std::vector<TrackedObject> objects = {leg(1, {2.0, 0.0}, ObstacleState::Static),
                                         leg(2, {2.2, 0.0}, ObstacleState::Static)};
@@ -97,7 +94,6 @@ TEST(AssemblePeople, APartMovingByItsOwnTrackMovesAStillGroupAtItsVelocity) {
   PersonTrack person = walkingPerson();
   person.motion.state = ObstacleState::Static;
   person.motion.velocity.setZero();
-  person.group = 0;
   person.parts = {0, 1};
   std::vector<TrackedObject> objects = {leg(1, {2.0, 0.0}, ObstacleState::Static),
                                         leg(2, {2.2, 0.0}, ObstacleState::Moving)};

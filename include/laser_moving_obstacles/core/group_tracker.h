@@ -46,13 +46,11 @@ struct ObjectGroup {
 /// It is published as one obstacle made of its parts (see assemblePeople).
 struct PersonTrack {
   std::uint32_t id = 0;      ///< from the detector's TrackIds, taken when it first moved
-  std::int32_t group = -1;   ///< index into GroupTracker::groups() while in this scan, else -1
   MotionEstimate motion;     ///< the group's
-  Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< m, fixed frame: mean of its parts
   std::uint32_t observations = 0;  ///< scans in which the group was seen
   double first_seen = 0.0;         ///< s
-  /// Indices into the scan's TrackedObjects of the members that are its parts (empty while not
-  /// in this scan). A member that stood still while the group moved (a chair leg the person
+  /// Indices into the scan's TrackedObjects of the members that are its parts (empty while it is
+  /// not in this scan). A member that stood still while the group moved (a chair leg the person
   /// passes) is an object of its own.
   std::vector<std::uint32_t> parts;
   /// Ids of the objects that have been its parts within the last gait cycle, ascending: a leg
