@@ -14,6 +14,11 @@ namespace {
 /// 20-25 % of the scans at the body's edges); nothing of the world stays within a few centimetres
 /// of one range in half of the scans while the robot travels a metre.
 constexpr double kMinReturnFraction = 0.5;
+/// A masked beam stays masked while its returns at the body range come in this share of a
+/// window's scans, however often it sees past: a body edge wobbles as the robot drives (on the
+/// real wheelchair robot its beams saw the body in 23-50 % of the scans of some windows), and a
+/// pillar the robot circled returns at that range no more once it leaves it.
+constexpr double kStayFraction = 0.1;
 /// m, beyond the range noise: a body part flexes and vibrates as the robot drives.
 constexpr double kBodyTolerance = 0.02;
 
@@ -39,6 +44,7 @@ void BodyMask::restartWindow() {
   scans_ = 0;
   for (std::vector<float>& returns : near_returns_) returns.clear();
   std::fill(seen_past_.begin(), seen_past_.end(), 0);
+  std::fill(at_body_.begin(), at_body_.end(), 0);
 }
 
 std::size_t BodyMask::maskedBeams() const {
@@ -71,6 +77,7 @@ bool BodyMask::observe(const ScanView& scan, const Pose2& sensor_pose, const Ran
     reset();
     near_returns_.resize(scan.size());
     seen_past_.assign(scan.size(), 0);
+    at_body_.assign(scan.size(), 0);
   }
   if (!started_) {
     started_ = true;
@@ -85,7 +92,7 @@ bool BodyMask::observe(const ScanView& scan, const Pose2& sensor_pose, const Ran
     if (!scan.isValid(beam)) continue;
     const float range = scan.range(beam);
     if (range <= max_range) near_returns_[beam].push_back(range);
-    if (learned_ && range > body_ranges_[beam]) ++seen_past_[beam];
+    if (learned_ && body_ranges_[beam] > 0.f) ++(range > body_ranges_[beam] ? seen_past_[beam] : at_body_[beam]);
   }
   if (travelled_ < kLearningDistance && turned_ < kLearningAngle) return false;
   const bool changed = finishWindow(noise);
@@ -115,8 +122,10 @@ bool BodyMask::finishWindow(const RangeNoiseModel& noise) {
   std::vector<float> window(beams, 0.f);
   for (std::size_t beam = 0; beam < beams; ++beam) {
     window[beam] = bodyRange(near_returns_[beam], noise);
-    // Kept while the window gives no evidence against it: a dark part drops out, it is not seen through.
-    if (learned_ && window[beam] == 0.f && seen_past_[beam] < kMinReturnFraction * scans_)
+    // Kept while the window gives no evidence against it (a dark part drops out, it is not seen
+    // through), or while the body still shows in it now and then.
+    if (learned_ && window[beam] == 0.f &&
+        (seen_past_[beam] < kMinReturnFraction * scans_ || at_body_[beam] >= kStayFraction * scans_))
       window[beam] = body_ranges_[beam];
   }
   // A body edge's neighbour sees the body in some scans, the world behind it in others: what it

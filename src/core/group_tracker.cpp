@@ -301,8 +301,10 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
   // young to tell (legs seen again), within the memory.
   if (supported) track.last_supported = stamp;
   if (group.motion.state == ObstacleState::Moving &&
-      (evidence != ObstacleState::Moving || !within(stamp - track.last_supported, params_.memory)))
+      (evidence != ObstacleState::Moving || !within(stamp - track.last_supported, params_.memory))) {
     group.motion.state = ObstacleState::Static;
+    group.motion.reason = StateReason::Parts;  // no member shows the motion
+  }
   if (group.motion.state != ObstacleState::Moving) return;
 
   for (const std::uint32_t i : group.members) {
@@ -312,6 +314,7 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
     // a leg seen again after it was hidden; a chair leg the person passes has stood still.
     if (!movedByItsTrack(object, motion)) continue;
     object.state = ObstacleState::Moving;
+    object.reason = StateReason::Group;
     object.moving_with_group = true;
     object.confidence = group.motion.confidence;
     object.velocity = group.motion.velocity;

@@ -30,6 +30,7 @@ const std::vector<TrackedObject>& HiddenObstacles::update(double stamp,
     const double speed = predicted.velocity.norm();
     const double moved_for = speed > 0.0 ? std::min(hidden_for, params.reach / speed) : hidden_for;
     predicted.position = predicted.expectedPosition(moved_for);
+    predicted.reason = StateReason::Hidden;
     if (visibility != nullptr && visibility->seesFree(predicted.position, params.free_radius)) continue;
     next_remembered_.push_back(std::move(remembered));
     const bool covered = std::any_of(objects.begin(), objects.end(), [&](const TrackedObject& seen) {

@@ -12,6 +12,12 @@ namespace {
 /// (m/s)^2 reported for a track whose velocity has not been observed yet.
 constexpr double kUnobservedVelocityVariance = 1e4;
 
+/// Becoming MOVING takes this many displacements in the window: their noise is estimated from
+/// their residuals about the window's velocity with the lag-1 products, and for two displacements
+/// the residuals are each other's negatives, so that estimate is nil (only the floor of two
+/// positions' noise is left) and any jump of a few centimetres seems significant.
+constexpr std::size_t kMinSamplesToBecomeMoving = 3;
+
 /// A centroid fit needs this many positions (as the medians of MotionHistory::window do).
 constexpr std::size_t kMinCentroidFitPositions = 6;
 
@@ -43,6 +49,20 @@ MotionEstimate unobserved() {
 }
 
 }  // namespace
+
+const char* reasonName(StateReason reason) {
+  switch (reason) {
+    case StateReason::TooYoung: return "too young";
+    case StateReason::Displacement: return "displacement";
+    case StateReason::FreeSpaceEntry: return "free space entry";
+    case StateReason::StaticSurface: return "static surface";
+    case StateReason::Group: return "group";
+    case StateReason::Parts: return "parts";
+    case StateReason::Hidden: return "hidden";
+    case StateReason::SeenInPart: return "seen in part";
+  }
+  return "unknown reason";
+}
 
 double fastYoungObservationTime(const MotionClassificationParams& params) {
   return kFastYoungObservationFraction * params.min_observation_time;
@@ -261,6 +281,7 @@ MotionEstimate MotionHistory::classify(const MotionClassificationParams& params,
                                               previous, real_support, centroid_corroborates);
   if (intact.state != ObstacleState::Moving) {
     estimate.state = ObstacleState::Static;
+    estimate.reason = StateReason::SeenInPart;
     estimate.confidence = intact.state == ObstacleState::Static ? intact.confidence : 0.5f;
   }
   return estimate;
@@ -348,6 +369,7 @@ MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& pa
     const double moving_probability = normalCdf((estimate.displacement - threshold) / sum_sigma);
     const bool moving = estimate.displacement > threshold;
     estimate.state = moving ? ObstacleState::Moving : ObstacleState::Static;
+    estimate.reason = StateReason::Displacement;
     estimate.confidence = static_cast<float>(moving ? moving_probability : 1.0 - moving_probability);
     return estimate;
   }
@@ -374,12 +396,14 @@ MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& pa
   // Becoming MOVING takes displacements over min_observation_time: scans without one (the object
   // split or merged) do not count, nor do those before it was last seen intact (classify()), so a
   // track is not MOVING on a couple of displacements.
-  const bool observed_long_enough = was_moving || reaches(duration, params.min_observation_time);
+  const bool observed_long_enough =
+      was_moving || (reaches(duration, params.min_observation_time) && window.count >= kMinSamplesToBecomeMoving);
   const bool moving = speed > threshold && supported && observed_long_enough &&
                       window.centroid_speed > threshold &&
                       (was_moving || speed > significance_needed * speed_sigma);
   const double moving_probability = normalCdf((speed - threshold) / speed_sigma);
   estimate.state = moving ? ObstacleState::Moving : ObstacleState::Static;
+  estimate.reason = StateReason::Displacement;
   estimate.confidence = static_cast<float>(moving ? moving_probability : 1.0 - moving_probability);
   return estimate;
 }

@@ -106,8 +106,10 @@ void MotionDetector::checkStaticSurfaces(const ScanFeatures& features, double st
     // MOVING with its group needs its place seen free one gait cycle earlier.
     if (!group_members && seen_before(age) < params_.static_surface_fraction) continue;
     const double gait_cycle_before = seen_before(rules.gait_cycle_duration);
-    if (gait_cycle_before < 0.0 || gait_cycle_before >= params_.static_surface_fraction)
+    if (gait_cycle_before < 0.0 || gait_cycle_before >= params_.static_surface_fraction) {
       object.state = ObstacleState::Static;
+      object.reason = StateReason::StaticSurface;
+    }
   }
 }
 
@@ -137,8 +139,10 @@ void MotionDetector::reportFreeSpaceEntries(const ScanFeatures& features, double
     if (!exceeds(stamp - object.first_seen, params_.free_space_entry_age)) continue;
     if (points >= kFreeSpaceEntryPointsInOneScan ||
         std::find(previous_free_space_entries_.begin(), previous_free_space_entries_.end(), object.id) !=
-            previous_free_space_entries_.end())
+            previous_free_space_entries_.end()) {
       object.state = ObstacleState::Moving;
+      object.reason = StateReason::FreeSpaceEntry;
+    }
   }
 }
 

@@ -320,6 +320,7 @@ void ObjectTracker::classify(Track& track, double stamp, bool centroid_corrobora
                              object.state, RealSupport::ToBecomeAndStay, centroid_corroborates,
                              track.intact_since);
   object.state = estimate.state;
+  object.reason = estimate.reason;
   object.confidence = estimate.confidence;
   object.velocity = estimate.velocity;
   object.velocity_covariance = estimate.velocity_covariance;

@@ -26,12 +26,16 @@ void classifyPerson(const PersonTrack& person, const std::vector<TrackedObject>&
   for (const std::uint32_t i : report.hidden_parts) consider(hidden[i]);
   const bool group_moving = person.motion.state == ObstacleState::Moving;
   // A MOVING group whose parts are not MOVING: on a static surface, or too young to tell.
-  if (most_confident)
+  if (most_confident) {
     track.state = ObstacleState::Moving;
-  else if (group_moving)
+    track.reason = StateReason::Parts;
+  } else if (group_moving) {
     track.state = lowered ? ObstacleState::Static : ObstacleState::Unknown;
-  else
+    track.reason = lowered ? StateReason::StaticSurface : StateReason::TooYoung;
+  } else {
     track.state = person.motion.state;
+    track.reason = person.motion.reason;
+  }
   const bool group_motion = group_moving || !most_confident;
   track.confidence = group_motion ? person.motion.confidence : most_confident->confidence;
   track.velocity = group_motion ? person.motion.velocity : most_confident->velocity;

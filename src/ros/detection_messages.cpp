@@ -12,6 +12,19 @@ namespace laser_moving_obstacles {
 
 namespace {
 
+// The core's states and reasons are the message's constants.
+static_assert(static_cast<int>(ObstacleState::Moving) == MovingObstacle::MOVING, "states");
+static_assert(static_cast<int>(ObstacleState::Static) == MovingObstacle::STATIC, "states");
+static_assert(static_cast<int>(StateReason::TooYoung) == MovingObstacle::REASON_TOO_YOUNG &&
+                  static_cast<int>(StateReason::Displacement) == MovingObstacle::REASON_DISPLACEMENT &&
+                  static_cast<int>(StateReason::FreeSpaceEntry) == MovingObstacle::REASON_FREE_SPACE_ENTRY &&
+                  static_cast<int>(StateReason::StaticSurface) == MovingObstacle::REASON_STATIC_SURFACE &&
+                  static_cast<int>(StateReason::Group) == MovingObstacle::REASON_GROUP &&
+                  static_cast<int>(StateReason::Parts) == MovingObstacle::REASON_PARTS &&
+                  static_cast<int>(StateReason::Hidden) == MovingObstacle::REASON_HIDDEN &&
+                  static_cast<int>(StateReason::SeenInPart) == MovingObstacle::REASON_SEEN_IN_PART,
+              "reasons");
+
 geometry_msgs::Quaternion yawQuaternion(double yaw) {
   geometry_msgs::Quaternion q;
   q.z = std::sin(0.5 * yaw);
@@ -68,6 +81,7 @@ MovingObstacleArrayPtr makeObstacleArray(const ScanFeatures& features, const Det
   const auto trackedObstacle = [&](const TrackedObject& tracked, MovingObstacle& obstacle) {
     obstacle.id = tracked.id;
     obstacle.state = static_cast<std::uint8_t>(tracked.state);
+    obstacle.reason = static_cast<std::uint8_t>(tracked.reason);
     obstacle.confidence = tracked.confidence;
     obstacle.position = toPointMessage(frames.fixed_from_origin.transform(tracked.position));
     const Eigen::Vector2d velocity = frames.fixed_from_origin.rotate(tracked.velocity);
@@ -99,6 +113,7 @@ MovingObstacleArrayPtr makeObstacleArray(const ScanFeatures& features, const Det
     MovingObstaclePart message;
     message.id = tracked.id;
     message.state = static_cast<std::uint8_t>(tracked.state);
+    message.reason = static_cast<std::uint8_t>(tracked.reason);
     message.position = toPointMessage(frames.fixed_from_origin.transform(tracked.position));
     if (seen) appendOutline(features.objects[tracked.object], message.outline);
     return message;
@@ -247,7 +262,8 @@ void appendObstacleMarkers(const MovingObstacleArray& obstacles, double lifetime
     label.pose.position.z = 0.3;
     label.scale.z = 0.2;
     label.color = colourRGBA(1.f, 1.f, 1.f);
-    label.text = std::to_string(obstacle.id);
+    // Its id and why it is MOVING.
+    label.text = std::to_string(obstacle.id) + " " + reasonName(static_cast<StateReason>(obstacle.reason));
     markers.markers.push_back(label);
   }
   markers.markers.push_back(outlines);

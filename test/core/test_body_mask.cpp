@@ -115,3 +115,34 @@ TEST(BodyMask, ThePerceptionReadsTheBodyAsTooCloseAndKeepsTheRest) {
 }
 
 }  // namespace
+
+/// Drives 3 windows (60 scans at 0.5 m/s) with beams `edge` seeing the bumper's edge at 0.36 m in
+/// the scans `shows(k)` says, the room behind it otherwise; the mask's range at `edge` after each
+/// window.
+std::vector<float> edgeRangesAfterWindows(std::size_t edge, bool (*shows)(int)) {
+  const SyntheticScanner scanner;
+  BodyMask mask;
+  std::vector<float> after;
+  for (int k = 0; k < 60; ++k) {
+    Pose2 pose;
+    std::vector<float> ranges = sceneAt(k, 0.5, 0.0, pose);
+    if (shows(k)) ranges[edge] = 0.36f;
+    if (mask.observe(ScanView(ranges, scanner.geometry), pose, RangeNoiseModel())) after.push_back(mask.bodyRanges()[edge]);
+  }
+  return after;
+}
+
+TEST(BodyMask, AWobblingBodyEdgeStaysMaskedAndAPillarLeftBehindLeavesIt) {
+  constexpr std::size_t kEdge = kBodyLast + 5;  // beyond the widening of the bumper's own edge
+  // The edge shows in every scan of the first window, then in one scan of three: it sees past
+  // its body range in two of three, and is still the body.
+  const std::vector<float> wobbling = edgeRangesAfterWindows(kEdge, [](int k) { return k < 20 || k % 3 == 0; });
+  ASSERT_GE(wobbling.size(), 2u);
+  for (const float range : wobbling) EXPECT_GT(range, 0.36f);
+  // A pillar kept at 0.36 m for the first window, then left behind: the beam sees past it from
+  // then on, and it leaves the mask.
+  const std::vector<float> pillar = edgeRangesAfterWindows(kEdge, [](int k) { return k < 20; });
+  ASSERT_GE(pillar.size(), 2u);
+  EXPECT_GT(pillar.front(), 0.36f);
+  EXPECT_EQ(pillar.back(), 0.f);
+}

@@ -73,6 +73,49 @@ TEST(MotionHistory, BecomingMovingTakesDisplacementsOverTheMinimumObservationTim
   }
 }
 
+/// A history at `period` (s) of the given displacements (m) along x, from x = 0.
+MotionHistory historyAlongX(const std::vector<double>& steps, double period) {
+  MotionHistory history;
+  double x = 0.0;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    DisplacementSample sample;
+    sample.stamp = (k + 1) * period;
+    sample.duration = period;
+    sample.displacement = Eigen::Vector2d(steps[k], 0.0);
+    sample.real = true;
+    sample.start_position = Eigen::Vector2d(x, 0.0);
+    x += steps[k];
+    history.add(sample);
+  }
+  return history;
+}
+
+TEST(MotionHistory, TwoDisplacementsCannotTellTheirNoiseAndMakeNothingMoving) {
+  // At 7.5 Hz a piece of a wall seen in pieces jumps 0.12 m, then 0.02 m: 0.27 s of
+  // displacements, 0.5 m/s, and more than three sigmas of two end positions. The scatter of two
+  // samples about their mean cancels in the lag-1 sum: nothing tells their noise, so they do not
+  // make it MOVING. Three steady steps of a walker do.
+  const MotionClassificationParams params;
+  const double period = 1.0 / 7.5;
+  const MotionHistory jumps = historyAlongX({0.12, 0.02}, period);
+  const MotionEstimate two = jumps.classify(params, 2 * period, Eigen::Vector2d(0.14, 0.0), -1.0, 10, ObstacleState::Static);
+  EXPECT_GT(two.displacement, params.min_speed_significance * std::sqrt(2.0) * params.position_sigma);
+  EXPECT_EQ(two.state, ObstacleState::Static);
+  EXPECT_EQ(two.reason, StateReason::Displacement);
+  const MotionHistory walk = historyAlongX({0.1, 0.1, 0.1}, period);
+  const MotionEstimate three = walk.classify(params, 3 * period, Eigen::Vector2d(0.3, 0.0), -1.0, 10, ObstacleState::Static);
+  EXPECT_EQ(three.state, ObstacleState::Moving);
+  EXPECT_EQ(three.reason, StateReason::Displacement);
+  // A MOVING track stays MOVING on two.
+  EXPECT_EQ(jumps.classify(params, 2 * period, Eigen::Vector2d(0.14, 0.0), -1.0, 10, ObstacleState::Moving).state,
+            ObstacleState::Moving);
+  // A track too young to tell is UNKNOWN for that reason.
+  const MotionEstimate young = walk.classify(params, 3 * period, Eigen::Vector2d(0.3, 0.0), 3 * period - 0.1, 10,
+                                             ObstacleState::Unknown);
+  EXPECT_EQ(young.state, ObstacleState::Unknown);
+  EXPECT_EQ(young.reason, StateReason::TooYoung);
+}
+
 TEST(MotionHistory, OnlyDisplacementsSinceTheObjectIsSeenWholeMakeItMoving) {
   // 0.5 s of steady 0.4 m/s displacements: MOVING. Seen whole only for the last 0.125 s (cut by the
   // scan's edge before), it is not MOVING yet, with the same velocity; seen whole for 0.3 s, it is.

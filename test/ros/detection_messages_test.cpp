@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
 #include "feature_builder.h"
@@ -96,6 +97,31 @@ TEST_F(DetectionMessagesTest, MarkersDrawEachLegOfAPersonOnItsOwn) {
   ASSERT_NE(outlines, markers.markers.end());
   // Wall: two segments; each leg: one; nothing joins the legs.
   EXPECT_EQ(outlines->points.size(), 2u * (2 + 1 + 1));
+}
+
+TEST_F(DetectionMessagesTest, EveryObstacleAndPartCarriesTheReasonForItsStateAndTheLabelSaysIt) {
+  result_.objects[0].reason = StateReason::Displacement;
+  result_.objects[1].reason = StateReason::Group;
+  result_.objects[2].reason = StateReason::StaticSurface;
+  result_.hidden_objects[0].reason = result_.hidden_objects[1].reason = StateReason::Hidden;
+  result_.people[0].track.reason = StateReason::Parts;
+  const MovingObstacleArrayPtr array = makeObstacleArray(features_, result_, frames_, ros::Time(3.0));
+  ASSERT_EQ(array->obstacles.size(), 3u);
+  EXPECT_EQ(array->obstacles[0].reason, MovingObstacle::REASON_STATIC_SURFACE);
+  const MovingObstacle& person = array->obstacles[1];
+  EXPECT_EQ(person.reason, MovingObstacle::REASON_PARTS);
+  ASSERT_EQ(person.parts.size(), 3u);
+  EXPECT_EQ(person.parts[0].reason, MovingObstacle::REASON_DISPLACEMENT);
+  EXPECT_EQ(person.parts[1].reason, MovingObstacle::REASON_GROUP);
+  EXPECT_EQ(person.parts[2].reason, MovingObstacle::REASON_HIDDEN);
+  EXPECT_EQ(array->obstacles[2].reason, MovingObstacle::REASON_HIDDEN);
+
+  visualization_msgs::MarkerArray markers;
+  appendObstacleMarkers(*array, 0.0, markers);
+  std::vector<std::string> labels;
+  for (const visualization_msgs::Marker& marker : markers.markers)
+    if (marker.type == visualization_msgs::Marker::TEXT_VIEW_FACING) labels.push_back(marker.text);
+  EXPECT_EQ(labels, (std::vector<std::string>{"10 parts", "5 hidden"}));
 }
 
 }  // namespace

@@ -22,8 +22,9 @@ struct BodyMaskParams {
 /// travels 1 m or turns a quarter turn; the body drives along, and tracked it would be MOVING.
 /// The mask is learned over windows of that much motion and renewed after each: a beam joins it
 /// when its returns keep one range in the window, and leaves it when in half of a window's scans
-/// it sees past its body range (a round pillar the robot circled for a while); a body part that
-/// only drops out (dark, grazing) stays.
+/// it sees past its body range and the body no longer shows in it (a round pillar the robot
+/// circled for a while); a body part that only drops out (dark, grazing), or whose edge wobbles
+/// into and out of the beam, stays.
 /// A return no farther than a beam's body range is the robot: ScanPerception reads it as too
 /// close, like one nearer than min_range.
 class BodyMask {
@@ -72,6 +73,7 @@ class BodyMask {
   std::size_t scans_ = 0;                  ///< of the window
   std::vector<std::vector<float>> near_returns_;  ///< per beam: the window's returns within max_range
   std::vector<std::size_t> seen_past_;  ///< per beam: the window's valid returns beyond its body range
+  std::vector<std::size_t> at_body_;    ///< per beam: the window's returns no farther than its body range
   std::vector<float> body_ranges_;
 };
 

@@ -10,6 +10,23 @@ namespace laser_moving_obstacles {
 /// As laser_moving_obstacles/MovingObstacle: UNKNOWN = 0, STATIC = 1, MOVING = 2.
 enum class ObstacleState : std::uint8_t { Unknown = 0, Static = 1, Moving = 2 };
 
+/// The main evidence for a track's state, as laser_moving_obstacles/MovingObstacle's REASON_*.
+enum class StateReason : std::uint8_t {
+  TooYoung = 0,        ///< UNKNOWN: tracked, or its displacements measured, too briefly to tell
+  Displacement = 1,    ///< its significant points' displacement over the window (eqs. 11-16)
+  FreeSpaceEntry = 2,  ///< MOVING: it lies where earlier scans saw through (MotionDetector)
+  StaticSurface = 3,   ///< STATIC: it lies where earlier scans saw a surface (MotionDetector)
+  Group = 4,           ///< MOVING with the group it belongs to, a walking person (GroupTracker)
+  Parts = 5,           ///< a person: the state of its parts, its legs (assemblePeople)
+  Hidden = 6,          ///< MOVING: unseen in this scan, predicted on its velocity (HiddenObstacles)
+  /// Not MOVING: seen in part (cut by the scan's edge, merged with another object, or still
+  /// coming into view), its displacements do not count yet.
+  SeenInPart = 7,
+};
+
+/// A reason in words ("displacement", "free space entry", ...), for logs and markers.
+const char* reasonName(StateReason reason);
+
 /// How an object is declared moving.
 enum class ClassificationMode : std::uint8_t {
   /// Windows in seconds, thresholds in m/s: the same parameters at any scan rate. Motion must be
@@ -143,6 +160,7 @@ struct MotionEstimate {
   /// The centroid's own velocity corroborated the displacements (MotionHistory::classify), so
   /// they needed only corroborated_speed_significance.
   bool centroid_corroborated = false;
+  StateReason reason = StateReason::TooYoung;
 };
 
 /// The displacements of one track, oldest first, and the classification of its motion (eq. 16

@@ -21,6 +21,7 @@ using ObjectTrackerParams = MotionClassificationParams;
 struct TrackedObject {
   std::uint32_t id = 0;                  ///< stable while the object is tracked
   ObstacleState state = ObstacleState::Unknown;
+  StateReason reason = StateReason::TooYoung;  ///< the main evidence for `state`
   float confidence = 0.f;                ///< 0..1, that the state is right
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< m, fixed frame: centroid of its beams
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< m/s, fixed frame

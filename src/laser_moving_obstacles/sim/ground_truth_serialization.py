@@ -13,7 +13,8 @@ from .stamps import split_time
 _OBSTACLE_HEAD = struct.Struct('<IBf3d3d4f')
 _COUNT = struct.Struct('<I')
 _TAIL = struct.Struct('<If2I')
-_NO_PARTS = struct.pack('<I', 0)  # a true object is whole: no parts
+# A true object is whole (no parts), and its state is that of its own motion.
+_NO_PARTS = struct.pack('<IB', 0, MovingObstacle.REASON_DISPLACEMENT)
 _HEADER = struct.Struct('<3I')
 _POSE = struct.Struct('<7d')
 

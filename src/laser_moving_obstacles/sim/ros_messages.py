@@ -128,6 +128,7 @@ class MessageFactory:
             obstacle = MovingObstacle()
             obstacle.id = int(truth.ids[k])
             obstacle.state = MovingObstacle.MOVING if truth.moving[k] else MovingObstacle.STATIC
+            obstacle.reason = MovingObstacle.REASON_DISPLACEMENT  # the state of its own motion
             obstacle.confidence = 1.0
             obstacle.position = Point(float(truth.positions[k, 0]), float(truth.positions[k, 1]), 0.0)
             obstacle.velocity = Vector3(float(truth.velocities[k, 0]), float(truth.velocities[k, 1]), 0.0)
