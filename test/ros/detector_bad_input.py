@@ -8,6 +8,7 @@ on `moving_obstacles` and `laser_odom` with the scan's stamp and frames without 
 that laser_odom does not jump, and that the warnings on /rosout are emitted and throttled.
 """
 import math
+import os
 import sys
 import unittest
 
@@ -16,91 +17,14 @@ import rospy
 import rostest
 import tf2_ros
 from geometry_msgs.msg import TransformStamped
-from laser_moving_obstacles.msg import MovingObstacleArray
-from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import LaserScan
 
-SCAN_PERIOD = 0.025          # s, a 40 Hz scanner
-MOUNTING_X = 0.2             # m, base_link -> laser (the .test publishes it)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'support'))
+from detector_harness import MOUNTING_X, SCAN_PERIOD, DetectorOutputs, make_scan, room_ranges  # noqa: E402
+
 ANSWER_TIMEOUT = 3.0         # s of wall time to wait for the detector's answer to one scan
 ODOMETRY_TOLERANCE = 0.03    # m, laser_odom of a static robot between two good scans
-ROOM_WALLS = (
-    # Outer walls of an 8 m x 5 m room, then a pillar and a cabinet that break its symmetry.
-    ((-3.0, -2.0), (5.0, -2.0)), ((5.0, -2.0), (5.0, 3.0)), ((5.0, 3.0), (-3.0, 3.0)),
-    ((-3.0, 3.0), (-3.0, -2.0)),
-    ((2.0, 1.0), (2.4, 1.0)), ((2.4, 1.0), (2.4, 1.4)), ((2.4, 1.4), (2.0, 1.4)), ((2.0, 1.4), (2.0, 1.0)),
-    ((-2.0, -2.0), (-2.0, -1.2)), ((-2.0, -1.2), (-1.0, -1.2)), ((-1.0, -1.2), (-1.0, -2.0)),
-)
-
-
-def room_ranges(sensor_x, sensor_y, angle_min, angle_increment, beam_count, range_max=30.0):
-    """Ranges of a scanner at (sensor_x, sensor_y), heading +x, in ROOM_WALLS; +inf where nothing is hit."""
-    angles = angle_min + angle_increment * numpy.arange(beam_count)
-    directions = numpy.stack([numpy.cos(angles), numpy.sin(angles)], axis=1)
-    walls = numpy.array(ROOM_WALLS, dtype=float)
-    start = walls[:, 0, :] - (sensor_x, sensor_y)
-    along = walls[:, 1, :] - walls[:, 0, :]
-    # Ray t * d meets wall start + s * along: solve [d, -along] [t, s]^T = start.
-    determinant = directions[:, None, 0] * -along[None, :, 1] + along[None, :, 0] * directions[:, None, 1]
-    with numpy.errstate(divide='ignore', invalid='ignore'):
-        t = (start[None, :, 0] * -along[None, :, 1] + along[None, :, 0] * start[None, :, 1]) / determinant
-        s = (directions[:, None, 0] * start[None, :, 1] - directions[:, None, 1] * start[None, :, 0]) / determinant
-    hit = (numpy.abs(determinant) > 1e-12) & (t > 0.0) & (s >= 0.0) & (s <= 1.0)
-    distances = numpy.where(hit, t, numpy.inf).min(axis=1)
-    distances[distances >= range_max] = numpy.inf
-    return distances
-
-
-def make_scan(stamp, robot_x=0.0, frame_id='laser', beam_count=1081, angle_increment=math.radians(0.25),
-              ranges=None):
-    """A LaserScan of the room seen from base_link at (robot_x, 0); angle_max agrees with beam_count."""
-    scan = LaserScan()
-    scan.header.stamp = stamp
-    scan.header.frame_id = frame_id
-    scan.angle_min = -math.radians(135.0)
-    scan.angle_increment = angle_increment
-    scan.angle_max = scan.angle_min + (beam_count - 1) * angle_increment
-    scan.time_increment = SCAN_PERIOD / 1440.0
-    scan.scan_time = SCAN_PERIOD
-    scan.range_min = 0.05
-    scan.range_max = 30.0
-    if ranges is None:
-        ranges = room_ranges(robot_x + MOUNTING_X, 0.0, scan.angle_min, angle_increment, beam_count)
-    scan.ranges = [float(r) for r in ranges]
-    return scan
-
-
-class DetectorOutputs(object):
-    """What the detector published, by stamp, and the warnings it logged on /rosout."""
-
-    def __init__(self, detector_name):
-        self.detector_tag = '[%s]' % detector_name
-        self.obstacles = {}
-        self.odometry = {}
-        self.obstacle_order = []
-        self.log = []
-        rospy.Subscriber('moving_obstacles', MovingObstacleArray, self.on_obstacles, queue_size=500)
-        rospy.Subscriber('laser_odom', Odometry, self.on_odometry, queue_size=500)
-        rospy.Subscriber('/rosout', Log, self.on_log, queue_size=500)
-
-    def on_obstacles(self, message):
-        self.obstacles[message.header.stamp] = message
-        self.obstacle_order.append(message.header.stamp)
-
-    def on_odometry(self, message):
-        self.odometry[message.header.stamp] = message
-
-    def on_log(self, message):
-        if self.detector_tag in message.msg:
-            self.log.append(message)
-
-    def forget(self, stamp):
-        self.obstacles.pop(stamp, None)
-        self.odometry.pop(stamp, None)
-
-    def log_count(self, level, text):
-        return sum(1 for entry in self.log if entry.level == level and text in entry.msg)
 
 
 class DetectorBadInput(unittest.TestCase):
@@ -165,8 +89,7 @@ class DetectorBadInput(unittest.TestCase):
                         'laser_odom jumped from (%.3f, %.3f) to (%.3f, %.3f)' % (a.x, a.y, b.x, b.y))
 
     def assert_no_errors(self):
-        errors = [entry.msg for entry in self.outputs.log if entry.level >= Log.ERROR]
-        self.assertEqual(errors, [], 'the detector logged errors (an exception in a callback?)')
+        self.assertEqual(self.outputs.errors(), [], 'the detector logged errors (an exception in a callback?)')
 
     # The cases, in the order they run.
 
