@@ -1,0 +1,110 @@
+#!/usr/bin/env python3
+"""rostest node: the scanner's frame_id changes mid-stream and the detector keeps running, its
+outputs finite and laser_odom continuous.
+
+A robot drives along x at 0.15 m/s through the synthetic room. The test publishes its scans at
+40 Hz, each stamped when published, from the front scanner ('laser', 0.2 m ahead) and, every 3 s in
+turn, from the rear one ('laser_rear', 0.2 m behind, facing back; the .test publishes both
+mountings), and before each scan its wheel odometry (TF odom -> base_link) with a 20 % scale error:
+the wheels drift ahead of the robot by 3 cm a second. A detector that re-anchored its odometry to
+the wheels on a frame change would jump by their accumulated drift (0.09 m at the first change,
+0.45 m at the last); it must restart from base_link's current pose instead. Asserts that it
+answers nearly every scan of every stretch without an interruption, that no output is NaN or
+infinite, that laser_odom never jumps and stays within 0.1 m of the robot, that each answer's
+sensor_pose is its scan's mounting, that each change is warned about once, and that it logged no
+error. About 20 s.
+"""
+import os
+import sys
+import time
+import unittest
+
+import rospy
+import rostest
+from rosgraph_msgs.msg import Log
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'support'))
+from detector_harness import (FRONT_MOUNTING, REAR_MOUNTING, DetectorOutputs, LiveOutputChecks,  # noqa: E402
+                              ScanStream, TransformPublisher, make_scan, scanner_ranges, wait_for)
+
+ROBOT_SPEED = 0.15       # m/s along x
+ROBOT_START_X = -1.5     # m; 18 s later at x = 1.2, the rear scanner clear of the west wall
+WHEEL_SCALE = 1.20       # the wheel odometry's travel over the robot's
+STRETCH = 3.0            # s on one frame before the next change
+SCANNERS = (('laser', FRONT_MOUNTING), ('laser_rear', REAR_MOUNTING)) * 3   # in turn: five changes
+
+
+class DetectorFrameChange(unittest.TestCase, LiveOutputChecks):
+
+    @classmethod
+    def setUpClass(cls):
+        cls.outputs = DetectorOutputs(rospy.get_param('~detector_name', '/moving_obstacle_detector'))
+        cls.wheels = TransformPublisher('odom', 'base_link')
+        cls.scanner = SCANNERS[0]
+        cls.mounting_of = {}   # stamp -> the mounting of the scanner that took the scan
+        cls.stream = ScanStream(cls.scan_at, before_scan=[cls.publish_wheels])
+        if not cls.stream.wait_for_subscriber():
+            raise AssertionError('the detector never subscribed to scan')
+        if not wait_for(lambda: cls.wheels.publisher.get_num_connections() > 0):
+            raise AssertionError("the detector's TF listener never subscribed to /tf")
+        time.sleep(0.5)  # let our own subscriptions connect too
+        cls.start = rospy.Time.now()
+        cls.stretch_starts = []
+        cls.stream.start()
+        for scanner in SCANNERS:
+            cls.stretch_starts.append(rospy.Time.now())
+            cls.scanner = scanner
+            time.sleep(STRETCH)
+        cls.stream.stop()
+        time.sleep(0.5)  # the answers to the last scans
+
+    @classmethod
+    def true_x(cls, stamp):
+        return ROBOT_START_X + ROBOT_SPEED * (stamp - cls.start).to_sec()
+
+    @classmethod
+    def publish_wheels(cls, stamp):
+        cls.wheels.publish(stamp, ROBOT_START_X + WHEEL_SCALE * (cls.true_x(stamp) - ROBOT_START_X))
+
+    @classmethod
+    def scan_at(cls, stamp, _):
+        frame, mounting = cls.scanner
+        cls.mounting_of[stamp] = mounting
+        return make_scan(stamp, frame_id=frame, ranges=scanner_ranges(cls.true_x(stamp), mounting))
+
+    def stamps_of(self, stretch):
+        """The stamps of the scans published during a stretch on one frame (the first few scans of the
+        next frame may fall in it: the frame is read when a scan is built)."""
+        begin = self.stretch_starts[stretch]
+        end = self.stretch_starts[stretch + 1] if stretch + 1 < len(SCANNERS) else None
+        return [stamp for stamp in self.stream.stamps() if stamp >= begin and (end is None or stamp < end)]
+
+    def test_answers_every_stretch(self):
+        for stretch, (frame, _) in enumerate(SCANNERS):
+            self.assert_answered(self.outputs, self.stamps_of(stretch), 'stretch %d on %s' % (stretch, frame))
+
+    def test_outputs_finite(self):
+        self.assert_outputs_finite(self.outputs)
+
+    def test_laser_odom_continuous_and_on_the_robot(self):
+        odometry = self.outputs.odometry_by_stamp()
+        self.assert_odometry_continuous(odometry, ROBOT_SPEED)
+        self.assert_odometry_follows(odometry, self.true_x)
+
+    def test_sensor_pose_is_the_scans_mounting(self):
+        self.assert_sensor_mounted(self.outputs, self.stream.stamps(), self.mounting_of.get)
+
+    def test_each_change_warned_once(self):
+        changes = len(SCANNERS) - 1
+        warned = self.outputs.log_count(Log.WARN, 'scan frame changed to')
+        self.assertEqual(warned, changes)
+        self.assertEqual(self.outputs.errors(), [])
+
+
+def main():
+    rospy.init_node('detector_frame_change')
+    rostest.rosrun('laser_moving_obstacles', 'detector_frame_change', DetectorFrameChange, sys.argv)
+
+
+if __name__ == '__main__':
+    main()
