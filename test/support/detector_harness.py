@@ -281,13 +281,14 @@ def resident_kb(pid):
 
 
 class DetectorDiagnostics(object):
-    """The newest values of a detector's diagnostic status on /diagnostics, by key, and how many
-    updates came."""
+    """The newest values of a detector's diagnostic status on /diagnostics, by key, how many updates
+    came, and (monotonic time, level, message) of each."""
 
     def __init__(self, detector_name):
         self.detector_name = detector_name
         self.values = {}
         self.updates = 0
+        self.statuses = []
         rospy.Subscriber('/diagnostics', DiagnosticArray, self.on_diagnostics, queue_size=20)
 
     def on_diagnostics(self, message):
@@ -295,6 +296,7 @@ class DetectorDiagnostics(object):
             if status.hardware_id == self.detector_name:
                 self.values = {entry.key: entry.value for entry in status.values}
                 self.updates += 1
+                self.statuses.append((time.monotonic(), status.level, status.message))
 
     def count(self, key):
         return int(self.values[key])
