@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <boost/any.hpp>
 #include <exception>
 #include <type_traits>
@@ -20,6 +21,12 @@ double median(std::vector<double> values) {
   std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
   return values[values.size() / 2];
 }
+
+/// s of steady time between two calls of the diagnostics' update without scans.
+constexpr double kDiagnosticsTimerPeriod = 0.5;
+/// The scans are late when none arrived for this many of their intervals, and at least this long.
+constexpr double kStaleScanIntervals = 5.0;
+constexpr double kMinStaleScanSeconds = 1.0;
 
 }  // namespace
 
@@ -60,6 +67,19 @@ Detector::Detector(ros::NodeHandle nh, ros::NodeHandle private_nh, std::string n
   static_scan_publisher_ = nh_.advertise<sensor_msgs::LaserScan>("scan_static", 10);
   markers_publisher_ = nh_.advertise<visualization_msgs::MarkerArray>("markers", 5);
   scan_subscriber_ = nh_.subscribe("scan", 5, &Detector::scanCallback, this);
+  diagnostics_timer_ = nh_.createSteadyTimer(ros::WallDuration(kDiagnosticsTimerPeriod),
+                                             &Detector::diagnosticsTimerCallback, this);
+}
+
+void Detector::diagnosticsTimerCallback(const ros::SteadyTimerEvent& /*event*/) {
+  std::lock_guard<std::mutex> lock(pipeline_mutex_);
+  try {
+    diagnostics_.update();  // publishes once per the updater's period
+  } catch (const std::exception& error) {
+    ROS_ERROR_THROTTLE(5.0, "[%s] diagnostics: %s", name_.c_str(), error.what());
+  } catch (...) {
+    ROS_ERROR_THROTTLE(5.0, "[%s] diagnostics: unknown error", name_.c_str());
+  }
 }
 
 void Detector::reconfigure(DetectorConfig& config, std::uint32_t /*level*/) {
@@ -90,6 +110,7 @@ void Detector::reconfigure(DetectorConfig& config, std::uint32_t /*level*/) {
 
 void Detector::scanCallback(const sensor_msgs::LaserScan::ConstPtr& scan) {
   std::lock_guard<std::mutex> lock(pipeline_mutex_);
+  last_scan_arrival_ = ros::SteadyTime::now();
   try {
     processScan(*scan);
     diagnostics_.update();
@@ -247,8 +268,13 @@ void Detector::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
   const double rate = scan_stamps_.size() >= 2 && scan_stamps_.back() > scan_stamps_.front()
                           ? (scan_stamps_.size() - 1) / (scan_stamps_.back() - scan_stamps_.front())
                           : 0.0;
+  const double since_last_scan = (ros::SteadyTime::now() - last_scan_arrival_).toSec();
   if (scans_ == 0) {
     status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no scan processed yet");
+  } else if (since_last_scan > std::max(kMinStaleScanSeconds, kStaleScanIntervals / std::max(rate, 1e-3))) {
+    char summary[64];
+    std::snprintf(summary, sizeof(summary), "no scan for %.1f s", since_last_scan);
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, summary);
   } else if (fallbacks_ > 0 && last_odometry_status_ != "ok") {
     status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "laser odometry: " + last_odometry_status_);
   } else {

@@ -41,6 +41,8 @@ class Detector {
   void decideTfOwnership(const ros::Time& stamp);
   void publish(const sensor_msgs::LaserScan& scan);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+  /// Publishes the diagnostics while no scan arrives (a missing or stopped scanner is seen).
+  void diagnosticsTimerCallback(const ros::SteadyTimerEvent& event);
   /// dynamic_reconfigure: applies the thresholds of config/Detector.cfg between two scans.
   void reconfigure(DetectorConfig& config, std::uint32_t level);
 
@@ -58,6 +60,7 @@ class Detector {
 
   ros::Publisher obstacles_publisher_, odometry_publisher_, static_scan_publisher_, markers_publisher_;
   ros::Subscriber scan_subscriber_;
+  ros::SteadyTimer diagnostics_timer_;
 
   // Settings
   bool publish_tf_ = true;
@@ -72,6 +75,9 @@ class Detector {
   // TF ownership
   enum class TfOwner { Undecided, Us, Other } tf_owner_ = TfOwner::Undecided;
   ros::Time first_stamp_;
+
+  /// When the last scan arrived (steady clock), for the diagnostics' "no scan for" warning.
+  ros::SteadyTime last_scan_arrival_;
 
   // Statistics for diagnostics
   std::deque<double> processing_ms_;  // last 100 scans
