@@ -39,8 +39,11 @@ const std::vector<TrackedObject>& HiddenObstacles::update(double stamp,
     });
     if (!covered) hidden_.push_back(predicted);
   }
+  // Predicted on their velocity: the objects MOVING by their tracks, not those reported MOVING for
+  // one scan by entering space seen empty, whose tracks have shown no motion.
   for (const TrackedObject& object : objects) {
-    if (object.state == ObstacleState::Moving) next_remembered_.push_back(Remembered{object, stamp});
+    if (object.state == ObstacleState::Moving && object.reason != StateReason::FreeSpaceEntry)
+      next_remembered_.push_back(Remembered{object, stamp});
   }
   remembered_.swap(next_remembered_);
   return hidden_;

@@ -56,6 +56,20 @@ TEST(HiddenObstacles, StaticAndUnknownObjectsThatVanishAreNotReported) {
   EXPECT_TRUE(hidden.update(kScanPeriod, {}, kParams).empty());
 }
 
+TEST(HiddenObstacles, AnObjectMovingOnlyByEnteringSpaceSeenEmptyIsNotReportedHidden) {
+  // Reported MOVING for one scan where the scans saw through, its track showed no motion: there
+  // is nothing to predict it on. The same object MOVING by its displacements is reported hidden.
+  for (const StateReason reason : {StateReason::FreeSpaceEntry, StateReason::Displacement}) {
+    HiddenObstacles hidden;
+    TrackedObject object = trackedObject(3, ObstacleState::Moving, Eigen::Vector2d(2.0, 0.0), Eigen::Vector2d::Zero());
+    object.reason = reason;
+    hidden.update(0.0, {object}, kParams);
+    const std::vector<TrackedObject>& reported = hidden.update(kScanPeriod, {}, kParams);
+    EXPECT_EQ(reported.size(), reason == StateReason::FreeSpaceEntry ? 0u : 1u) << reasonName(reason);
+    for (const TrackedObject& report : reported) EXPECT_EQ(report.reason, StateReason::Hidden);
+  }
+}
+
 TEST(HiddenObstacles, AnObjectSeenAgainIsNotHiddenAndItsMemoryRestartsFromThen) {
   HiddenObstacles hidden;
   const Eigen::Vector2d velocity(1.0, 0.0);

@@ -29,7 +29,9 @@ struct HiddenObstacleParams {
 /// or sees that place empty (nothing hides it there: it went elsewhere). It is not reported while
 /// a MOVING object of the scan lies within `covered_distance` of where it is expected (the same
 /// leg under a new id, or the person's other leg: one report is enough). Its `object` is not an
-/// index into any scan's objects: it has no beams.
+/// index into any scan's objects: it has no beams. An object reported MOVING for one scan by
+/// entering space seen empty (StateReason::FreeSpaceEntry) has no motion of its own to predict
+/// and is not remembered.
 class HiddenObstacles {
  public:
   /// One scan at `stamp` (s), whose objects, with their final states, are `objects`, and which
