@@ -3,7 +3,7 @@
 <launch>
   <arg name="world" default="lab_static_robot_moving_obstacle"
        doc="world YAML path or name of a shipped world (config/worlds)"/>
-  <arg name="preset" default="" doc="scanner preset: utm30lx, urg04lx, lms111, rplidar_a1 (empty: the world's)"/>
+  <arg name="preset" default="" doc="scanner preset: utm30lx, urg04lx, lms111, rplidar_a1, wheelchair_768 (empty: the world's)"/>
   <arg name="seed" default="0" doc="random seed"/>
   <arg name="rate" default="1.0" doc="speed, multiple of real time"/>
   <arg name="duration" default="" doc="seconds of simulated time to run (empty: forever)"/>

@@ -28,6 +28,14 @@ PRESETS = {
         angle_increment=math.radians(0.5), range_min=0.5, range_max=20.0,
         scan_time=0.02, time_increment=0.02 / 720,
         sigma_near=0.012, near_range=0.5, sigma_far=0.012, far_range=20.0),
+    # The scanner of the shared leg_tracker recordings (a wheelchair robot; no datasheet, measured
+    # from its scans): 270 deg in 768 beams (1024 steps per turn), 7.5 Hz, 0.03-11 m; sigma
+    # taken as a Hokuyo's of that class, 10 mm to 5 m, 30 mm at 11 m.
+    'wheelchair_768': ScannerModel(
+        name='wheelchair_768', beams=768, angle_min=math.radians(-135.0),
+        angle_increment=2 * math.pi / 1024, range_min=0.03, range_max=11.0,
+        scan_time=1.0 / 7.5, time_increment=1.0 / 7.5 / 1024,
+        sigma_near=0.010, near_range=5.0, sigma_far=0.030, far_range=11.0),
     # Slamtec RPLIDAR A1 datasheet: 360 deg, <= 1 deg (360 beams at 5.5 Hz), 0.15-12 m; accuracy
     # < 1 % of range (taken as sigma 1 % of range from 3 m to 12 m, 30 mm below 3 m).
     'rplidar_a1': ScannerModel(

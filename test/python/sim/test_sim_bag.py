@@ -127,11 +127,12 @@ def test_ground_truth_obstacles_in_the_bag(world, tmp_path):
 
 def test_command_line_writes_every_shipped_world(tmp_path, capsys):
     from laser_moving_obstacles.sim.cli import main
-    from laser_moving_obstacles.sim.world_file import shipped_worlds
+    from laser_moving_obstacles.sim.world_file import load_world, shipped_worlds
     for name in shipped_worlds():
         path = str(tmp_path / (name + '.bag'))
         assert main(['hokuyo_sim', '--world', name, '--output', path, '--duration', '0.25', '--seed', '1']) == 0
+        scans = int(0.25 / load_world(name).scanner.scan_time + 1e-9)  # 10 at 40 Hz, 1 at 7.5 Hz
         with rosbag.Bag(path) as bag:
-            assert bag.get_message_count('/scan') == 10
+            assert bag.get_message_count('/scan') == scans
     assert main(['hokuyo_sim', '--world', 'no_such_world', '--output', str(tmp_path / 'x.bag')]) == 2
     assert 'no such world file' in capsys.readouterr().err

@@ -17,7 +17,8 @@ static:
 
 # (beams, field of view in deg, scan time in s, range_max in m)
 DATASHEET = {'utm30lx': (1081, 270.0, 0.025, 30.0), 'urg04lx': (683, 682 * 360 / 1024, 0.1, 5.6),
-             'lms111': (541, 270.0, 0.02, 20.0), 'rplidar_a1': (360, 359.0, 1 / 5.5, 12.0)}
+             'lms111': (541, 270.0, 0.02, 20.0), 'rplidar_a1': (360, 359.0, 1 / 5.5, 12.0),
+             'wheelchair_768': (768, 767 * 360 / 1024, 1 / 7.5, 11.0)}
 
 
 @pytest.mark.parametrize('name', sorted(PRESETS))

@@ -25,7 +25,7 @@ def test_every_shipped_world_loads():
     for expected in ('lab_static_robot_static_scene', 'lab_moving_robot_static_scene',
                      'lab_static_robot_moving_obstacle', 'lab_moving_robot_moving_obstacle',
                      'table2_ten_objects', 'corridor_two_people', 'person_near_wall',
-                     'benchmark_50_shapes'):
+                     'benchmark_50_shapes', 'hall_driving_robot_far_walkers'):
         assert expected in names
     for name in names:
         world = load_world(name)
@@ -79,7 +79,7 @@ def test_unknown_material_lists_the_materials():
         static:
           - {type: box, center: [1, 2], size: [1, 1], material: velvet}
         ''')
-    assert 'static[0].material' in message and 'dark, normal, bright, shiny' in message
+    assert 'static[0].material' in message and 'dark, normal, bright, dark_clothing, shiny' in message
 
 
 def test_moving_obstacle_needs_waypoints_and_speeds():
