@@ -22,7 +22,7 @@ MATERIALS = {
     'bright': Material('bright', reflectivity=0.90, sigma_factor=0.8, dropout_probability=0.0005),
     # Dark trousers seen by the wheelchair's scanner: 30-60 % of a walker's beams at 3-8 m read no
     # return, and a round leg's edges, seen obliquely, return less still.
-    'dark_clothing': Material('dark_clothing', reflectivity=0.30, sigma_factor=1.5, dropout_probability=0.4),
+    'dark_clothing': Material('dark_clothing', reflectivity=0.45, sigma_factor=1.5, dropout_probability=0.45),
     'shiny': Material('shiny', reflectivity=0.05, sigma_factor=1.2, dropout_probability=0.05,
                       specular_half_angle=0.26, specular_reflectivity=0.9),
 }

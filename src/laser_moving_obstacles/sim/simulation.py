@@ -20,7 +20,7 @@ class ObjectTruth:
     positions: np.ndarray    # (K, 2) m
     velocities: np.ndarray   # (K, 2) m/s
     moving: np.ndarray       # (K,) bool
-    beams: np.ndarray        # (K,) beams of this scan that hit the object
+    beams: np.ndarray        # (K,) beams of this scan that returned from the object
     displacements: np.ndarray  # (K,) m moved over the last displacement_window seconds
     outlines: list           # (K,) arrays (M, 2) m
     first_seen: np.ndarray   # (K,) s, when the object appeared
@@ -124,7 +124,8 @@ class Simulator:
                 stamp=float(stamp), ranges=ranges, ideal_ranges=ideal[k], robot_pose=robot_poses[k, 0],
                 robot_velocity=velocities[k], sensor_pose=sensor_poses[k, 0], mount_pose=mounts[k],
                 odom_pose=odom_pose, odom_velocity=self.odometry.velocity.copy(),
-                objects=self._truth(k, count, states, outlines, present[k], hits.objects[k])))
+                objects=self._truth(k, count, states, outlines, present[k],
+                                    np.where(np.isfinite(ranges), hits.objects[k], -1))))
         return frames
 
     def _odometry_step(self, stamp, travelled, heading):
@@ -141,7 +142,8 @@ class Simulator:
     def _truth(self, k, count, states, outlines, present, hit_objects):
         """ObjectTruth of scan k of a batch of count scans; states and outlines: each moving
         obstacle's PathState and outlines at the first beams, the last beams and
-        displacement_window before the stamps."""
+        displacement_window before the stamps; hit_objects: per beam, the object it returned
+        from (-1: none, or no return: beyond the detection range, or dropped)."""
         moving = self.world.moving_objects
         static_count = len(self._static_ids)
         beams = np.bincount(hit_objects[hit_objects >= 0], minlength=static_count + len(moving))

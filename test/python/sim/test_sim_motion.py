@@ -1,5 +1,6 @@
 """Motion of the robot and the obstacles, wheel odometry, and the ground truth of a run."""
 import math
+import textwrap
 
 import numpy as np
 import pytest
@@ -156,12 +157,33 @@ def test_wheel_noise_grows_with_the_square_root_of_distance():
     assert abs(finals.mean() - 1.0) < 5 * expected / math.sqrt(400)
 
 
-def test_beam_counts_in_the_ground_truth_add_up_to_the_hits():
+def test_beam_counts_in_the_ground_truth_add_up_to_the_returns():
     world = load_world('table2_ten_objects')
     frame = Simulator(world, seed=3).step(0.0)
-    assert frame.objects.beams.sum() == np.count_nonzero(np.isfinite(frame.ideal_ranges))
+    returned = np.isfinite(frame.ranges) & np.isfinite(frame.ideal_ranges)
+    assert frame.objects.beams.sum() == np.count_nonzero(returned)
     assert np.all(frame.objects.beams > 0)       # all ten objects are visible from the origin
     assert not frame.objects.moving.any()
+
+
+def test_a_person_beyond_the_detection_range_is_not_visible():
+    # A URG-04LX sees 5.6 m: rays reach the person 8 m away, no return comes back from it.
+    world = parse_world(textwrap.dedent('''\
+        scanner: {preset: urg04lx}
+        robot: {start: {x: 0.0, y: 0.0, yaw: 0.0}}
+        static:
+          - {type: wall, points: [[-1, -3], [-1, 3]]}
+        moving:
+          - type: person
+            material: bright
+            waypoints:
+              - {x: 8.0, y: 0.0}
+              - {x: 3.0, y: 0.0, speed: 1.0}
+        '''), 'far.yaml')
+    simulator = Simulator(world, seed=1)
+    far, near = simulator.step(0.0), simulator.step(4.5)
+    assert far.objects.beams[-1] == 0
+    assert near.objects.beams[-1] > 0
 
 
 def test_loose_mount_jitters_the_true_sensor_pose_only():
