@@ -4,7 +4,7 @@ import math
 import os
 import sys
 
-from laser_moving_obstacles.tool_errors import ArgumentParser
+from laser_moving_obstacles.tool_errors import ArgumentParser, report_failure
 
 from .ros_messages import FrameNames
 from .scanner import SCANNER_FIELDS
@@ -106,8 +106,7 @@ def main(argv=None):
     try:
         world = load_world(args.world, args.preset, dict(args.scanner_param))
     except WorldFileError as error:
-        print('hokuyo_sim: %s' % error, file=sys.stderr)
-        return 2
+        return report_failure('hokuyo_sim', error)
     for collision in moving_obstacle_collisions(world):
         print('hokuyo_sim: warning: %s: the scan shows them merged' % describe_collision(collision),
               file=sys.stderr)

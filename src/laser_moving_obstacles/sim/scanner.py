@@ -2,7 +2,7 @@
 from dataclasses import dataclass, fields, replace
 import numpy as np
 
-from laser_moving_obstacles.limits import MAX_BEAMS
+from laser_moving_obstacles.limits import MAX_BEAMS, MAX_RANGE, MAX_SCAN_TIME, MIN_SCAN_TIME
 
 
 @dataclass(frozen=True)
@@ -57,8 +57,9 @@ SCANNER_FIELDS = tuple(f.name for f in fields(ScannerModel))
 
 def scanner_problem(scanner):
     """What makes `scanner` unusable, or None: a field that is not a finite number, a beam count
-    outside 1-MAX_BEAMS, a zero angle increment, ranges that are not 0 <= range_min < range_max, or
-    a scan time that is not positive."""
+    outside 1-MAX_BEAMS, a zero angle increment, a first beam or an increment beyond a turn, ranges
+    that are not 0 <= range_min < range_max <= MAX_RANGE, a scan time outside MIN_SCAN_TIME to
+    MAX_SCAN_TIME, or a sweep longer than the scan time. (A LaserScan carries them as float32.)"""
     for field in fields(scanner):
         value = getattr(scanner, field.name)
         if field.name != 'name' and not np.isfinite(value):
@@ -67,8 +68,15 @@ def scanner_problem(scanner):
         return 'beams: %r is not 1-%d' % (scanner.beams, MAX_BEAMS)
     if scanner.angle_increment == 0.0:
         return 'angle_increment: must not be 0'
-    if not 0.0 <= scanner.range_min < scanner.range_max:
-        return 'range_min %r and range_max %r: need 0 <= range_min < range_max' % (scanner.range_min, scanner.range_max)
-    if scanner.scan_time <= 0.0:
-        return 'scan_time: must be positive, got %r' % scanner.scan_time
+    if abs(scanner.angle_min) > 2 * np.pi or abs(scanner.angle_increment) > 2 * np.pi:
+        return 'angle_min %r and angle_increment %r: each must be within a turn (2 pi rad)' % (
+            scanner.angle_min, scanner.angle_increment)
+    if not 0.0 <= scanner.range_min < scanner.range_max <= MAX_RANGE:
+        return 'range_min %r and range_max %r: need 0 <= range_min < range_max <= %g m' % (
+            scanner.range_min, scanner.range_max, MAX_RANGE)
+    if not MIN_SCAN_TIME <= scanner.scan_time <= MAX_SCAN_TIME:
+        return 'scan_time: must be %g to %g s, got %r' % (MIN_SCAN_TIME, MAX_SCAN_TIME, scanner.scan_time)
+    if abs(scanner.time_increment) * (scanner.beams - 1) > scanner.scan_time:
+        return 'time_increment %r: the sweep of %d beams takes longer than scan_time %r' % (
+            scanner.time_increment, scanner.beams, scanner.scan_time)
     return None

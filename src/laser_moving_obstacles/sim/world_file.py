@@ -16,6 +16,10 @@ from .shapes import box_corners, box_segments, leg_circles, polyline_segments
 from .waypoint_path import WaypointPath
 from .world import MovingObject, OdometryErrors, SensorMount, StaticObject, World
 
+MAX_MAGNITUDE = 1e6  # of every number (SI units): a world within 1000 km; beyond, its squares overflow
+MIN_POSITIVE = 1e-6  # of a positive size, speed, rate or time: smaller ones overflow what they divide
+MAX_DURATION = 3600.0  # s, an hour: its scans are sampled at once (at 40 Hz a 0.6 GB bag)
+MAX_ID = 2 ** 32 - 1  # the ground truth's messages carry ids as uint32
 WORLDS_DIRECTORY = os.path.normpath(os.path.join(os.path.dirname(__file__), '..', '..', '..',
                                                  'config', 'worlds'))
 
@@ -67,21 +71,27 @@ class _Node:
     def has(self, key):
         return key in self.mapping
 
-    def number(self, key, default=None, minimum=None, positive=False, unit=''):
+    def number(self, key, default=None, minimum=None, positive=False, unit='', maximum=None, infinite=False):
+        """The finite number under key (.inf too if infinite), within the bounds: by default
+        +-MAX_MAGNITUDE, a positive one at least MIN_POSITIVE."""
         if key not in self.mapping:
             if default is None:
                 self.fail(key, 'missing (a number%s)' % (', ' + unit if unit else ''))
             return default
-        value = self.mapping[key]
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-            if value == math.inf and minimum is not None:
+        value = _finite_float(self.mapping[key])
+        if value is None:
+            if infinite and self.mapping[key] == math.inf:
                 return math.inf
-            self.fail(key, 'must be a number%s, got %r' % (' (' + unit + ')' if unit else '', value))
-        if positive and value <= 0:
-            self.fail(key, 'must be positive, got %r' % value)
-        if minimum is not None and value < minimum:
-            self.fail(key, 'must be at least %g, got %r' % (minimum, value))
-        return float(value)
+            self.fail(key, 'must be a number%s, got %r' % (' (' + unit + ')' if unit else '', self.mapping[key]))
+        if positive and value < MIN_POSITIVE:
+            self.fail(key, 'must be positive (at least %g), got %r' % (MIN_POSITIVE, value))
+        low = -MAX_MAGNITUDE if minimum is None else minimum
+        high = MAX_MAGNITUDE if maximum is None else maximum
+        if value < low:
+            self.fail(key, 'must be at least %.15g, got %r' % (low, value))
+        if value > high:
+            self.fail(key, 'must be at most %.15g, got %r' % (high, value))
+        return value
 
     def boolean(self, key, default):
         value = self.mapping.get(key, default)
@@ -106,7 +116,7 @@ class _Node:
             return np.array(default, dtype=float)
         value = self.mapping.get(key)
         if not _is_point(value):
-            self.fail(key, 'must be a point [x, y] in m, got %r' % (value,))
+            self.fail(key, 'must be a point [x, y] in m (within %g), got %r' % (MAX_MAGNITUDE, value))
         return np.array(value, dtype=float)
 
     def size(self, key, default=None):
@@ -118,7 +128,7 @@ class _Node:
     def points(self, key, minimum):
         value = self.mapping.get(key)
         if not isinstance(value, list) or len(value) < minimum or not all(_is_point(p) for p in value):
-            self.fail(key, 'must be a list of at least %d points [x, y] (m)' % minimum)
+            self.fail(key, 'must be a list of at least %d points [x, y] (m, within %g)' % (minimum, MAX_MAGNITUDE))
         return np.array(value, dtype=float)
 
     def child(self, key, allowed, required=False):
@@ -149,10 +159,21 @@ class _Node:
         return nodes
 
 
+def _finite_float(value):
+    """value as a float if it is a finite number (not a boolean, not an integer beyond a
+    float's range), else None."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return None
+    try:
+        value = float(value)
+    except OverflowError:
+        return None
+    return value if math.isfinite(value) else None
+
+
 def _is_point(value):
-    return (isinstance(value, list) and len(value) == 2
-            and all(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
-                    for v in value))
+    return isinstance(value, list) and len(value) == 2 and all(
+        _finite_float(v) is not None and abs(v) <= MAX_MAGNITUDE for v in value)
 
 
 _TOP_KEYS = {'extends', 'name', 'description', 'duration', 'scanner', 'robot', 'odometry', 'static', 'moving'}
@@ -210,7 +231,7 @@ def _path(node):
             'speed': point.number('speed', positive=True, unit='m/s') if i > 0 else point.number('speed', 1.0, positive=True),
             'wait': point.number('wait', 0.0, minimum=0.0, unit='s')})
     appear = node.number('appear', 0.0, minimum=0.0, unit='s')
-    leave = node.number('leave', math.inf, minimum=0.0, unit='s')
+    leave = node.number('leave', math.inf, minimum=0.0, unit='s', infinite=True)
     if leave <= appear:
         node.fail('leave', 'must be later than appear (%g s)' % appear)
     loop = node.boolean('loop', False)
@@ -288,10 +309,14 @@ def _robot(root):
 def _odometry(root):
     node = root.child('odometry', {'track', 'wheel_radius_error_left', 'wheel_radius_error_right',
                                    'track_error', 'wheel_noise'})
+    track_error = node.number('track_error', 0.0)
+    if track_error <= -1.0:
+        node.fail('track_error', 'must be above -1 (the assumed track is track * (1 + track_error)), got %r'
+                  % track_error)
     return OdometryErrors(track=node.number('track', 0.4, positive=True, unit='m'),
                           wheel_radius_error_left=node.number('wheel_radius_error_left', 0.0),
                           wheel_radius_error_right=node.number('wheel_radius_error_right', 0.0),
-                          track_error=node.number('track_error', 0.0),
+                          track_error=track_error,
                           wheel_noise=node.number('wheel_noise', 0.0, minimum=0.0, unit='m/sqrt(m)'))
 
 
@@ -307,8 +332,7 @@ def _extended(root, source):
         root.fail('extends', str(error))
     if os.path.abspath(base_path) == os.path.abspath(source):
         root.fail('extends', 'a world cannot extend itself')
-    with open(base_path) as handle:
-        base_text = handle.read()
+    base_text = _read_text(base_path)
     parse_world(base_text, base_path)
     base = load_located_yaml(base_text)
     if 'extends' in base:
@@ -334,6 +358,9 @@ def parse_world(text, source='<world>', preset=None, scanner_parameters=None):
     """A World from world-file text. preset and scanner_parameters override the file's scanner."""
     try:
         data = load_located_yaml(text)
+    except yaml.reader.ReaderError as error:
+        raise WorldFileError('%s:%d: not valid YAML: character #x%04x: %s' % (
+            source, text.count('\n', 0, error.position) + 1, error.character, error.reason))
     except yaml.YAMLError as error:
         mark = getattr(error, 'problem_mark', None)
         line = mark.line + 1 if mark is not None else 0
@@ -347,12 +374,12 @@ def parse_world(text, source='<world>', preset=None, scanner_parameters=None):
     ids_seen = {}
     static_nodes = root.items('static', set().union(*_STATIC_KEYS.values()))
     moving_nodes = root.items('moving', set().union(*_MOVING_KEYS.values()))
-    explicit = {int(n.number('id')) for n in static_nodes + moving_nodes if n.has('id')}
+    explicit = {int(n.number('id', maximum=MAX_ID)) for n in static_nodes + moving_nodes if n.has('id')}
     next_id = [1]
 
     def object_id(node):
         if node.has('id'):
-            value = node.number('id', minimum=0)
+            value = node.number('id', minimum=0, maximum=MAX_ID)
             if value != int(value):
                 node.fail('id', 'must be a whole number')
             value = int(value)
@@ -369,7 +396,7 @@ def parse_world(text, source='<world>', preset=None, scanner_parameters=None):
     moving_objects = [_moving_object(n, object_id(n)) for n in moving_nodes]
     name = root.text('name', os.path.splitext(os.path.basename(source))[0])
     return World(name=name, description=root.text('description', ''),
-                 duration=root.number('duration', 30.0, positive=True, unit='s'),
+                 duration=root.number('duration', 30.0, positive=True, unit='s', maximum=MAX_DURATION),
                  scanner=scanner, mount=mount, motion_during_sweep=motion_during_sweep,
                  robot=_robot(root), odometry=_odometry(root), static_objects=static_objects,
                  moving_objects=moving_objects, source=source)
@@ -394,9 +421,8 @@ def resolve_world_path(world):
                          % (world, ', '.join(shipped_worlds()) or 'none'))
 
 
-def load_world(world, preset=None, scanner_parameters=None):
-    """A World from a file path or a shipped world's name."""
-    path = resolve_world_path(world)
+def _read_text(path):
+    """The text of a world file (UTF-8, no NUL), or WorldFileError."""
     try:
         with open(path, encoding='utf-8') as handle:
             text = handle.read()
@@ -406,4 +432,10 @@ def load_world(world, preset=None, scanner_parameters=None):
         raise WorldFileError('%s: %s' % (path, error.strerror or error))
     if '\0' in text:
         raise WorldFileError('%s: not a text file (binary, or not UTF-8)' % path)
-    return parse_world(text, path, preset, scanner_parameters)
+    return text
+
+
+def load_world(world, preset=None, scanner_parameters=None):
+    """A World from a file path or a shipped world's name."""
+    path = resolve_world_path(world)
+    return parse_world(_read_text(path), path, preset, scanner_parameters)

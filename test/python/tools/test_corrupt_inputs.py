@@ -1,17 +1,12 @@
 """Every tool fails the same way on bad input: one line ``TOOL: FILE...: what is wrong`` on
 stderr, exit status 2, no traceback, and no output file left behind looking complete."""
 import os
-import pathlib
 import subprocess
-import sys
 
 import pytest
 
-from laser_moving_obstacles.experiments.pipeline_runs import find_process_bag
+from tool_runs import REAL, assert_standard_failure, tool_command
 
-REPOSITORY = pathlib.Path(__file__).resolve().parents[3]
-TOOLS = REPOSITORY / 'scripts' / 'tools'
-REAL = pathlib.Path(os.environ.get('LMO_SHARED', REPOSITORY.parent / 'shared')) / 'data' / 'real'
 A_BAG = REAL / 'urg_moving_sensor_scan_tools_demo.bag'
 
 
@@ -46,10 +41,6 @@ def corrupt_files(folder):
     return paths
 
 
-def tool(name):
-    return [str(find_process_bag())] if name == 'process_bag' else [sys.executable, str(TOOLS / name)]
-
-
 # (tool, arguments with {file} for the bad input and {out} for an output path, bad input)
 CASES = [('process_bag', ['--input', '{file}', '--output', '{out}'], bad)
          for bad in ('empty.bag', 'text.bag', 'garbage.bag', 'truncated.bag')]
@@ -69,7 +60,9 @@ CASES += [('hokuyo_sim', ['--world', '{file}', '--output', '{out}', '--duration'
           for bad in ('utf16.yaml', 'binary.yaml', 'empty.bag')]
 CASES += [('hokuyo_sim', ['--world', 'corridor_two_people', '--output', '{out}', '--duration', '0.5'] + extra, None)
           for extra in (['--time-origin=-5'], ['--time-origin=5e9'], ['--time-origin=nan'],
-                        ['--scanner-param', 'angle_increment=nan'], ['--scanner-param', 'beams=1e9'])]
+                        ['--scanner-param', 'angle_increment=nan'], ['--scanner-param', 'beams=1e9'],
+                        ['--scanner-param', 'range_max=1e300'], ['--scanner-param', 'angle_min=1e300'],
+                        ['--scanner-param', 'time_increment=1e300'], ['--scanner-param', 'scan_time=1e-9'])]
 
 
 @pytest.mark.parametrize('name, arguments, bad', CASES, ids=lambda value: str(value)[:40])
@@ -78,15 +71,8 @@ def test_a_bad_input_gives_one_line_naming_it_and_exit_status_2(tmp_path, name, 
     path = str(files[bad]) if bad else ''
     out = tmp_path / 'out' / 'result.bag' if name != 'evaluate' else tmp_path / 'out'
     out.parent.mkdir(parents=True, exist_ok=True)
-    command = tool(name) + [a.replace('{file}', path).replace('{out}', str(out)) for a in arguments]
+    command = tool_command(name) + [a.replace('{file}', path).replace('{out}', str(out)) for a in arguments]
     completed = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=120,
                                env=dict(os.environ, PYTHONWARNINGS='ignore'))
-    error = completed.stderr.decode('utf-8', 'replace').strip()
-    assert completed.returncode == 2, (command, completed.returncode, error)
-    assert 'Traceback' not in error and 'MRPT exception' not in error, error
-    lines = [line for line in error.splitlines() if line.strip()]
-    assert len(lines) == 1, error
-    assert lines[0].startswith(name + ': '), error
-    if bad:
-        assert bad in lines[0], error
+    assert_standard_failure(name, completed.returncode, completed.stderr.decode('utf-8', 'replace'), bad, command)
     assert not out.exists() or (out.is_dir() and not any(out.iterdir())), 'output left: %s' % out

@@ -2,8 +2,6 @@
 allocating gigabytes (it caps its memory at what it has loaded plus a budget for the file), and
 where MRPT's deserializer crashes on a corrupt entry the reader keeps what came before."""
 import gzip
-import os
-import pathlib
 import random
 import resource
 import subprocess
@@ -11,24 +9,24 @@ import subprocess
 from laser_moving_obstacles.datasets.errors import DatasetError
 from laser_moving_obstacles.datasets.rawlog import find_helper, read_rawlog
 
-REPOSITORY = pathlib.Path(__file__).resolve().parents[3]
-RAWLOG = (pathlib.Path(os.environ.get('LMO_SHARED', REPOSITORY.parent / 'shared')) / 'data' / 'real'
-          / 'uwb_ro-localization_demo.rawlog')
+from file_mutations import overwrite_bytes
+from tool_runs import REAL
+
+RAWLOG = REAL / 'uwb_ro-localization_demo.rawlog'
 MUTANTS = 120
+SEED = 7
 MAX_RESIDENT_KB = 600 * 1024  # the clean file needs about 100 MB; unlimited, one mutant took 773 MB
 
 
 def test_mutated_rawlogs_end_with_an_error_line_within_bounded_memory(tmp_path):
     data = gzip.decompress(RAWLOG.read_bytes())
-    random.seed(7)
+    rng = random.Random(SEED)
     helper = find_helper()
     crashed = 0
     for k in range(MUTANTS):
-        mutated = bytearray(data)
-        for _ in range(random.randint(1, 8)):
-            mutated[random.randrange(len(mutated))] = random.randrange(256)
+        mutated, _ = overwrite_bytes(rng, data)
         path = tmp_path / ('mutant%03d.rawlog' % k)
-        path.write_bytes(gzip.compress(bytes(mutated)))
+        path.write_bytes(gzip.compress(mutated))
         completed = subprocess.run([helper, str(path)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=60)
         lines = completed.stdout.decode('utf-8', 'replace').rstrip().splitlines()
         if completed.returncode >= 0:
