@@ -2,9 +2,11 @@
 
 #include <mrpt/containers/yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <cstring>
@@ -14,7 +16,11 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <type_traits>
+#include <utility>
+
+#include <unistd.h>
 
 #include "laser_moving_obstacles/core/error_message.h"
 
@@ -69,6 +75,91 @@ bool isUtf8Text(const std::string& text) {
   return true;
 }
 
+constexpr std::size_t kMaxNesting = 64;  ///< a parameter file is flat: a map of names to single values
+
+/// An upper bound of the nesting depth of a YAML text: the flow collections ([ or {) open at once
+/// plus the column where a line's content starts after its indentation and "- " or "? "
+/// indicators (a block collection nests deeper only further right). MRPT's parser recurses once
+/// per level: 30 000 of them overflow the stack.
+std::size_t nestingBound(const std::string& text) {
+  std::size_t bound = 0;
+  long open = 0;
+  std::istringstream stream(text);
+  std::string line;
+  while (std::getline(stream, line)) {
+    const std::size_t column = line.find_first_not_of(" -?");
+    if (column == std::string::npos || line[column] == '#') continue;
+    for (const char c : line) {
+      open += (c == '[' || c == '{') - (c == ']' || c == '}');
+      bound = std::max(bound, column + static_cast<std::size_t>(std::max(open, 0L)));
+    }
+  }
+  return bound;
+}
+
+/// Sends what is written to stderr (file descriptor 2) to a temporary file while it lives.
+/// libfyaml, under MRPT's YAML parser, prints its syntax errors there and MRPT keeps the
+/// document up to the error as if it were whole.
+class StderrCapture {
+ public:
+  StderrCapture() : file_(std::tmpfile()), saved_(dup(2)) {
+    std::fflush(stderr);
+    if (file_ && saved_ >= 0) dup2(fileno(file_), 2);
+  }
+  ~StderrCapture() {
+    restore();
+    if (file_) std::fclose(file_);
+  }
+  /// What was written, stderr restored.
+  std::string text() {
+    restore();
+    std::string written;
+    if (!file_) return written;
+    std::rewind(file_);
+    for (int c; (c = std::fgetc(file_)) != EOF;) written.push_back(static_cast<char>(c));
+    return written;
+  }
+
+ private:
+  void restore() {
+    if (saved_ < 0) return;
+    std::fflush(stderr);
+    dup2(saved_, 2);
+    close(saved_);
+    saved_ = -1;
+  }
+  std::FILE* file_;
+  int saved_;
+};
+
+/// The line and message of libfyaml's first diagnostic, "<memory-@0x..>:LINE:COLUMN: error: WHAT".
+std::pair<int, std::string> firstDiagnostic(const std::string& diagnostics) {
+  const std::string first = diagnostics.substr(0, diagnostics.find('\n'));
+  const std::size_t place = first.find(">:");
+  const std::size_t what = first.find(": error: ");
+  const int line = place == std::string::npos ? 0 : std::atoi(first.c_str() + place + 2);
+  return {line, what == std::string::npos ? trimmed(first) : trimmed(first.substr(what + 9))};
+}
+
+/// Parses `text` into `document`; returns what is wrong with it (empty if nothing) and sets `line`
+/// to where, if known.
+std::string parseYaml(const std::string& text, mrpt::containers::yaml& document, int& line) {
+  if (nestingBound(text) > kMaxNesting)
+    return "nested more than " + std::to_string(kMaxNesting) + " levels deep (parameters are a flat map)";
+  StderrCapture capture;
+  std::string problem;
+  try {
+    document = mrpt::containers::yaml::FromText(text);
+  } catch (const std::exception& error) {
+    problem = conciseErrorMessage(error.what());
+  }
+  const std::string diagnostics = capture.text();
+  if (diagnostics.empty()) return problem;
+  std::string what;
+  std::tie(line, what) = firstDiagnostic(diagnostics);
+  return "not valid YAML: " + what;
+}
+
 /// Reads `text` into `field`, or says what is wrong with it.
 template <typename Field>
 std::string parseValue(const std::string& text, Field& field) {
@@ -119,8 +210,14 @@ ParamsFileResult loadDetectorParamsFile(const std::string& path, DetectorParams&
     fail(0, "not a text file (binary, or not UTF-8)");
     return result;
   }
+  mrpt::containers::yaml document;
+  int problem_line = 0;
+  const std::string problem = parseYaml(text, document, problem_line);
+  if (!problem.empty()) {
+    fail(problem_line, problem);
+    return result;
+  }
   try {
-    const mrpt::containers::yaml document = mrpt::containers::yaml::FromText(text);
     if (!document.isMap()) {
       fail(0, "not a map of parameter names to values");
       return result;

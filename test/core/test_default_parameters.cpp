@@ -69,6 +69,9 @@ TEST(DefaultParameters, AValueOfTheWrongKindIsRefusedWithItsLineAndName) {
       {"min_range: 0.1\nmin_range: 0.2\n", ":2: min_range is set twice (first on line 1)"},
       {std::string("min_range: 0.1\0\n", 16), "not a text file"},
       {"- 1\n- 2\n", "not a map of parameter names to values"},
+      // MRPT's parser recursed into a stack overflow, and read a file up to a syntax error as if whole.
+      {"min_range: " + std::string(40000, '[') + std::string(40000, ']') + "\n", "nested more than 64 levels deep"},
+      {"min_range: 0.1\nmax_gap_beams: [3\nmin_object_beams: 2\n", ":4: not valid YAML: flow sequence without"},
   };
   for (const auto& [text, expected] : cases) {
     const std::string error = errorOf(text, params);

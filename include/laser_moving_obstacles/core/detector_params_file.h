@@ -15,6 +15,8 @@ struct ParamsFileResult {
 
 /// Overrides `params` with the values of a YAML file of `name: value` lines (the format of
 /// config/default.yaml). Keys that forEachParameter() does not know are returned, not applied.
+/// While MRPT parses the file, stderr (file descriptor 2) goes to a temporary file, to read
+/// libfyaml's syntax errors: what other threads write there meanwhile is lost.
 ParamsFileResult loadDetectorParamsFile(const std::string& path, DetectorParams& params);
 
 }  // namespace laser_moving_obstacles
