@@ -24,7 +24,7 @@ import math
 
 import numpy as np
 
-from laser_moving_obstacles.limits import MAX_BEAMS
+from laser_moving_obstacles.limits import MAX_BEAMS, MAX_RANGE
 
 from .errors import DatasetError, SkippedRecord
 from .records import LaserLog, LaserScanRecord, PoseRecord, relative
@@ -36,6 +36,13 @@ _LASER_SIDES = {
     'FLASER': dict(name='front', topic='scan', frame_id='laser', yaw=0.0),
     'RLASER': dict(name='rear', topic='scan_rear', frame_id='rear_laser', yaw=math.pi),
 }
+
+
+# The PARAMs the laser lines read, each a number within (low, high] (deg or m); any other PARAM
+# is kept as text, unread.
+_NUMBER_PARAMS = {pattern % side: bounds for side in ('front', 'rear') for pattern, bounds in (
+    ('laser_%s_laser_fov', (0.0, 360.0)), ('laser_%s_laser_resolution', (0.0, 360.0)),
+    ('robot_%s_laser_max', (0.0, MAX_RANGE)), ('robot_%slaser_offset', (-MAX_RANGE, MAX_RANGE)))}
 
 
 class _LineError(ValueError):
@@ -76,7 +83,8 @@ def _timestamp(tail, keyword):
 
 
 def _ranges_array(values, max_range):
-    ranges = np.asarray(values, dtype=np.float32)
+    with np.errstate(over='ignore'):  # a range beyond float32's is +inf, beyond any maximum range
+        ranges = np.asarray(values, dtype=np.float32)
     ranges = np.where(ranges >= max_range, np.float32(np.inf), ranges)
     return np.where(ranges <= 0.0, np.float32(np.nan), ranges).astype(np.float32)
 
@@ -88,9 +96,6 @@ class CarmenReader:
         self.path = str(path)
         self.params = {}
         self.log = LaserLog(path=self.path, format='carmen')
-
-    def _param(self, name, default):
-        return float(self.params.get(name, default))
 
     def _flaser(self, keyword, fields):
         side = _LASER_SIDES[keyword]
@@ -107,11 +112,11 @@ class CarmenReader:
         poses = _finite_floats(fields[1 + count:expected], keyword + ' poses')
         stamp = _timestamp(fields[expected:], keyword)
         prefix = 'laser_%s_laser_' % side['name']
-        fov = math.radians(self._param(prefix + 'fov', DEFAULT_FIELD_OF_VIEW_DEG))
+        fov = math.radians(self.params.get(prefix + 'fov', DEFAULT_FIELD_OF_VIEW_DEG))
         resolution = self.params.get(prefix + 'resolution')
-        increment = math.radians(float(resolution)) if resolution is not None else fov / (count - 1)
-        max_range = self._param('robot_%s_laser_max' % side['name'], DEFAULT_MAX_RANGE)
-        offset = (self._param('robot_%slaser_offset' % side['name'], 0.0), 0.0, side['yaw'])
+        increment = math.radians(resolution) if resolution is not None else fov / (count - 1)
+        max_range = self.params.get('robot_%s_laser_max' % side['name'], DEFAULT_MAX_RANGE)
+        offset = (self.params.get('robot_%slaser_offset' % side['name'], 0.0), 0.0, side['yaw'])
         self.log.scans.append(LaserScanRecord(
             stamp=stamp, ranges=_ranges_array(ranges, max_range),
             angle_min=-0.5 * increment * (count - 1), angle_increment=increment, range_min=0.0,
@@ -124,6 +129,11 @@ class CarmenReader:
             raise _LineError('%s: %d fields, need at least 8 before the ranges' % (keyword, len(fields)))
         header = _finite_floats(fields[:7], keyword + ' header')
         start_angle, fov, resolution, max_range = header[1:5]
+        if max(abs(start_angle), abs(fov), abs(resolution)) > 2.0 * math.pi:
+            raise _LineError('%s: start angle, field of view and resolution must be within a turn (2 pi rad)'
+                             % keyword)
+        if not 0.0 < max_range <= MAX_RANGE:
+            raise _LineError('%s: maximum range %r m is not in (0, %g]' % (keyword, max_range, MAX_RANGE))
         count = _count(fields[7], keyword + ' beam count')
         if count < 2:
             raise _LineError('%s: beam count %d, need at least 2' % (keyword, count))
@@ -163,7 +173,13 @@ class CarmenReader:
         self.log.reference.append(PoseRecord(_timestamp(fields[6:], keyword), *poses[:3]))
 
     def _parameter(self, keyword, fields):
-        if len(fields) >= 2:
+        if len(fields) >= 2 and fields[0] in _NUMBER_PARAMS:
+            value = _finite_floats(fields[1:2], 'PARAM ' + fields[0])[0]
+            low, high = _NUMBER_PARAMS[fields[0]]
+            if not low < value <= high:
+                raise _LineError('PARAM %s: %r is not in (%g, %g]' % (fields[0], fields[1], low, high))
+            self.params[fields[0]] = value
+        elif len(fields) >= 2:
             self.params[fields[0]] = fields[1]
 
     _HANDLERS = {'FLASER': _flaser, 'RLASER': _flaser, 'ROBOTLASER1': _robotlaser,
