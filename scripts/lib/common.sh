@@ -22,7 +22,7 @@ LMO_DEBIAN_PACKAGES=(
   libvisualization-msgs-dev libdiagnostic-updater-dev libdynamic-reconfigure-config-init-mutex-dev
   python3-dynamic-reconfigure librosbag-dev python3-rospy python3-rosbag python3-roslaunch
   python3-rostest python3-rosunit python3-sensor-msgs python3-nav-msgs python3-geometry-msgs
-  python3-visualization-msgs python3-tf2-ros python3-rosgraph-msgs python3-tf2-msgs python3-diagnostic-msgs libgtest-dev
+  python3-visualization-msgs python3-tf2-ros python3-rosgraph-msgs python3-tf2-msgs python3-diagnostic-msgs python3-rosnode python3-rosgraph libgtest-dev
   libmrpt-slam-dev libmrpt-maps-dev libmrpt-obs-dev libmrpt-ros1bridge-dev libnanoflann-dev libeigen3-dev
   python3-numpy python3-scipy python3-matplotlib python3-yaml python3-pytest
   libbenchmark-dev python3-setuptools python3-rospkg rosbash rviz cmake g++ make

@@ -74,7 +74,7 @@ Detector::Detector(ros::NodeHandle nh, ros::NodeHandle private_nh, std::string n
 void Detector::diagnosticsTimerCallback(const ros::SteadyTimerEvent& /*event*/) {
   std::lock_guard<std::mutex> lock(pipeline_mutex_);
   try {
-    diagnostics_.update();  // publishes once per the updater's period
+    diagnostics_.update();  // publishes once per the updater's period, the only place it is called
   } catch (const std::exception& error) {
     ROS_ERROR_THROTTLE(5.0, "[%s] diagnostics: %s", name_.c_str(), error.what());
   } catch (...) {
@@ -113,7 +113,6 @@ void Detector::scanCallback(const sensor_msgs::LaserScan::ConstPtr& scan) {
   last_scan_arrival_ = ros::SteadyTime::now();
   try {
     processScan(*scan);
-    diagnostics_.update();
   } catch (const std::exception& error) {
     ++skipped_;
     ROS_ERROR_THROTTLE(5.0, "[%s] scan at %.3f skipped: %s", name_.c_str(), scan->header.stamp.toSec(),

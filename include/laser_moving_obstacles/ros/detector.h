@@ -41,7 +41,7 @@ class Detector {
   void decideTfOwnership(const ros::Time& stamp);
   void publish(const sensor_msgs::LaserScan& scan);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
-  /// Publishes the diagnostics while no scan arrives (a missing or stopped scanner is seen).
+  /// Publishes the diagnostics on a steady clock, scans or not (a missing or stopped scanner is seen).
   void diagnosticsTimerCallback(const ros::SteadyTimerEvent& event);
   /// dynamic_reconfigure: applies the thresholds of config/Detector.cfg between two scans.
   void reconfigure(DetectorConfig& config, std::uint32_t level);
