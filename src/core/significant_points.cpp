@@ -186,17 +186,13 @@ void SignificantPointFinder::find(const ScanView& scan, const SignificantPointPa
     };
 
     candidates.clear();
+    leg_ends_.reset(points, vertices, count, min_leg_squared);
     for (std::size_t i = 1; i + 1 < count; ++i) {
       const Point2& here = points[vertices[i]];
-      const auto shortLeg = [&](std::size_t vertex) {
-        return (points[vertices[vertex]] - here).squaredNorm() < min_leg_squared;
-      };
-      std::size_t previous = i;
-      while (previous > 0 && shortLeg(previous)) --previous;
-      std::size_t next = i;
-      while (next + 1 < count && shortLeg(next)) ++next;
-      // The walks only stop short at the object's ends.
-      if ((previous == 0 && shortLeg(0)) || (next + 1 == count && shortLeg(next))) {
+      const std::size_t previous = leg_ends_.backward(i);
+      const std::size_t next = leg_ends_.forward(i);
+      // The legs only end short at the object's ends.
+      if ((previous == 0 && leg_ends_.near(0, i)) || (next + 1 == count && leg_ends_.near(next, i))) {
         continue;  // a leg shorter than mLen: not a corner (eq. 9, first case)
       }
       // Each leg's direction is the line fitted to the beams it spans, so that the noise of

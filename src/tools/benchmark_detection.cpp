@@ -132,6 +132,42 @@ void BM_FullPipeline(benchmark::State& state) {
 }
 BENCHMARK(BM_FullPipeline)->Unit(benchmark::kMicrosecond);
 
+/// A full turn of `beams` beams at 10 Hz in a 6 m square room with a person (a 0.2 m circle)
+/// walking across at 1 m/s, 10 mm range noise: how the whole pipeline grows with the beams of a
+/// dense scanner. 20 scans, replayed with increasing stamps.
+void BM_DenseFullPipeline(benchmark::State& state) {
+  lmo::testing_support::SyntheticScanner scanner;
+  scanner.beams = static_cast<std::size_t>(state.range(0));
+  scanner.noise_sigma = 0.01;
+  scanner.geometry.angle_min = static_cast<float>(-M_PI);
+  scanner.geometry.angle_increment = static_cast<float>(2.0 * M_PI / static_cast<double>(scanner.beams));
+  using lmo::testing_support::Shape;
+  constexpr double kDenseRate = 10.0;
+  std::vector<std::vector<float>> scans;
+  for (int scan = 0; scan < 20; ++scan) {
+    scanner.seed = static_cast<unsigned>(scan + 1);
+    scans.push_back(scanner.scan({Shape::segment({-3.0, -3.0}, {3.0, -3.0}), Shape::segment({3.0, -3.0}, {3.0, 3.0}),
+                                  Shape::segment({3.0, 3.0}, {-3.0, 3.0}), Shape::segment({-3.0, 3.0}, {-3.0, -3.0}),
+                                  Shape::circle({-2.0 + scan / kDenseRate, 1.0}, 0.2)}));
+  }
+  lmo::ScanPerception perception;
+  lmo::MotionDetector detector;
+  std::size_t k = 0;
+  StageSums stages;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto& features = perception.process(lmo::ScanView(scans[k % scans.size()], scanner.geometry));
+    const double perception_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const lmo::DetectionResult& result = detector.process(features, static_cast<double>(k) / kDenseRate);
+    benchmark::DoNotOptimize(result);
+    stages.add(perception_time, result.timings);
+    ++k;
+  }
+  stages.report(state);
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_DenseFullPipeline)->RangeMultiplier(4)->Range(1 << 12, 1 << 18)->Unit(benchmark::kMillisecond)->Complexity();
+
 /// MRPT ICP laser odometry alone (key scan, constant-velocity guess).
 void BM_LaserOdometry(benchmark::State& state) {
   lmo::LaserOdometry odometry;

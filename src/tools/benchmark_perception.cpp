@@ -104,6 +104,55 @@ void BM_SignificantPoints(benchmark::State& state) {
 }
 BENCHMARK(BM_SignificantPoints)->Unit(benchmark::kMicrosecond);
 
+/// A full turn of `beams` beams in a 6 m square room whose one wall is wavy (10 cm waves every
+/// 0.5 m), with 10 mm range noise: how the perception grows with the beams of a dense scanner.
+std::vector<float> denseFullTurn(std::size_t beams, ScanGeometry& geometry) {
+  testing_support::SyntheticScanner scanner;
+  scanner.beams = beams;
+  scanner.noise_sigma = 0.01;
+  scanner.geometry.angle_min = static_cast<float>(-M_PI);
+  scanner.geometry.angle_increment = static_cast<float>(2.0 * M_PI / static_cast<double>(beams));
+  using testing_support::Shape;
+  std::vector<Shape> room = {Shape::segment({-3.0, -3.0}, {3.0, -3.0}), Shape::segment({3.0, -3.0}, {3.0, 3.0}),
+                             Shape::segment({3.0, 3.0}, {-3.0, 3.0})};
+  for (int k = 0; k < 120; ++k) {  // the wavy wall at x = -3, in 5 cm pieces
+    const auto at = [](int piece) {
+      const double y = 3.0 - 0.05 * piece;
+      return Eigen::Vector2d(-3.0 + 0.05 * std::sin(2.0 * M_PI * y / 0.5), y);
+    };
+    room.push_back(Shape::segment(at(k), at(k + 1)));
+  }
+  geometry = scanner.geometry;
+  return scanner.scan(room);
+}
+
+void BM_DenseFullTurn(benchmark::State& state) {
+  ScanGeometry geometry;
+  const std::vector<float> ranges = denseFullTurn(static_cast<std::size_t>(state.range(0)), geometry);
+  ScanPerception perception;
+  for (auto _ : state) {
+    const ScanFeatures& features = perception.process(ScanView(ranges, geometry));
+    benchmark::DoNotOptimize(features.significant_points.data());
+  }
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_DenseFullTurn)->RangeMultiplier(2)->Range(25000, 400000)->Unit(benchmark::kMillisecond)->Complexity();
+
+void BM_DenseSignificantPoints(benchmark::State& state) {
+  ScanGeometry geometry;
+  const std::vector<float> ranges = denseFullTurn(static_cast<std::size_t>(state.range(0)), geometry);
+  const PerceptionParams params;
+  ScanPerception perception(params);
+  ScanFeatures features = perception.process(ScanView(ranges, geometry));
+  SignificantPointFinder finder;
+  for (auto _ : state) {
+    finder.find(ScanView(ranges, geometry), params.significant_points, params.noise, features);
+    benchmark::DoNotOptimize(features.significant_points.data());
+  }
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_DenseSignificantPoints)->RangeMultiplier(2)->Range(25000, 400000)->Unit(benchmark::kMillisecond)->Complexity();
+
 }  // namespace
 
 BENCHMARK_MAIN();

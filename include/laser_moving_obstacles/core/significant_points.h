@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "laser_moving_obstacles/core/leg_end_search.h"
 #include "laser_moving_obstacles/core/range_noise_model.h"
 #include "laser_moving_obstacles/core/scan_features.h"
 #include "laser_moving_obstacles/core/scan_view.h"
@@ -64,6 +65,7 @@ class SignificantPointFinder {
   };
   std::vector<VertexSums> vertex_sums_;
   std::vector<double> reciprocals_;  // 1/n, n = 0, 1, ...: run lengths of the line fits
+  LegEndSearch leg_ends_;
 };
 
 }  // namespace laser_moving_obstacles
