@@ -176,6 +176,7 @@ void LaserOdometry::reset() {
   velocity_known_ = false;
   estimate_ = OdometryEstimate();
   key_pose_ = Pose2();
+  wheel_drift_.reset();
 }
 
 Eigen::Matrix3d LaserOdometry::priorCovariance(const Pose2& motion, bool from_wheels) const {
@@ -205,8 +206,7 @@ bool LaserOdometry::plausiblePrior(const Pose2& motion, double dt) const {
          std::fabs(motion.yaw) <= kTolerance * params_.max_yaw_rate * dt + 3.0 * params_.prior_sigma_yaw;
 }
 
-OdometryStatus LaserOdometry::align(const Pose2& relative_guess, std::size_t usable, Pose2& pose,
-                                    Eigen::Matrix3d& covariance, double& goodness, unsigned& iterations) {
+LaserOdometry::Alignment LaserOdometry::align(const Pose2& relative_guess, std::size_t usable) {
   Matcher& matcher = *matcher_;
   std::size_t decimation = std::max<std::size_t>(1, params_.decimation);
   if (params_.max_icp_points > 0)
@@ -216,24 +216,62 @@ OdometryStatus LaserOdometry::align(const Pose2& relative_guess, std::size_t usa
   const mrpt::poses::CPosePDF::Ptr result = matcher.icp.Align(
       &matcher.keyMap(), &matcher.currentMap(),
       mrpt::poses::CPose2D(relative_guess.x, relative_guess.y, relative_guess.yaw), info);
-  goodness = info.goodness;
-  iterations = info.nIterations;
+  Alignment alignment;
+  alignment.goodness = info.goodness;
+  alignment.iterations = info.nIterations;
   const auto* gaussian = dynamic_cast<const mrpt::poses::CPosePDFGaussian*>(result.get());
-  if (!gaussian) return OdometryStatus::NoResult;
+  if (!gaussian) return alignment;  // NoResult
   const Pose2 relative(gaussian->mean.x(), gaussian->mean.y(), gaussian->mean.phi());
+  Eigen::Matrix3d& covariance = alignment.covariance;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) covariance(r, c) = gaussian->cov(r, c);
   // Degenerate points (all at one place) leave MRPT's covariance NaN.
   if (!std::isfinite(relative.x) || !std::isfinite(relative.y) || !std::isfinite(relative.yaw) ||
       !covariance.allFinite())
-    return OdometryStatus::NoResult;
-  if (goodness < params_.min_goodness) return OdometryStatus::LowGoodness;
-  pose = key_pose_ * relative;
+    return alignment;  // NoResult
+  if (alignment.goodness < params_.min_goodness) {
+    alignment.status = OdometryStatus::LowGoodness;
+    return alignment;
+  }
+  alignment.pose = key_pose_ * relative;
   covariance = rotateCovariance(covariance, key_pose_.yaw);  // key frame -> odom axes
   const double floor_xy = params_.min_icp_sigma_xy * params_.min_icp_sigma_xy;
   const double floor_yaw = params_.min_icp_sigma_yaw * params_.min_icp_sigma_yaw;
   covariance += Eigen::Vector3d(floor_xy, floor_xy, floor_yaw).asDiagonal();
-  return OdometryStatus::Ok;
+  alignment.status = OdometryStatus::Ok;
+  return alignment;
+}
+
+bool LaserOdometry::beyondPriorGate(const Pose2& difference) const {
+  return difference.distance() > params_.max_prior_difference_distance ||
+         std::fabs(difference.yaw) > params_.max_prior_difference_angle;
+}
+
+Pose2 LaserOdometry::constantVelocityMotion(double dt) const {
+  if (!velocity_known_) return Pose2();
+  const Eigen::Vector3d& velocity = estimate_.velocity;
+  return Pose2(velocity.x() * dt, velocity.y() * dt, velocity.z() * dt);
+}
+
+// ICP from the wheels' guess (`first`) is beyond their gate. When ICP from a second start lands on
+// the same pose, the match does not depend on where it started: the scans, not the wheels, are
+// right. When the two land apart, the one that matches clearly more of the scan wins; when
+// neither does, nothing tells which to believe and the wheels are kept.
+LaserOdometry::Alignment LaserOdometry::secondOpinion(const Alignment& first, const Alignment& second,
+                                                      OdometryStatus& status) const {
+  status = OdometryStatus::Ok;
+  if (second.status != OdometryStatus::Ok) {
+    status = OdometryStatus::PriorDisagreement;
+    return first;
+  }
+  const Pose2 apart = first.pose.inverse() * second.pose;
+  const bool same = apart.distance() <= kSameAlignmentFactor * params_.final_match_distance &&
+                    std::fabs(apart.yaw) <= kSameAlignmentAngle;
+  if (same) return first;
+  if (second.goodness >= first.goodness + kClearlyBetterGoodness) return second;
+  if (first.goodness >= second.goodness + kClearlyBetterGoodness) return first;
+  status = OdometryStatus::PriorDisagreement;
+  return first;
 }
 
 const OdometryEstimate& LaserOdometry::update(const Point2* points, std::size_t count, double stamp,
@@ -270,46 +308,58 @@ const OdometryEstimate& LaserOdometry::update(const Point2* points, std::size_t 
 
   OdometryStatus status = OdometryStatus::Ok;
   estimate_.converged = true;
+  estimate_.prior_overruled = false;
   Pose2 motion = prior;
   Eigen::Matrix3d motion_covariance = prior_covariance;
-  double goodness = 0.0;
-  unsigned iterations = 0;
-  Pose2 icp_pose;
-  Eigen::Matrix3d icp_covariance;
+  Alignment icp;
   if (usable < params_.min_points || key_points < params_.min_points) {
     status = OdometryStatus::TooFewPoints;
   } else {
-    status = align(key_pose_.inverse() * guess, usable, icp_pose, icp_covariance, goodness, iterations);
-    estimate_.converged = iterations < params_.max_iterations;
+    icp = align(key_pose_.inverse() * guess, usable);
+    status = icp.status;
+    if (status == OdometryStatus::Ok && from_wheels &&
+        beyondPriorGate(prior.inverse() * (previous_pose.inverse() * icp.pose))) {
+      // The wheels are a prior, not a referee. When the constant-velocity guess, the other prior,
+      // disagrees with them too, ICP from it tells which of the two is wrong; when both priors
+      // agree against ICP, ICP is what went wrong.
+      const Pose2 constant_velocity = constantVelocityMotion(dt);
+      if (beyondPriorGate(prior.inverse() * constant_velocity)) {
+        const Alignment second = align(key_pose_.inverse() * (previous_pose * constant_velocity), usable);
+        icp = secondOpinion(icp, second, status);
+        estimate_.prior_overruled = status == OdometryStatus::Ok;
+      } else {
+        status = OdometryStatus::PriorDisagreement;
+      }
+    }
+    estimate_.converged = icp.iterations < params_.max_iterations;
   }
   if (status == OdometryStatus::Ok) {
     if (matcher.key_constraint.ratio < params_.min_constraint_ratio) {
       // Along the free direction (in odom axes) ICP only follows its initial guess: use the prior.
       const Eigen::Vector2d weak = key_pose_.rotate(matcher.key_constraint.weak_direction);
-      const Eigen::Vector2d icp_xy(icp_pose.x, icp_pose.y), guess_xy(guess.x, guess.y);
+      const Eigen::Vector2d icp_xy(icp.pose.x, icp.pose.y), guess_xy(guess.x, guess.y);
       const Eigen::Vector2d corrected = icp_xy + weak * weak.dot(guess_xy - icp_xy);
-      icp_pose.x = corrected.x();
-      icp_pose.y = corrected.y();
+      icp.pose.x = corrected.x();
+      icp.pose.y = corrected.y();
       const Eigen::Matrix3d prior_in_odom = rotateCovariance(prior_covariance, previous_pose.yaw);
       const double along = weak.dot(prior_in_odom.topLeftCorner<2, 2>() * weak);
-      icp_covariance.topLeftCorner<2, 2>() += along * weak * weak.transpose();
+      icp.covariance.topLeftCorner<2, 2>() += along * weak * weak.transpose();
       status = OdometryStatus::Degenerate;
     }
-    const Pose2 icp_motion = previous_pose.inverse() * icp_pose;
+    const Pose2 icp_motion = previous_pose.inverse() * icp.pose;
     const Pose2 difference = prior.inverse() * icp_motion;
-    if (from_wheels && (difference.distance() > params_.max_prior_difference_distance ||
-                        std::fabs(difference.yaw) > params_.max_prior_difference_angle)) {
-      status = OdometryStatus::PriorDisagreement;
-    } else if (icp_motion.distance() / dt > params_.max_speed ||
-               std::fabs(icp_motion.yaw) / dt > params_.max_yaw_rate) {
+    if (icp_motion.distance() / dt > params_.max_speed || std::fabs(icp_motion.yaw) / dt > params_.max_yaw_rate) {
       status = OdometryStatus::TooFast;
     } else if (!from_wheels && velocity_known_ && tooAbrupt(difference, prior_covariance, dt)) {
       status = OdometryStatus::TooAbrupt;
     } else {
       motion = icp_motion;
-      motion_covariance = rotateCovariance(icp_covariance, -previous_pose.yaw);  // previous frame
+      motion_covariance = rotateCovariance(icp.covariance, -previous_pose.yaw);  // previous frame
     }
   }
+  if (isFallback(status)) estimate_.prior_overruled = false;
+  if (from_wheels && status == OdometryStatus::Ok) wheel_drift_.add(*prior_motion, motion);
+  estimate_.wheel_drift = wheel_drift_.estimate();
 
   const bool fallback = isFallback(status);
   Eigen::Matrix3d wrt_previous, wrt_motion;
@@ -325,8 +375,8 @@ const OdometryEstimate& LaserOdometry::update(const Point2* points, std::size_t 
   if (!fallback || from_wheels) estimate_.velocity = Eigen::Vector3d(motion.x, motion.y, motion.yaw) / dt;
   velocity_known_ = !fallback || (velocity_known_ && status != OdometryStatus::TooAbrupt);
   estimate_.status = status;
-  estimate_.goodness = goodness;
-  estimate_.iterations = iterations;
+  estimate_.goodness = icp.goodness;
+  estimate_.iterations = icp.iterations;
   estimate_.points = usable;
 
   // A new key scan after enough motion, after a fallback (the old key may not overlap), or every

@@ -226,6 +226,8 @@ void Detector::processScan(const sensor_msgs::LaserScan& scan) {
   ++scans_;
   const OdometryEstimate& odometry = pipeline_->result().odometry;
   fallbacks_ += isFallback(odometry.status);
+  overruled_priors_ += odometry.prior_overruled;
+  wheel_drift_ = odometry.wheel_drift;
   last_odometry_status_ = describe(odometry.status);
   last_goodness_ = odometry.goodness;
   processing_ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
@@ -286,6 +288,8 @@ void Detector::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
   status.add("laser odometry", last_odometry_status_);
   status.add("ICP goodness", last_goodness_);
   status.add("odometry fallbacks", fallbacks_);
+  status.add("wheel motions overruled by ICP", overruled_priors_);
+  status.add("wheel odometry drift", describe(wheel_drift_));
   status.add("scans dropped before the detector", dropped_);
   status.add("corrupt transforms refused", bad_transforms_);
   status.add("implausible wheel priors refused", refused_priors_);

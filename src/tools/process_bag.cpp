@@ -169,6 +169,7 @@ int main(int argc, char** argv) {
     ScanPipeline pipeline(params, options.settings);
     std::vector<double> microseconds;
     std::size_t skipped = 0, resets = 0, fallbacks = 0, moving_reports = 0, bad_transforms = 0, refused_priors = 0;
+    std::size_t overruled_priors = 0;
     std::string first_bad_transform;
     const auto wall_start = std::chrono::steady_clock::now();
     rosbag::View view(input, rosbag::TopicQuery(options.scan_topic));
@@ -197,6 +198,7 @@ int main(int argc, char** argv) {
       microseconds.push_back(elapsed);
       const DetectionResult& result = pipeline.result();
       fallbacks += isFallback(result.odometry.status);
+      overruled_priors += result.odometry.prior_overruled;
       const std::size_t moving = result.visibleMovingObstacles();
       moving_reports += moving;
 
@@ -250,10 +252,12 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "process_bag: %s: no scan processed on %s\n", options.input.c_str(), options.scan_topic.c_str());
       return 2;
     }
-    std::fprintf(stderr, "odometry: %s (%s), %zu fallbacks; %zu MOVING reports\n",
+    std::fprintf(stderr, "odometry: %s (%s), %zu fallbacks, %zu wheel motions overruled; %zu MOVING reports\n",
                  pipeline.anchoredToWheelOdometry() ? "wheel odometry prior" : "constant-velocity prior",
                  options.settings.use_wheel_odometry ? "TF from the bag" : "wheel odometry disabled", fallbacks,
-                 moving_reports);
+                 overruled_priors, moving_reports);
+    if (pipeline.result().odometry.wheel_drift.known)
+      std::fprintf(stderr, "wheel odometry drift: %s\n", describe(pipeline.result().odometry.wheel_drift).c_str());
     std::vector<double> sorted = microseconds;
     std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
     std::printf("%zu scans, %.0f scans/s, %.1f us/scan median\n", microseconds.size(),

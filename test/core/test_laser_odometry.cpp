@@ -129,19 +129,89 @@ TEST(LaserOdometry, NeverJumpsWhenTheSceneChangesCompletely) {
   EXPECT_TRUE(estimate.key_scan_renewed);
 }
 
-TEST(LaserOdometry, DisagreementWithTheWheelsFallsBackAndInflatesTheCovariance) {
+TEST(LaserOdometry, WheelsSpinningOnTheSpotAreOverruled) {
   SyntheticScanner scanner;
   const auto room = furnishedRoom();
   LaserOdometry odometry;
   odometry.update(scanPointsFrom(scanner, room, Pose2()), 0.0);
-  const auto& agreeing = odometry.update(scanPointsFrom(scanner, room, Pose2()), 0.1, Pose2());
-  ASSERT_EQ(agreeing.status, OdometryStatus::Ok);
-  const double icp_variance = agreeing.motion_covariance(0, 0);
-  // Wheels spinning on the spot: they report 0.5 m, the scans show no motion.
+  ASSERT_EQ(odometry.update(scanPointsFrom(scanner, room, Pose2()), 0.1, Pose2()).status, OdometryStatus::Ok);
+  // The wheels report 0.5 m, the scans show no motion, and ICP from the constant-velocity guess
+  // (standing) lands where ICP from the wheels' guess did.
   const auto& slipping = odometry.update(scanPointsFrom(scanner, room, Pose2()), 0.2, Pose2(0.5, 0.0, 0.0));
-  EXPECT_EQ(slipping.status, OdometryStatus::PriorDisagreement);
-  expectPoseNear(slipping.motion, Pose2(0.5, 0.0, 0.0), 1e-9, 1e-9);
-  EXPECT_GT(slipping.motion_covariance(0, 0), 10.0 * icp_variance);
+  EXPECT_EQ(slipping.status, OdometryStatus::Ok) << describe(slipping.status);
+  EXPECT_TRUE(slipping.prior_overruled);
+  expectPoseNear(slipping.pose, Pose2(), 0.01, 0.3 * kDegree);
+  // Agreeing wheels are not overruled.
+  EXPECT_FALSE(odometry.update(scanPointsFrom(scanner, room, Pose2()), 0.3, Pose2()).prior_overruled);
+}
+
+TEST(LaserOdometry, IcpAgainstBothPriorsFallsBackAndInflatesTheCovariance) {
+  // Driving 5 cm per scan, wheels and scans agreeing; then the scans show 0.45 m more (the view
+  // filled by something that moves, say), while the wheels and the constant velocity say 5 cm.
+  SyntheticScanner scanner;
+  const auto room = furnishedRoom();
+  LaserOdometry odometry;
+  double icp_variance = 0.0;
+  for (int scan = 0; scan < 4; ++scan) {
+    const auto& estimate = odometry.update(scanPointsFrom(scanner, room, Pose2(0.05 * scan, 0.0, 0.0)), 0.1 * scan,
+                                           Pose2(0.05, 0.0, 0.0));
+    ASSERT_FALSE(isFallback(estimate.status)) << describe(estimate.status);
+    icp_variance = estimate.motion_covariance(0, 0);
+  }
+  const auto& jumped = odometry.update(scanPointsFrom(scanner, room, Pose2(0.65, 0.0, 0.0)), 0.4, Pose2(0.05, 0.0, 0.0));
+  EXPECT_EQ(jumped.status, OdometryStatus::PriorDisagreement) << describe(jumped.status);
+  EXPECT_FALSE(jumped.prior_overruled);
+  expectPoseNear(jumped.motion, Pose2(0.05, 0.0, 0.0), 1e-9, 1e-9);
+  EXPECT_GT(jumped.motion_covariance(0, 0), 10.0 * icp_variance);
+}
+
+TEST(LaserOdometry, ASlippingWheelDoesNotDragTheLaserOdometry) {
+  // 5 Hz, 1 m/s with a slight turn, on wheels that report 9 % too far and turn 1.5 deg/m too much,
+  // with two slip episodes in which they report 0.3 m more per scan than was driven.
+  SyntheticScanner scanner;
+  scanner.noise_sigma = 0.01;
+  const auto room = furnishedRoom();
+  LaserOdometry odometry;
+  const Pose2 step(0.2, 0.0, 2.0 * kDegree);
+  Pose2 truth(-1.8, -0.6, 0.0);
+  const Pose2 start = truth;
+  int overruled = 0, fallbacks = 0;
+  for (int scan = 0; scan <= 15; ++scan) {
+    scanner.seed = static_cast<unsigned>(scan + 1);
+    const double slip = (scan == 6 || scan == 11) ? 0.3 : 0.0;
+    const Pose2 wheel(1.09 * step.x + slip, 0.0, step.yaw + 1.5 * kDegree * step.x);
+    const auto& estimate = odometry.update(scanPointsFrom(scanner, room, truth), 0.2 * scan, wheel);
+    overruled += estimate.prior_overruled;
+    fallbacks += isFallback(estimate.status);
+    truth = truth * step;
+  }
+  EXPECT_EQ(fallbacks, 0);
+  EXPECT_EQ(overruled, 2);
+  const Pose2 travelled = start.inverse() * (truth * step.inverse());
+  expectPoseNear(odometry.estimate().pose, travelled, 0.05, 1.0 * kDegree);
+  const WheelDriftEstimate& drift = odometry.estimate().wheel_drift;
+  ASSERT_TRUE(drift.known);
+  EXPECT_GT(drift.scale_error, 0.09);  // the slip counts too
+  EXPECT_NEAR(drift.heading_drift, 1.5 * kDegree, 0.5 * kDegree);
+}
+
+TEST(LaserOdometry, ConvergesAtOneHertzWithoutWheels) {
+  // 0.5 m and 20 deg between scans, no prior but the constant velocity, in the furnished room.
+  SyntheticScanner scanner;
+  scanner.noise_sigma = 0.01;
+  const auto room = furnishedRoom();
+  const Pose2 step(0.5, 0.0, 20.0 * kDegree);
+  LaserOdometry odometry;
+  Pose2 truth(-1.0, -0.5, 0.0);
+  const Pose2 start = truth;
+  int fallbacks = 0;
+  for (int scan = 0; scan <= 4; ++scan) {
+    scanner.seed = static_cast<unsigned>(scan + 1);
+    fallbacks += isFallback(odometry.update(scanPointsFrom(scanner, room, truth), 1.0 * scan).status);
+    truth = truth * step;
+  }
+  EXPECT_EQ(fallbacks, 0);
+  expectPoseNear(odometry.estimate().pose, start.inverse() * (truth * step.inverse()), 0.03, 0.5 * kDegree);
 }
 
 TEST(LaserOdometry, AMatchThatJumpsFromAStandstillFallsBackOnceThenIsBelieved) {

@@ -8,6 +8,7 @@
 
 #include "laser_moving_obstacles/core/pose2.h"
 #include "laser_moving_obstacles/core/scan_features.h"
+#include "laser_moving_obstacles/core/wheel_drift.h"
 
 namespace laser_moving_obstacles {
 
@@ -19,7 +20,9 @@ enum class OdometryStatus : std::uint8_t {
   TooFewPoints,       ///< fell back to the prior: not enough points in the scan or the key scan
   LowGoodness,        ///< fell back: too few of the scan's points found a correspondence
   NoResult,           ///< fell back: ICP returned no Gaussian estimate
-  PriorDisagreement,  ///< fell back: ICP differs from the wheel odometry more than allowed
+  /// fell back: ICP differs from the wheel odometry beyond max_prior_difference_*, and a second
+  /// alignment from the constant-velocity guess did not confirm it
+  PriorDisagreement,
   TooFast,            ///< fell back: ICP implies a speed the robot cannot have
   /// fell back: without wheel odometry, ICP departs from the constant-velocity guess by more than
   /// the robot can accelerate (a match that slid along a corridor); the next scan is believed
@@ -58,8 +61,10 @@ struct LaserOdometryParams {
   // Checks; a failed check falls back to the prior motion.
   std::size_t min_points = 20;
   double min_goodness = 0.3;                  ///< fraction of points with a correspondence
-  double max_prior_difference_distance = 0.2;  ///< m, from wheel odometry, per scan
-  double max_prior_difference_angle = 0.1;     ///< rad, from wheel odometry, per scan
+  /// m and rad per scan: ICP departing farther from the wheel odometry is checked by a second
+  /// alignment from the constant-velocity guess; the wheels are kept when it does not confirm ICP.
+  double max_prior_difference_distance = 0.2;
+  double max_prior_difference_angle = 0.1;
   double max_speed = 3.0;                     ///< m/s
   double max_yaw_rate = 3.0;                  ///< rad/s
   /// m/s^2 and rad/s^2: without wheel odometry, the constant-velocity guess is off by at most
@@ -103,6 +108,11 @@ struct OdometryEstimate {
   bool prior_refused = false;
   /// The covariance could not be propagated (it overflowed): it restarted at kUnknownVariance.
   bool covariance_reset = false;
+  /// ICP departed from the wheel odometry beyond max_prior_difference_*, a second alignment
+  /// confirmed it, and it was used: the wheels slipped.
+  bool prior_overruled = false;
+  /// The wheel odometry's drift, measured on the scans where ICP was used.
+  WheelDriftEstimate wheel_drift;
 };
 
 /// m^2 and rad^2: the variance reported for a pose whose uncertainty could not be computed.
@@ -138,14 +148,33 @@ class LaserOdometry {
 
  private:
   struct Matcher;
+  /// One ICP alignment against the key scan: Ok with `pose` and `covariance` in odom axes, or
+  /// the status that says why it cannot be used.
+  struct Alignment {
+    OdometryStatus status = OdometryStatus::NoResult;
+    Pose2 pose;
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    double goodness = 0.0;
+    unsigned iterations = 0;
+  };
+  /// Two alignments are the same pose within this many final_match_distance and this angle (rad).
+  static constexpr double kSameAlignmentFactor = 2.0;
+  static constexpr double kSameAlignmentAngle = 0.02;
+  /// An alignment matching this larger a fraction of the scan than the other wins over it.
+  static constexpr double kClearlyBetterGoodness = 0.1;
 
   Eigen::Matrix3d priorCovariance(const Pose2& motion, bool from_wheels) const;
   /// Whether a prior motion over `dt` seconds is finite and within what the robot can do.
   bool plausiblePrior(const Pose2& motion, double dt) const;
-  /// ICP against the key scan from `relative_guess` (the current scan in the key scan's frame);
-  /// the status when it cannot be used, else Ok with `pose` and `covariance` in odom axes.
-  OdometryStatus align(const Pose2& relative_guess, std::size_t usable, Pose2& pose,
-                       Eigen::Matrix3d& covariance, double& goodness, unsigned& iterations);
+  /// ICP against the key scan from `relative_guess` (the current scan in the key scan's frame).
+  Alignment align(const Pose2& relative_guess, std::size_t usable);
+  /// Whether a motion differs from the wheels' (`difference`: wheels to it) beyond their gate.
+  bool beyondPriorGate(const Pose2& difference) const;
+  /// The motion over `dt` at the last measured velocity (none when it is not known).
+  Pose2 constantVelocityMotion(double dt) const;
+  /// ICP from the wheels' guess (`first`) departed beyond their gate; `second` started from the
+  /// constant-velocity guess. The alignment to use, with status Ok, or PriorDisagreement.
+  Alignment secondOpinion(const Alignment& first, const Alignment& second, OdometryStatus& status) const;
   /// Whether ICP's motion departs from the constant-velocity guess (of covariance
   /// `prior_covariance`) by `difference` (guess to ICP) more than an acceleration within the
   /// limits explains over `dt` seconds.
@@ -160,6 +189,7 @@ class LaserOdometry {
   bool velocity_known_ = false;
   double last_stamp_ = 0.0;
   Pose2 key_pose_;  ///< pose of the key scan in the odometry frame
+  WheelDrift wheel_drift_;
 };
 
 }  // namespace laser_moving_obstacles

@@ -82,7 +82,8 @@ class Detector {
   // Statistics for diagnostics
   std::deque<double> processing_ms_;  // last 100 scans
   std::deque<double> scan_stamps_;    // last 100 scans
-  std::size_t scans_ = 0, skipped_ = 0, fallbacks_ = 0;
+  std::size_t scans_ = 0, skipped_ = 0, fallbacks_ = 0, overruled_priors_ = 0;
+  WheelDriftEstimate wheel_drift_;
   /// Transforms refused as corrupt, wheel priors refused as implausible, and scans lost before
   /// they reached the callback (gaps in header.seq: a full subscriber queue or network).
   std::size_t bad_transforms_ = 0, refused_priors_ = 0, dropped_ = 0;

@@ -106,6 +106,17 @@ def object_tracks(arrays):
     return {key: (np.array(times), np.array(positions)) for key, (times, positions) in tracks.items()}
 
 
+def input_odometry(ground_truth_path, truth, options, run_topics):
+    """The odometry topics a ground-truth bag holds and the run does not: the input's own wheel
+    odometry, the yardstick of the laser odometry. {label: Trajectory}."""
+    if truth['kind'] != 'bag':
+        return {}
+    missing = [t for t in options.odometry_topics if t not in run_topics and t in bag_topics(ground_truth_path)]
+    messages = read_bag_topics(ground_truth_path, missing)
+    return {'%s (input)' % topic.lstrip('/'): trajectory_from_messages(messages[topic])
+            for topic in missing if messages.get(topic)}
+
+
 def evaluate(run_path, ground_truth_path, out_dir, options=None, command=''):
     """Runs every metric the inputs allow; returns the metrics dict (also written to out_dir)."""
     options = options or EvaluationOptions()
@@ -128,6 +139,7 @@ def evaluate(run_path, ground_truth_path, out_dir, options=None, command=''):
 
     estimates = {topic.lstrip('/'): trajectory_from_messages(run[topic])
                  for topic in options.odometry_topics if run.get(topic)}
+    estimates.update(input_odometry(ground_truth_path, truth, options, set(run)))
     if truth['trajectory'] is not None and estimates:
         metrics['odometry'], aligned = {}, {}
         for label, estimate in estimates.items():

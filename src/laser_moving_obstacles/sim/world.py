@@ -51,6 +51,13 @@ class OdometryErrors:
     wheel_radius_error_right: float = 0.0  # relative
     track_error: float = 0.0               # relative
     wheel_noise: float = 0.0               # m / sqrt(m): sigma of a wheel's travel per sqrt(m)
+    # Slip: episodes start at random (this many per metre travelled); in each, both wheels report
+    # a travel the robot did not make, drawn in [slip_distance_min, slip_distance_max] m and spread
+    # over slip_duration s.
+    slip_per_metre: float = 0.0
+    slip_distance_min: float = 0.2         # m
+    slip_distance_max: float = 1.0         # m
+    slip_duration: float = 1.0             # s
 
 
 @dataclass

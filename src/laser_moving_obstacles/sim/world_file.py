@@ -308,16 +308,25 @@ def _robot(root):
 
 def _odometry(root):
     node = root.child('odometry', {'track', 'wheel_radius_error_left', 'wheel_radius_error_right',
-                                   'track_error', 'wheel_noise'})
+                                   'track_error', 'wheel_noise', 'slip_per_metre', 'slip_distance_min',
+                                   'slip_distance_max', 'slip_duration'})
     track_error = node.number('track_error', 0.0)
     if track_error <= -1.0:
         node.fail('track_error', 'must be above -1 (the assumed track is track * (1 + track_error)), got %r'
                   % track_error)
+    slip_min = node.number('slip_distance_min', 0.2, minimum=0.0, unit='m')
+    slip_max = node.number('slip_distance_max', max(1.0, slip_min), minimum=0.0, unit='m')
+    if slip_max < slip_min:
+        node.fail('slip_distance_max', 'must be at least slip_distance_min (%r), got %r' % (slip_min, slip_max))
     return OdometryErrors(track=node.number('track', 0.4, positive=True, unit='m'),
                           wheel_radius_error_left=node.number('wheel_radius_error_left', 0.0),
                           wheel_radius_error_right=node.number('wheel_radius_error_right', 0.0),
                           track_error=track_error,
-                          wheel_noise=node.number('wheel_noise', 0.0, minimum=0.0, unit='m/sqrt(m)'))
+                          wheel_noise=node.number('wheel_noise', 0.0, minimum=0.0, unit='m/sqrt(m)'),
+                          slip_per_metre=node.number('slip_per_metre', 0.0, minimum=0.0, unit='1/m'),
+                          slip_distance_min=slip_min,
+                          slip_distance_max=slip_max,
+                          slip_duration=node.number('slip_duration', 1.0, minimum=0.0, unit='s'))
 
 
 def _extended(root, source):

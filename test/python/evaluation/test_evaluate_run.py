@@ -62,6 +62,10 @@ def write_bags(tmp_path):
             reference.header.stamp = stamp
             set_pose(reference.pose.pose, x, y, yaw)
             truth.write('/ground_truth/pose', reference, stamp)
+            wheels = Odometry()
+            wheels.header.stamp = stamp
+            set_pose(wheels.pose.pose, 1.1 * x, 1.1 * y, yaw)     # the input's wheels: 10 % too far
+            truth.write('/odom', wheels, stamp)
             array = MovingObstacleArray()
             array.header.stamp, array.header.frame_id = stamp, 'odom'
             set_pose(array.sensor_pose, x, y, yaw)
@@ -101,6 +105,8 @@ def test_evaluation_of_a_known_run(tmp_path):
                                                      'per_1000_scans': 100.0}
     assert written['detection']['clear_mot']['id_switches'] == 0
     assert written['odometry']['laser_odom']['absolute']['rmse_m'] == pytest.approx(0.0, abs=1e-6)
+    # the input's own wheel odometry, from the simulator's bag, as the yardstick
+    assert written['odometry']['odom (input)']['relative']['translation_percent'] == pytest.approx(10.0, abs=0.5)
     row, = written['simplification']['objects']
     assert row['id'] == 8
     assert row['rmse_noise_mm'] == pytest.approx(10.0, abs=1e-3)

@@ -194,3 +194,21 @@ def test_loose_mount_jitters_the_true_sensor_pose_only():
     assert mounts[:, 0].mean() == pytest.approx(0.1, abs=5 * 0.004 / math.sqrt(len(mounts)))
     assert mounts[:, 0].std() == pytest.approx(0.004, rel=0.1)
     assert mounts[:, 2].std() == pytest.approx(0.003, rel=0.1)
+
+
+def test_wheel_slip_episodes_add_travel_the_robot_did_not_make():
+    # 100 m straight at 1 m/s, 40 Hz, one episode per 10 m on average, each 0.2-1 m over 1 s
+    errors = OdometryErrors(slip_per_metre=0.1, slip_distance_min=0.2, slip_distance_max=1.0, slip_duration=1.0)
+    odometry = WheelOdometry(errors, np.random.default_rng(3))
+    extra_per_step = []
+    for _ in range(4000):
+        before = odometry.pose[0]
+        odometry.update(0.025, 0.0, 0.025)
+        extra_per_step.append(odometry.pose[0] - before - 0.025)
+    extra = odometry.pose[0] - 100.0
+    assert 4 <= odometry.slips <= 20
+    assert 0.2 * odometry.slips <= extra <= 1.0 * odometry.slips + 1e-9
+    # an episode reports at most its distance per slip_duration: 1 m/s at most here
+    assert max(extra_per_step) <= 1.0 * 0.025 + 1e-9
+    assert odometry.pose[2] == pytest.approx(0.0, abs=1e-12)  # both wheels slip: no turn
+
