@@ -139,6 +139,10 @@ std::string describeDetectorParamsProblem(const DetectorParams& params) {
   check.require(positive(o.threshold_decay) && o.threshold_decay < 1.0, "icp_threshold_decay", o.threshold_decay,
                 "must be in (0, 1)");
   check.require(o.decimation >= 1, "icp_decimation", o.decimation, "must be >= 1");
+  check.require(o.point_to_line_iterations >= 0 && o.point_to_line_iterations <= 1000,
+                "icp_point_to_line_iterations", o.point_to_line_iterations, "must be 0-1000");
+  check.require(positive(o.point_to_line_match_distance), "icp_point_to_line_match_distance",
+                o.point_to_line_match_distance, "must be > 0 m");
   check.require(positive(o.key_scan_distance), "key_scan_distance", o.key_scan_distance, "must be > 0 m");
   check.require(positive(o.key_scan_angle), "key_scan_angle", o.key_scan_angle, "must be > 0 rad");
   check.require(fraction(o.min_goodness), "odometry_min_goodness", o.min_goodness, "must be in [0, 1]");

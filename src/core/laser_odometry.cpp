@@ -1,5 +1,7 @@
 #include "laser_moving_obstacles/core/laser_odometry.h"
 
+#include "laser_moving_obstacles/core/point_to_line_refinement.h"
+
 #include <mrpt/maps/CSimplePointsMap.h>
 #include <mrpt/poses/CPose2D.h>
 #include <mrpt/poses/CPosePDFGaussian.h>
@@ -27,38 +29,11 @@ struct TranslationConstraint {
   Eigen::Vector2d weak_direction = Eigen::Vector2d::UnitX();  ///< unit, eigenvector of the smallest
 };
 
-/// Index of the first point from `start` in direction `step` at least `span` from it, walking over
-/// valid points no farther than `gap` apart and at most `max_beams` beams; -1 when none.
-long pointAtSpan(const Point2* points, std::size_t count, const std::vector<std::uint8_t>& used,
-                 std::size_t start, int step, float span_squared, float gap_squared, int max_beams) {
-  long previous = static_cast<long>(start);
-  for (int k = 1; k <= max_beams; ++k) {
-    const long index = static_cast<long>(start) + step * k;
-    if (index < 0 || index >= static_cast<long>(count) || !used[static_cast<std::size_t>(index)]) return -1;
-    if ((points[index] - points[previous]).squaredNorm() > gap_squared) return -1;
-    if ((points[index] - points[start]).squaredNorm() >= span_squared) return index;
-    previous = index;
-  }
-  return -1;
-}
-
-TranslationConstraint translationConstraint(const Point2* points, std::size_t count,
-                                            const std::vector<std::uint8_t>& used,
-                                            double normal_span, double neighbour_distance) {
-  // Normals from neighbours at least normal_span apart, so that range noise does not turn them.
-  constexpr int kMaxBeams = 20;
+TranslationConstraint translationConstraint(const std::vector<SurfacePoint>& surface) {
   Eigen::Matrix2d information = Eigen::Matrix2d::Zero();
-  const float span_squared = static_cast<float>(normal_span * normal_span);
-  const float gap_squared = static_cast<float>(neighbour_distance * neighbour_distance);
-  for (std::size_t i = 0; i < count; ++i) {
-    if (!used[i]) continue;
-    const long before = pointAtSpan(points, count, used, i, -1, span_squared, gap_squared, kMaxBeams);
-    const long after = pointAtSpan(points, count, used, i, +1, span_squared, gap_squared, kMaxBeams);
-    if (before < 0 || after < 0) continue;
-    const Eigen::Vector2d tangent = (points[after] - points[before]).cast<double>();
-    const double length = tangent.norm();
-    if (length <= 0.0) continue;
-    const Eigen::Vector2d normal(-tangent.y() / length, tangent.x() / length);
+  for (const SurfacePoint& point : surface) {
+    if (!point.has_normal) continue;
+    const Eigen::Vector2d normal = point.normal.cast<double>();
     information += normal * normal.transpose();
   }
   // Eigen decomposition of the symmetric 2x2 matrix [[a, b], [b, c]] in closed form.
@@ -112,6 +87,8 @@ struct LaserOdometry::Matcher {
   mrpt::maps::CSimplePointsMap maps[2];
   int key = 0;  ///< index of the key scan's map; the other holds the current scan
   TranslationConstraint key_constraint;
+  std::vector<SurfacePoint> key_surface;  ///< the key map's points, in its order, with their normals
+  std::vector<Point2> current_points;     ///< the current map's points
   std::vector<std::uint8_t> used;  ///< per input point: finite
 
   mrpt::maps::CSimplePointsMap& keyMap() { return maps[key]; }
@@ -145,16 +122,20 @@ struct LaserOdometry::Matcher {
     }
     mrpt::maps::CSimplePointsMap& map = currentMap();
     map.resize(usable);
+    current_points.clear();
     std::size_t k = 0;
-    for (std::size_t i = 0; i < count; ++i)
-      if (used[i]) map.setPointFast(k++, points[i].x(), points[i].y(), 0.f);
+    for (std::size_t i = 0; i < count; ++i) {
+      if (!used[i]) continue;
+      map.setPointFast(k++, points[i].x(), points[i].y(), 0.f);
+      current_points.push_back(points[i]);
+    }
     map.mark_as_modified();
     return usable;
   }
 
   void makeCurrentTheKey(const Point2* points, std::size_t count, const LaserOdometryParams& params) {
-    key_constraint = translationConstraint(points, count, used, params.normal_span,
-                                           params.normal_neighbour_distance);
+    key_surface = surfacePoints(points, count, used, params.normal_span, params.normal_neighbour_distance);
+    key_constraint = translationConstraint(key_surface);
     key = 1 - key;
   }
 };
@@ -233,13 +214,33 @@ LaserOdometry::Alignment LaserOdometry::align(const Pose2& relative_guess, std::
     alignment.status = OdometryStatus::LowGoodness;
     return alignment;
   }
-  alignment.pose = key_pose_ * relative;
+  alignment.pose = key_pose_ * refined(relative, decimation);
   covariance = rotateCovariance(covariance, key_pose_.yaw);  // key frame -> odom axes
   const double floor_xy = params_.min_icp_sigma_xy * params_.min_icp_sigma_xy;
   const double floor_yaw = params_.min_icp_sigma_yaw * params_.min_icp_sigma_yaw;
   covariance += Eigen::Vector3d(floor_xy, floor_xy, floor_yaw).asDiagonal();
   alignment.status = OdometryStatus::Ok;
   return alignment;
+}
+
+// The second stage: point-to-line from MRPT's point-to-point alignment, kept when it converges
+// near it (a refinement, not a new search).
+Pose2 LaserOdometry::refined(const Pose2& relative, std::size_t stride) {
+  if (params_.point_to_line_iterations <= 0) return relative;
+  Matcher& matcher = *matcher_;
+  const mrpt::maps::CSimplePointsMap& key_map = matcher.keyMap();
+  PointToLineRefinement::Params refinement;
+  refinement.max_iterations = params_.point_to_line_iterations;
+  refinement.max_match_distance = params_.point_to_line_match_distance;
+  const PointToLineRefinement::Result result = PointToLineRefinement().refine(
+      relative, matcher.current_points.data(), matcher.current_points.size(), stride, matcher.key_surface,
+      refinement, [&key_map](float x, float y, float& squared_distance) {
+        return key_map.kdTreeClosestPoint2D(x, y, squared_distance);
+      });
+  if (!result.refined) return relative;
+  const Pose2 change = relative.inverse() * result.pose;
+  if (change.distance() > params_.point_to_line_match_distance) return relative;
+  return result.pose;
 }
 
 bool LaserOdometry::beyondPriorGate(const Pose2& difference) const {

@@ -95,6 +95,8 @@ void forEachParameter(DetectorParams& params, Visitor&& visit) {
   visit("icp_final_match_distance", o.final_match_distance);
   visit("icp_decimation", o.decimation);
   visit("icp_max_points", o.max_icp_points);
+  visit("icp_point_to_line_iterations", o.point_to_line_iterations);
+  visit("icp_point_to_line_match_distance", o.point_to_line_match_distance);
   visit("use_key_scan", o.use_key_scan);
   visit("key_scan_distance", o.key_scan_distance);
   visit("key_scan_angle", o.key_scan_angle);

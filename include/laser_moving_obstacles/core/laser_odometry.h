@@ -52,6 +52,11 @@ struct LaserOdometryParams {
   /// every second beam of a 361-beam SICK, every fifth of a 1081-beam UTM-30LX (0 disables).
   std::size_t max_icp_points = 250;
 
+  /// Point-to-line refinement after MRPT's alignment: at most this many Gauss-Newton iterations
+  /// (0 disables), query points matched to reference points at most this far (m).
+  int point_to_line_iterations = 10;
+  double point_to_line_match_distance = 0.3;
+
   // Key scan: matching against one reference scan until the sensor has moved this far removes
   // the scan-to-scan bias of point-to-point ICP at high scan rates.
   bool use_key_scan = true;
@@ -168,6 +173,9 @@ class LaserOdometry {
   bool plausiblePrior(const Pose2& motion, double dt) const;
   /// ICP against the key scan from `relative_guess` (the current scan in the key scan's frame).
   Alignment align(const Pose2& relative_guess, std::size_t usable);
+  /// MRPT's alignment `relative` (current scan in the key scan's frame) refined point-to-line,
+  /// with every `stride`-th point.
+  Pose2 refined(const Pose2& relative, std::size_t stride);
   /// Whether a motion differs from the wheels' (`difference`: wheels to it) beyond their gate.
   bool beyondPriorGate(const Pose2& difference) const;
   /// The motion over `dt` at the last measured velocity (none when it is not known).

@@ -1,0 +1,104 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "laser_moving_obstacles/core/pose2.h"
+#include "laser_moving_obstacles/core/scan_features.h"
+
+namespace laser_moving_obstacles {
+
+/// A reference scan's point with the unit normal of the surface through it (from neighbours at
+/// least a span apart along the scan), or none where the scan gives no surface there.
+struct SurfacePoint {
+  Point2 point;
+  Eigen::Vector2f normal = Eigen::Vector2f::Zero();
+  bool has_normal = false;
+};
+
+/// The surface points of a scan's usable points, in scan order: `points[i]` is used where
+/// `used[i]`; normals from the points `span` m away on either side, along runs of points no
+/// farther than `gap` m apart (at most 20 beams each way).
+std::vector<SurfacePoint> surfacePoints(const Point2* points, std::size_t count, const std::vector<std::uint8_t>& used,
+                                        double span, double gap);
+
+/// Point-to-line refinement of a scan's alignment to a reference scan (Censi's PL-ICP metric,
+/// Gauss-Newton with Huber weights): each query point is moved onto the line through its nearest
+/// reference point, not onto that point. On sparse scans, whose points do not fall on the same
+/// places of a surface twice, this removes the bias of point-to-point ICP towards its start.
+class PointToLineRefinement {
+ public:
+  struct Params {
+    int max_iterations = 10;
+    double max_match_distance = 0.3;  ///< m, a query point farther from its nearest reference point has none
+    double huber = 0.02;              ///< m, residuals beyond it weigh less (Huber)
+  };
+  struct Result {
+    bool refined = false;             ///< enough matches and a finite, well-conditioned solution
+    Pose2 pose;                       ///< query frame in the reference frame
+    std::size_t matches = 0;
+    double rms = 0.0;                 ///< m, of the point-to-line residuals at the end
+    int iterations = 0;
+  };
+
+  /// `nearest(x, y)`: index into `reference` of the reference point nearest to (x, y) and its
+  /// squared distance. `query`: every `stride`-th of `count` points, in the query frame.
+  template <class Nearest>
+  Result refine(const Pose2& initial, const Point2* query, std::size_t count, std::size_t stride,
+                const std::vector<SurfacePoint>& reference, const Params& params, Nearest nearest) const;
+
+ private:
+  struct Normal {  // the normal equations of one iteration
+    Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
+    double squared_residuals = 0.0;
+    std::size_t matches = 0;
+  };
+  /// Adds one query point `p` (query frame), matched to `surface`, at pose `pose`.
+  static void accumulate(const Pose2& pose, const Point2& p, const SurfacePoint& surface, double huber, Normal& normal);
+  /// One Gauss-Newton step from `pose`; false when the system is singular or not finite.
+  static bool step(const Normal& normal, Pose2& pose);
+  static constexpr std::size_t kMinMatches = 10;
+};
+
+template <class Nearest>
+PointToLineRefinement::Result PointToLineRefinement::refine(const Pose2& initial, const Point2* query,
+                                                           std::size_t count, std::size_t stride,
+                                                           const std::vector<SurfacePoint>& reference,
+                                                           const Params& params, Nearest nearest) const {
+  Result result;
+  result.pose = initial;
+  const double max_squared = params.max_match_distance * params.max_match_distance;
+  stride = std::max<std::size_t>(stride, 1);
+  Normal normal;
+  for (int iteration = 0; iteration < params.max_iterations; ++iteration) {
+    normal = Normal();
+    const double c = std::cos(result.pose.yaw), s = std::sin(result.pose.yaw);
+    for (std::size_t i = 0; i < count; i += stride) {
+      const Point2& p = query[i];
+      const float x = static_cast<float>(c * p.x() - s * p.y() + result.pose.x);
+      const float y = static_cast<float>(s * p.x() + c * p.y() + result.pose.y);
+      float squared_distance = 0.f;
+      const std::size_t index = nearest(x, y, squared_distance);
+      if (index >= reference.size() || squared_distance > max_squared || !reference[index].has_normal) continue;
+      accumulate(result.pose, p, reference[index], params.huber, normal);
+    }
+    if (normal.matches < kMinMatches) return Result{false, initial};
+    Pose2 next = result.pose;
+    if (!step(normal, next)) return Result{false, initial};
+    const Pose2 change = result.pose.inverse() * next;
+    result.pose = next;
+    result.iterations = iteration + 1;
+    if (change.distance() < 1e-5 && std::fabs(change.yaw) < 1e-6) break;
+  }
+  result.refined = true;
+  result.matches = normal.matches;
+  result.rms = std::sqrt(normal.squared_residuals / static_cast<double>(normal.matches));
+  return result;
+}
+
+}  // namespace laser_moving_obstacles
