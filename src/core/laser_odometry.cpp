@@ -359,7 +359,11 @@ const OdometryEstimate& LaserOdometry::update(const Point2* points, std::size_t 
     }
   }
   if (isFallback(status)) estimate_.prior_overruled = false;
-  if (from_wheels && status == OdometryStatus::Ok) wheel_drift_.add(*prior_motion, motion);
+  if (from_wheels && status == OdometryStatus::Ok) {
+    wheel_drift_.add(*prior_motion, motion);
+  } else {
+    wheel_drift_.interrupt();
+  }
   estimate_.wheel_drift = wheel_drift_.estimate();
 
   const bool fallback = isFallback(status);

@@ -76,6 +76,9 @@ void MotionDetector::forgetTracks() {
   hidden_.reset();
   previous_points_.clear();
   free_space_entries_.clear();
+  previous_free_space_entries_.clear();
+  reported_entries_.clear();
+  previous_reported_entries_.clear();
 }
 
 // Points that drift along a surface which stays put do not make it move: an object is only
@@ -121,12 +124,25 @@ void MotionDetector::checkStaticSurfaces(const ScanFeatures& features, double st
 // older than them, so that it was there to be seen: an object that has just come into view (a
 // panel seen edge-on until then) may lie where they looked past it. An object of fewer than
 // kFreeSpaceEntryPointsInOneScan points must have entered in the scan before too (its track then
-// young or not). The report is for this scan; the track's own state is unchanged.
+// young or not). The report is for this scan; the track's own state is unchanged. A track so
+// reported in the scan before stays MOVING while its displacements, significant yet or not, give
+// it more than moving_speed, for free_space_entry_age: the entry already showed that it moves.
 void MotionDetector::reportFreeSpaceEntries(const ScanFeatures& features, double stamp) {
   previous_free_space_entries_.swap(free_space_entries_);
   free_space_entries_.clear();
   if (!(params_.free_space_entry_fraction <= 1.0)) return;
+  reported_entries_.clear();
   for (TrackedObject& object : result_.objects) {
+    const auto entered = std::find_if(previous_reported_entries_.begin(), previous_reported_entries_.end(),
+                                      [&](const ReportedEntry& entry) { return entry.id == object.id; });
+    if (object.state != ObstacleState::Moving && entered != previous_reported_entries_.end() &&
+        within(stamp - entered->since, params_.free_space_entry_age) &&
+        object.velocity.norm() > params_.tracker.moving_speed) {
+      object.state = ObstacleState::Moving;
+      object.reason = StateReason::FreeSpaceEntry;
+      reported_entries_.push_back(*entered);
+      continue;
+    }
     if (object.state == ObstacleState::Moving) continue;
     const ScanObject& scan_object = features.objects[object.object];
     if (features.cutByScanEdge(scan_object)) continue;  // a turning sensor shows more or less of it
@@ -142,8 +158,10 @@ void MotionDetector::reportFreeSpaceEntries(const ScanFeatures& features, double
             previous_free_space_entries_.end()) {
       object.state = ObstacleState::Moving;
       object.reason = StateReason::FreeSpaceEntry;
+      reported_entries_.push_back({object.id, stamp});
     }
   }
+  previous_reported_entries_.swap(reported_entries_);
 }
 
 // A part of a MOVING person is on something moving, whatever its own state.

@@ -6,11 +6,15 @@
 namespace laser_moving_obstacles {
 
 void WheelDrift::add(const Pose2& wheel_motion, const Pose2& laser_motion) {
-  const double travelled = laser_motion.distance();
+  wheel_segment_ = wheel_segment_ * wheel_motion;
+  laser_segment_ = laser_segment_ * laser_motion;
+  const double travelled = laser_segment_.distance();
+  if (travelled < kSegment) return;
   const double keep = std::exp(-travelled / kMemory);
-  wheel_distance_ = keep * wheel_distance_ + wheel_motion.distance();
+  wheel_distance_ = keep * wheel_distance_ + wheel_segment_.distance();
   laser_distance_ = keep * laser_distance_ + travelled;
-  turn_difference_ = keep * turn_difference_ + wrapAngle(wheel_motion.yaw - laser_motion.yaw);
+  turn_difference_ = keep * turn_difference_ + wrapAngle(wheel_segment_.yaw - laser_segment_.yaw);
+  interrupt();
 }
 
 WheelDriftEstimate WheelDrift::estimate() const {

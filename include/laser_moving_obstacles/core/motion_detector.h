@@ -131,6 +131,13 @@ class MotionDetector {
   std::vector<SignificantPoint> previous_points_;
   // Ids of the tracks that entered space seen empty in this scan and in the one before.
   std::vector<std::uint32_t> free_space_entries_, previous_free_space_entries_;
+  /// Tracks reported MOVING by entering space seen empty, in this scan and the one before, with
+  /// the stamp of the entry.
+  struct ReportedEntry {
+    std::uint32_t id;
+    double since;
+  };
+  std::vector<ReportedEntry> reported_entries_, previous_reported_entries_;
   Pose2 previous_pose_;
   double previous_stamp_ = 0.0;
   bool has_previous_ = false;

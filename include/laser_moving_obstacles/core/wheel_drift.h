@@ -15,22 +15,27 @@ struct WheelDriftEstimate {
   double travel = 0.0;         ///< m of laser motion the estimate weighs (at most about kMemory)
 };
 
-/// For diagnostics and logs, e.g. "wheels report 9.1 % too far, turn 1.4 deg/m too much (last 20 m)".
+/// For diagnostics and logs, e.g. "wheels report 9.1 % too far, turn 1.40 deg/m too much left (last 20 m)".
 std::string describe(const WheelDriftEstimate& drift);
 
-/// Accumulates wheel and laser motions of the same scans, forgetting exponentially with the
-/// distance travelled, so that the estimate follows a change of floor or load.
+/// Compares wheel and laser motions over segments of kSegment metres (per scan, the scans' own
+/// noise would dominate the lengths of short steps), forgetting exponentially with the distance
+/// travelled, so that the estimate follows a change of floor or load.
 class WheelDrift {
  public:
-  static constexpr double kMemory = 20.0;    ///< m: motions this far back weigh 1/e
+  static constexpr double kSegment = 0.5;    ///< m of laser motion per compared segment
+  static constexpr double kMemory = 20.0;    ///< m: segments this far back weigh 1/e
   static constexpr double kMinTravel = 2.0;  ///< m before the estimate is known
 
   /// One scan's motion from the wheels and from the laser odometry (same frame and interval).
   void add(const Pose2& wheel_motion, const Pose2& laser_motion);
+  /// A scan whose laser motion is not a measurement (a fallback): the current segment is dropped.
+  void interrupt() { wheel_segment_ = laser_segment_ = Pose2(); }
   WheelDriftEstimate estimate() const;
   void reset() { *this = WheelDrift(); }
 
  private:
+  Pose2 wheel_segment_, laser_segment_;  ///< the motions composed since the segment began
   double wheel_distance_ = 0.0, laser_distance_ = 0.0, turn_difference_ = 0.0;
 };
 

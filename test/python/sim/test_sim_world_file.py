@@ -25,7 +25,7 @@ def test_every_shipped_world_loads():
     for expected in ('lab_static_robot_static_scene', 'lab_moving_robot_static_scene',
                      'lab_static_robot_moving_obstacle', 'lab_moving_robot_moving_obstacle',
                      'table2_ten_objects', 'corridor_two_people', 'person_near_wall',
-                     'benchmark_50_shapes', 'hall_driving_robot_far_walkers'):
+                     'benchmark_50_shapes', 'hall_driving_robot_far_walkers', 'office_loop_drifting_wheels'):
         assert expected in names
     for name in names:
         world = load_world(name)
