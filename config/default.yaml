@@ -94,7 +94,7 @@ icp_threshold_decay: 0.5
 icp_final_match_distance: 0.03    # m
 icp_decimation: 1
 icp_max_points: 250            # decimation grows so that at most this many points search (0: off)
-icp_point_to_line_iterations: 10      # Gauss-Newton steps of the point-to-line refinement (0: off)
+icp_point_to_line_iterations: 0       # Gauss-Newton steps of the point-to-line refinement (0: off)
 icp_point_to_line_match_distance: 0.3  # m, a point farther from the key scan is not matched in it
 use_key_scan: true
 key_scan_distance: 0.1         # m

@@ -89,6 +89,7 @@ struct LaserOdometry::Matcher {
   TranslationConstraint key_constraint;
   std::vector<SurfacePoint> key_surface;  ///< the key map's points, in its order, with their normals
   std::vector<Point2> current_points;     ///< the current map's points
+  PointToLineRefinement refinement;
   std::vector<std::uint8_t> used;  ///< per input point: finite
 
   mrpt::maps::CSimplePointsMap& keyMap() { return maps[key]; }
@@ -232,14 +233,18 @@ Pose2 LaserOdometry::refined(const Pose2& relative, std::size_t stride) {
   PointToLineRefinement::Params refinement;
   refinement.max_iterations = params_.point_to_line_iterations;
   refinement.max_match_distance = params_.point_to_line_match_distance;
-  const PointToLineRefinement::Result result = PointToLineRefinement().refine(
+  // MRPT's alignment is off by a fraction of its final match distance.
+  refinement.start_sigma_xy = params_.final_match_distance;
+  refinement.start_sigma_yaw = params_.final_match_distance / kTypicalRange;
+  const PointToLineRefinement::Result result = matcher.refinement.refine(
       relative, matcher.current_points.data(), matcher.current_points.size(), stride, matcher.key_surface,
       refinement, [&key_map](float x, float y, float& squared_distance) {
         return key_map.kdTreeClosestPoint2D(x, y, squared_distance);
       });
   if (!result.refined) return relative;
+  // MRPT's bias is a fraction of the beam spacing: a larger correction is another solution.
   const Pose2 change = relative.inverse() * result.pose;
-  if (change.distance() > params_.point_to_line_match_distance) return relative;
+  if (change.distance() > kMaxRefinementFactor * params_.final_match_distance) return relative;
   return result.pose;
 }
 

@@ -1,6 +1,7 @@
 #include "laser_moving_obstacles/core/point_to_line_refinement.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 namespace laser_moving_obstacles {
@@ -49,37 +50,49 @@ std::vector<SurfacePoint> surfacePoints(const Point2* points, std::size_t count,
 }
 
 // Residual r = n . (R p + t - q) of the query point p against the line (q, n); its Jacobian with
-// respect to (x, y, yaw) is (n_x, n_y, n . dR/dyaw p). Huber weights: w = 1 within `huber`,
-// huber / |r| beyond.
-void PointToLineRefinement::accumulate(const Pose2& pose, const Point2& p, const SurfacePoint& surface,
-                                       double huber, Normal& normal) {
+// respect to (x, y, yaw) is (n_x, n_y, n . dR/dyaw p).
+PointToLineRefinement::Match PointToLineRefinement::match(const Pose2& pose, const Point2& p,
+                                                          const SurfacePoint& surface) {
   const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
   const double px = p.x(), py = p.y();
   const double x = c * px - s * py + pose.x, y = s * px + c * py + pose.y;
   const double nx = surface.normal.x(), ny = surface.normal.y();
-  const double residual = nx * (x - surface.point.x()) + ny * (y - surface.point.y());
-  const Eigen::Vector3d jacobian(nx, ny, nx * (-s * px - c * py) + ny * (c * px - s * py));
-  const double magnitude = std::fabs(residual);
-  const double weight = magnitude <= huber ? 1.0 : huber / magnitude;
-  normal.hessian += weight * jacobian * jacobian.transpose();
-  normal.gradient += weight * residual * jacobian;
-  normal.squared_residuals += residual * residual;
-  ++normal.matches;
+  return Match{nx * (x - surface.point.x()) + ny * (y - surface.point.y()),
+               Eigen::Vector3d(nx, ny, nx * (-s * px - c * py) + ny * (c * px - s * py))};
 }
 
-bool PointToLineRefinement::step(const Normal& normal, Pose2& pose) {
-  // Along a direction no line constrains (a corridor's axis) the step is left at zero: the
-  // Hessian is solved on the directions it sees, by a pseudo-inverse of its eigen decomposition.
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(normal.hessian);
-  if (solver.info() != Eigen::Success) return false;
-  const Eigen::Vector3d values = solver.eigenvalues();
-  if (!(values.maxCoeff() > 0.0) || !values.allFinite()) return false;
-  Eigen::Vector3d delta = Eigen::Vector3d::Zero();
-  for (int k = 0; k < 3; ++k) {
-    if (values[k] <= 1e-6 * values.maxCoeff()) continue;
-    const Eigen::Vector3d v = solver.eigenvectors().col(k);
-    delta -= v * (v.dot(normal.gradient) / values[k]);
+// Tukey's biweight w = (1 - (r/k)^2)^2 within k = 4.685 robust sigmas (95 % efficiency on
+// Gaussian residuals), 0 beyond; sigma = 1.4826 times the median |r|, at least min_sigma.
+PointToLineRefinement::Normal PointToLineRefinement::weighted(double min_sigma) {
+  magnitudes_.clear();
+  for (const Match& m : matches_) magnitudes_.push_back(std::fabs(m.residual));
+  const auto middle = magnitudes_.begin() + static_cast<long>(magnitudes_.size() / 2);
+  std::nth_element(magnitudes_.begin(), middle, magnitudes_.end());
+  const double sigma = std::max(1.4826 * *middle, min_sigma);
+  const double k = 4.685 * sigma;
+  Normal normal;
+  for (const Match& m : matches_) {
+    const double u = m.residual / k;
+    if (!(std::fabs(u) < 1.0)) continue;
+    const double weight = (1.0 - u * u) * (1.0 - u * u);
+    normal.hessian += weight * m.jacobian * m.jacobian.transpose();
+    normal.gradient += weight * m.residual * m.jacobian;
+    normal.weighted_squares += weight * m.residual * m.residual;
+    normal.weights += weight;
   }
+  return normal;
+}
+
+// MAP step: the residuals' information (H / sigma^2) and the start's (`start_information`, about
+// `start`) together. Along a direction no line constrains well (a corridor's axis) the start's
+// information dominates and the pose stays near where it started.
+bool PointToLineRefinement::step(const Normal& normal, const Pose2& start, const Eigen::Matrix3d& start_information,
+                                 Pose2& pose) {
+  const double variance = normal.weights > 0.0 ? std::max(normal.weighted_squares / normal.weights, 1e-12) : 1.0;
+  const Eigen::Vector3d from_start(pose.x - start.x, pose.y - start.y, wrapAngle(pose.yaw - start.yaw));
+  const Eigen::Matrix3d information = normal.hessian / variance + start_information;
+  const Eigen::Vector3d gradient = normal.gradient / variance + start_information * from_start;
+  const Eigen::Vector3d delta = -information.ldlt().solve(gradient);
   if (!delta.allFinite()) return false;
   pose = Pose2(pose.x + delta.x(), pose.y + delta.y(), wrapAngle(pose.yaw + delta.z()));
   return true;

@@ -54,7 +54,7 @@ struct LaserOdometryParams {
 
   /// Point-to-line refinement after MRPT's alignment: at most this many Gauss-Newton iterations
   /// (0 disables), query points matched to reference points at most this far (m).
-  int point_to_line_iterations = 10;
+  int point_to_line_iterations = 0;
   double point_to_line_match_distance = 0.3;
 
   // Key scan: matching against one reference scan until the sensor has moved this far removes
@@ -165,6 +165,10 @@ class LaserOdometry {
   /// Two alignments are the same pose within this many final_match_distance and this angle (rad).
   static constexpr double kSameAlignmentFactor = 2.0;
   static constexpr double kSameAlignmentAngle = 0.02;
+  /// m: a rotation of final_match_distance / this moves points this far away by final_match_distance.
+  static constexpr double kTypicalRange = 3.0;
+  /// The refinement moves MRPT's alignment by at most this many final_match_distance.
+  static constexpr double kMaxRefinementFactor = 2.0;
   /// An alignment matching this larger a fraction of the scan than the other wins over it.
   static constexpr double kClearlyBetterGoodness = 0.1;
 

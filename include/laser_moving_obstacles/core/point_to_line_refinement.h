@@ -27,15 +27,20 @@ std::vector<SurfacePoint> surfacePoints(const Point2* points, std::size_t count,
                                         double span, double gap);
 
 /// Point-to-line refinement of a scan's alignment to a reference scan (Censi's PL-ICP metric,
-/// Gauss-Newton with Huber weights): each query point is moved onto the line through its nearest
+/// Gauss-Newton with Tukey's biweight): each query point is moved onto the line through its nearest
 /// reference point, not onto that point. On sparse scans, whose points do not fall on the same
-/// places of a surface twice, this removes the bias of point-to-point ICP towards its start.
+/// places of a surface twice, this removes the bias of point-to-point ICP towards its start. The
+/// biweight's scale comes from the residuals themselves (their median), so that points on moving
+/// people or on surfaces the reference does not show weigh nothing. Keeps its buffer between calls.
 class PointToLineRefinement {
  public:
   struct Params {
     int max_iterations = 10;
     double max_match_distance = 0.3;  ///< m, a query point farther from its nearest reference point has none
-    double huber = 0.02;              ///< m, residuals beyond it weigh less (Huber)
+    double min_sigma = 0.005;         ///< m, floor of the residuals' robust scale
+    /// m and rad: how far the start may be off (its sigmas, as a prior on the refined pose).
+    double start_sigma_xy = 0.03;
+    double start_sigma_yaw = 0.01;
   };
   struct Result {
     bool refined = false;             ///< enough matches and a finite, well-conditioned solution
@@ -49,34 +54,45 @@ class PointToLineRefinement {
   /// squared distance. `query`: every `stride`-th of `count` points, in the query frame.
   template <class Nearest>
   Result refine(const Pose2& initial, const Point2* query, std::size_t count, std::size_t stride,
-                const std::vector<SurfacePoint>& reference, const Params& params, Nearest nearest) const;
+                const std::vector<SurfacePoint>& reference, const Params& params, Nearest nearest);
 
  private:
   struct Normal {  // the normal equations of one iteration
     Eigen::Matrix3d hessian = Eigen::Matrix3d::Zero();
     Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
-    double squared_residuals = 0.0;
-    std::size_t matches = 0;
+    double weighted_squares = 0.0, weights = 0.0;
   };
-  /// Adds one query point `p` (query frame), matched to `surface`, at pose `pose`.
-  static void accumulate(const Pose2& pose, const Point2& p, const SurfacePoint& surface, double huber, Normal& normal);
-  /// One Gauss-Newton step from `pose`; false when the system is singular or not finite.
-  static bool step(const Normal& normal, Pose2& pose);
+  /// A query point matched to a reference point, with its residual and Jacobian at the pose.
+  struct Match {
+    double residual;
+    Eigen::Vector3d jacobian;
+  };
+  /// The match of query point `p` (query frame) with the line of `surface`, at `pose`.
+  static Match match(const Pose2& pose, const Point2& p, const SurfacePoint& surface);
+  /// The normal equations of the matches, weighted by Tukey's biweight at their robust scale.
+  Normal weighted(double min_sigma);
+  /// One Gauss-Newton step from `pose` with the start as a prior; false when not finite.
+  static bool step(const Normal& normal, const Pose2& start, const Eigen::Matrix3d& start_information, Pose2& pose);
   static constexpr std::size_t kMinMatches = 10;
+  std::vector<Match> matches_;
+  std::vector<double> magnitudes_;
 };
 
 template <class Nearest>
 PointToLineRefinement::Result PointToLineRefinement::refine(const Pose2& initial, const Point2* query,
                                                            std::size_t count, std::size_t stride,
                                                            const std::vector<SurfacePoint>& reference,
-                                                           const Params& params, Nearest nearest) const {
+                                                           const Params& params, Nearest nearest) {
   Result result;
   result.pose = initial;
   const double max_squared = params.max_match_distance * params.max_match_distance;
   stride = std::max<std::size_t>(stride, 1);
+  const Eigen::Matrix3d start_information =
+      Eigen::Vector3d(1.0 / (params.start_sigma_xy * params.start_sigma_xy), 1.0 / (params.start_sigma_xy * params.start_sigma_xy),
+                      1.0 / (params.start_sigma_yaw * params.start_sigma_yaw)).asDiagonal();
   Normal normal;
   for (int iteration = 0; iteration < params.max_iterations; ++iteration) {
-    normal = Normal();
+    matches_.clear();
     const double c = std::cos(result.pose.yaw), s = std::sin(result.pose.yaw);
     for (std::size_t i = 0; i < count; i += stride) {
       const Point2& p = query[i];
@@ -85,19 +101,20 @@ PointToLineRefinement::Result PointToLineRefinement::refine(const Pose2& initial
       float squared_distance = 0.f;
       const std::size_t index = nearest(x, y, squared_distance);
       if (index >= reference.size() || squared_distance > max_squared || !reference[index].has_normal) continue;
-      accumulate(result.pose, p, reference[index], params.huber, normal);
+      matches_.push_back(match(result.pose, p, reference[index]));
     }
-    if (normal.matches < kMinMatches) return Result{false, initial};
+    if (matches_.size() < kMinMatches) return Result{false, initial};
+    normal = weighted(params.min_sigma);
     Pose2 next = result.pose;
-    if (!step(normal, next)) return Result{false, initial};
+    if (!step(normal, initial, start_information, next)) return Result{false, initial};
     const Pose2 change = result.pose.inverse() * next;
     result.pose = next;
     result.iterations = iteration + 1;
     if (change.distance() < 1e-5 && std::fabs(change.yaw) < 1e-6) break;
   }
   result.refined = true;
-  result.matches = normal.matches;
-  result.rms = std::sqrt(normal.squared_residuals / static_cast<double>(normal.matches));
+  result.matches = matches_.size();
+  result.rms = normal.weights > 0.0 ? std::sqrt(normal.weighted_squares / normal.weights) : 0.0;
   return result;
 }
 
