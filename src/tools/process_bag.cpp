@@ -38,10 +38,11 @@ struct Options {
   PipelineSettings settings;
   bool scan_static = false, markers = false, per_scan = false;
   long limit = -1;
+  bool help = false;
 };
 
-void usage(const char* program) {
-  std::fprintf(stderr,
+void usage(const char* program, std::FILE* stream) {
+  std::fprintf(stream,
                "usage: %s --input IN.bag [--output OUT.bag] [--scan-topic TOPIC] [--params P.yaml]\n"
                "          [--odom-frame F] [--base-frame F] [--no-wheel-odometry]\n"
                "          [--scan-static] [--markers] [--per-scan] [--limit N]\n"
@@ -75,8 +76,11 @@ bool parse(int argc, char** argv, Options& options) {
     else if (arg == "--limit") {
       ok = value(number);
       options.limit = std::strtol(number.c_str(), nullptr, 10);
+    } else if (arg == "-h" || arg == "--help") {
+      options.help = true;
+      return true;
     } else {
-      if (arg != "-h" && arg != "--help") std::fprintf(stderr, "unknown argument: %s\n", arg.c_str());
+      std::fprintf(stderr, "unknown argument: %s\n", arg.c_str());
       return false;
     }
     if (!ok) {
@@ -84,7 +88,7 @@ bool parse(int argc, char** argv, Options& options) {
       return false;
     }
   }
-  return !options.input.empty();
+  return true;
 }
 
 std::string firstLaserScanTopic(const rosbag::Bag& bag) {
@@ -114,8 +118,13 @@ void loadTransforms(const rosbag::Bag& bag, tf2::BufferCore& buffer) {
 
 int main(int argc, char** argv) {
   Options options;
-  if (!parse(argc, argv, options)) {
-    usage(argv[0]);
+  const bool parsed = parse(argc, argv, options);
+  if (options.help) {
+    usage(argv[0], stdout);
+    return 0;
+  }
+  if (!parsed || options.input.empty()) {
+    usage(argv[0], stderr);
     return 2;
   }
   ros::Time::init();

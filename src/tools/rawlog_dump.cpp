@@ -31,8 +31,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <exception>
 #include <string>
@@ -125,13 +127,25 @@ void writeObject(std::size_t entry, const mrpt::serialization::CSerializable::Pt
 }  // namespace
 
 int main(int argc, char** argv) {
+  const std::string argument = argc == 2 ? argv[1] : "";
+  if (argument == "-h" || argument == "--help") {
+    std::printf("usage: rawlog_dump INPUT.rawlog\n"
+                "Writes the 2D laser scans and odometry of an MRPT rawlog (plain or gzip) as text lines.\n");
+    return 0;
+  }
   if (argc != 2) {
     std::fprintf(stderr, "usage: rawlog_dump INPUT.rawlog\n");
-    return 1;
+    return 2;
   }
   mrpt::io::CFileGZInputStream file;
-  if (!file.open(argv[1])) {
-    std::fprintf(stderr, "rawlog_dump: cannot open %s\n", argv[1]);
+  bool opened = false;
+  try {  // MRPT throws, not returns false, for a file it cannot read the size of
+    opened = file.open(argv[1]);
+  } catch (const std::exception&) {
+    opened = false;
+  }
+  if (!opened) {
+    std::fprintf(stderr, "rawlog_dump: %s: cannot open: %s\n", argv[1], std::strerror(errno ? errno : ENOENT));
     return 2;
   }
   struct stat file_status{};
