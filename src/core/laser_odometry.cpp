@@ -88,7 +88,7 @@ struct LaserOdometry::Matcher {
   int key = 0;  ///< index of the key scan's map; the other holds the current scan
   TranslationConstraint key_constraint;
   std::vector<SurfacePoint> key_surface;  ///< the key map's points, in its order, with their normals
-  std::vector<Point2> current_points;     ///< the current map's points
+  std::vector<Point2> current_points;     ///< the current map's points, for the refinement only
   PointToLineRefinement refinement;
   std::vector<std::uint8_t> used;  ///< per input point: finite
 
@@ -111,8 +111,9 @@ struct LaserOdometry::Matcher {
     options.doRANSAC = false;
   }
 
-  /// Loads the usable (finite) points into the current map without freeing its memory.
-  std::size_t load(const Point2* points, std::size_t count) {
+  /// Loads the usable (finite) points into the current map without freeing its memory, and into
+  /// current_points when `keep_points` (the refinement's query points).
+  std::size_t load(const Point2* points, std::size_t count, bool keep_points) {
     used.assign(count, 0);
     std::size_t usable = 0;
     constexpr float kMaxSquaredRange = kMaxPhysicalRange * kMaxPhysicalRange;
@@ -128,14 +129,14 @@ struct LaserOdometry::Matcher {
     for (std::size_t i = 0; i < count; ++i) {
       if (!used[i]) continue;
       map.setPointFast(k++, points[i].x(), points[i].y(), 0.f);
-      current_points.push_back(points[i]);
+      if (keep_points) current_points.push_back(points[i]);
     }
     map.mark_as_modified();
     return usable;
   }
 
   void makeCurrentTheKey(const Point2* points, std::size_t count, const LaserOdometryParams& params) {
-    key_surface = surfacePoints(points, count, used, params.normal_span, params.normal_neighbour_distance);
+    surfacePoints(points, count, used, params.normal_span, params.normal_neighbour_distance, key_surface);
     key_constraint = translationConstraint(key_surface);
     key = 1 - key;
   }
@@ -285,7 +286,7 @@ const OdometryEstimate& LaserOdometry::update(const Point2* points, std::size_t 
   assert(std::isfinite(stamp));
   assert(points != nullptr || count == 0);
   Matcher& matcher = *matcher_;
-  const std::size_t usable = matcher.load(points, count);
+  const std::size_t usable = matcher.load(points, count, params_.point_to_line_iterations > 0);
   const std::size_t key_points = matcher.keyMap().size();
 
   if (!initialized_) {

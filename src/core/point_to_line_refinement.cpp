@@ -25,12 +25,12 @@ long pointAtSpan(const Point2* points, std::size_t count, const std::vector<std:
 
 }  // namespace
 
-std::vector<SurfacePoint> surfacePoints(const Point2* points, std::size_t count, const std::vector<std::uint8_t>& used,
-                                        double span, double gap) {
+void surfacePoints(const Point2* points, std::size_t count, const std::vector<std::uint8_t>& used, double span,
+                   double gap, std::vector<SurfacePoint>& surface) {
   constexpr int kMaxBeams = 20;
   const float span_squared = static_cast<float>(span * span);
   const float gap_squared = static_cast<float>(gap * gap);
-  std::vector<SurfacePoint> surface;
+  surface.clear();
   for (std::size_t i = 0; i < count; ++i) {
     if (!used[i]) continue;
     SurfacePoint point{points[i]};
@@ -46,7 +46,6 @@ std::vector<SurfacePoint> surfacePoints(const Point2* points, std::size_t count,
     }
     surface.push_back(point);
   }
-  return surface;
 }
 
 // Residual r = n . (R p + t - q) of the query point p against the line (q, n); its Jacobian with

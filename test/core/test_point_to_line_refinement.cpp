@@ -38,7 +38,7 @@ ReferenceScan reference(const std::vector<Point2>& scan) {
     used[i] = scan[i].allFinite();
     if (used[i]) result.points.push_back(scan[i]);
   }
-  result.surface = surfacePoints(scan.data(), scan.size(), used, 0.1, 0.2);
+  surfacePoints(scan.data(), scan.size(), used, 0.1, 0.2, result.surface);
   return result;
 }
 

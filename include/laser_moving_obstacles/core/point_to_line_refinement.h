@@ -20,11 +20,11 @@ struct SurfacePoint {
   bool has_normal = false;
 };
 
-/// The surface points of a scan's usable points, in scan order: `points[i]` is used where
-/// `used[i]`; normals from the points `span` m away on either side, along runs of points no
-/// farther than `gap` m apart (at most 20 beams each way).
-std::vector<SurfacePoint> surfacePoints(const Point2* points, std::size_t count, const std::vector<std::uint8_t>& used,
-                                        double span, double gap);
+/// The surface points of a scan's usable points, in scan order, into `surface` (its memory
+/// kept): `points[i]` is used where `used[i]`; normals from the points `span` m away on either
+/// side, along runs of points no farther than `gap` m apart (at most 20 beams each way).
+void surfacePoints(const Point2* points, std::size_t count, const std::vector<std::uint8_t>& used, double span,
+                   double gap, std::vector<SurfacePoint>& surface);
 
 /// Point-to-line refinement of a scan's alignment to a reference scan (Censi's PL-ICP metric,
 /// Gauss-Newton with Tukey's biweight): each query point is moved onto the line through its nearest
