@@ -255,7 +255,11 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
   std::sort(member_ids_.begin(), member_ids_.end());
   if (moved >= 2) track.last_pair = stamp;
   const bool first_scan = track.observations == 0;
-  if (!first_scan && measured > 0) {
+  // Only when every member's displacement was measured is their mean the midpoint's: a leg without
+  // one (a new track, a split or merge) is often the swinging one, and the others alone would say
+  // the person stands.
+  const bool midpoint_measured = measured == group.members.size();
+  if (!first_scan && midpoint_measured) {
     DisplacementSample sample;
     sample.stamp = stamp;
     sample.duration = duration / static_cast<double>(measured);

@@ -122,7 +122,8 @@ void MotionDetector::checkStaticSurfaces(const ScanFeatures& features, double st
 // free_space_entry_age, before its displacements have covered min_observation_time. Those scans
 // are a moment earlier, or none is compared (see kFreeSpaceEntryMaxAgeRatio). The track must be
 // older than them, so that it was there to be seen: an object that has just come into view (a
-// panel seen edge-on until then) may lie where they looked past it. An object of fewer than
+// panel seen edge-on until then) may lie where they looked past it. Its matched points, where
+// measured since, must have moved by static_surface_tolerance at least. An object of fewer than
 // kFreeSpaceEntryPointsInOneScan points must have entered in the scan before too (its track then
 // young or not). The report is for this scan; the track's own state is unchanged. A track so
 // reported in the scan before stays MOVING while its displacements, significant yet or not, give
@@ -151,6 +152,14 @@ void MotionDetector::reportFreeSpaceEntries(const ScanFeatures& features, double
         kFreeSpaceEntryMaxAgeRatio * params_.free_space_entry_age, params_.static_surface_tolerance,
         params_.range_noise, params_.free_space_entry_fraction, kMinFreeSpaceEntryPoints, kMaxFreeSpaceEntryPoints);
     if (points == 0) continue;
+    // Nothing enters space seen empty without moving: a track whose matched points were measured
+    // to stay put since the scan compared is where it was, and what lies in that space now is a
+    // return that scan missed (a surface the scan plane grazes, an edge seen whole at last). A
+    // track that split or merged since has no such measurement and is not held back.
+    const double compared = static_surfaces_.stampOlderThan(stamp, params_.free_space_entry_age);
+    const auto index = static_cast<std::uint32_t>(&object - result_.objects.data());
+    const WindowMotion moved = tracker_.displacementsSince(index, compared);
+    if (moved.count > 0 && moved.sum.norm() < params_.static_surface_tolerance) continue;
     free_space_entries_.push_back(object.id);  // a young track's entry confirms the next scan's
     if (!exceeds(stamp - object.first_seen, params_.free_space_entry_age)) continue;
     if (points >= kFreeSpaceEntryPointsInOneScan ||

@@ -312,6 +312,11 @@ const std::vector<TrackedObject>& ObjectTracker::update(
   return objects_;
 }
 
+WindowMotion ObjectTracker::displacementsSince(std::uint32_t object, double since) const {
+  const Track& track = tracks_[object];
+  return track.history.window(since, track.object.position);
+}
+
 void ObjectTracker::classify(Track& track, double stamp, bool centroid_corroborates) const {
   TrackedObject& object = track.object;
   track.history.expire(stamp, params_);

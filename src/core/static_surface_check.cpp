@@ -8,6 +8,11 @@
 
 namespace laser_moving_obstacles {
 
+double StaticSurfaceCheck::stampOlderThan(double stamp, double age) const {
+  const RememberedScan* older = newestOlderThan(stamp, age);
+  return older == nullptr ? NAN : older->stamp;
+}
+
 namespace {
 
 /// tan(pi / 8).

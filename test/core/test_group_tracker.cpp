@@ -33,6 +33,7 @@ struct ObjectSays {
   std::vector<Eigen::Vector2d> outline;  ///< empty: a leg at `position`
   bool real = true;                      ///< its displacement came from points that support motion
   bool centroid_corroborated = false;    ///< its own centroid corroborated its displacements
+  bool measured = true;                  ///< its displacement was measured this scan
 };
 
 class GroupTrackerTest : public ::testing::Test {
@@ -51,7 +52,7 @@ class GroupTrackerTest : public ::testing::Test {
       object.first_seen = 0.0;
       object.gait_speed = says[k].gait_speed;
       object.gait_duration = says[k].gait_duration;
-      object.latest_sample.stamp = stamp;
+      object.latest_sample.stamp = says[k].measured ? stamp : stamp - kScanPeriod;
       object.latest_sample.duration = kScanPeriod;
       object.latest_sample.displacement = says[k].step;
       object.latest_sample.real = says[k].real;
@@ -126,6 +127,21 @@ TEST_F(GroupTrackerTest, StandingLegOfAWalkingPersonIsMovingWithItsGroup) {
   EXPECT_FALSE(swinging.moving_with_group);
   EXPECT_TRUE(standing.moving_with_group);
   EXPECT_NEAR(standing.velocity.x(), 1.0, 0.05);
+}
+
+TEST_F(GroupTrackerTest, AScanWithoutTheSwingingLegsDisplacementTellsNothingOfThePersonsSpeed) {
+  // In every third scan the swinging leg's displacement is missing (its track split, or it was
+  // seen again under a new id): the standing leg's alone would say the person stood then, and the
+  // person would walk at two thirds of its speed.
+  Walker walker;
+  for (int k = 0; k < 60; ++k) {
+    std::vector<ObjectSays> says = walker.step(true);
+    if (k % 3 == 2) says[walker.left_swings ? 0 : 1].measured = false;
+    scan((k + 1) * kScanPeriod, says);
+  }
+  ASSERT_EQ(groups_.groups().size(), 1u);
+  EXPECT_EQ(groups_.groups()[0].motion.state, ObstacleState::Moving);
+  EXPECT_NEAR(groups_.groups()[0].motion.velocity.x(), 1.0, 0.05);
 }
 
 TEST_F(GroupTrackerTest, AnObjectThatStoodStillOverTheGaitCycleIsNotCarriedAlong) {

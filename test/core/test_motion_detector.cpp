@@ -244,6 +244,40 @@ TEST(MotionDetector, TwoStrayReturnsWhereTheScansSawThroughAreNotMoving) {
   for (std::size_t offset : {4, 6}) EXPECT_EQ(movingReportsWithAStrayPair(offset), 0) << "offset " << offset;
 }
 
+TEST(MotionDetector, ABoardSeenWholeAtLastAfterItsEdgeIsNotMoving) {
+  // A 0.6 m board 3.7 m from the standing robot, of which for a second only the near edge returns
+  // (a dark surface, or one the scan plane grazes); the other beams see through to the wall
+  // behind. Then all of it returns, mostly where the scans before saw empty and no scan saw a
+  // surface. Its track, kept by the edge, has not moved: nothing entered that space.
+  SyntheticScanner scanner;
+  scanner.noise_sigma = 0.01;
+  ScanPerception perception;
+  MotionDetector detector;
+  const Pose2 sensor(-2.5, 0.3, 0.0);
+  const Eigen::Vector2d near_end(0.5, -1.5), far_end(0.5, -2.1);
+  const auto beamOf = [&](const Eigen::Vector2d& point) {
+    const Eigen::Vector2d in_sensor = sensor.inverse().transform(point);
+    return scanner.beamAt(std::atan2(in_sensor.y(), in_sensor.x()));
+  };
+  const std::size_t first = std::min(beamOf(near_end), beamOf(far_end));
+  const std::size_t last = std::max(beamOf(near_end), beamOf(far_end));
+  std::vector<Shape> world = furnishedRoom();
+  world.push_back(Shape::segment(near_end, far_end));
+  int moving = 0;
+  for (int scan = 0; scan <= static_cast<int>(1.5 * kRate); ++scan) {
+    scanner.seed = static_cast<unsigned>(scan + 1);
+    std::vector<float> ranges = scanner.scan(seenFrom(world, sensor));
+    if (scan < 40) {
+      const std::vector<float> behind = scanner.scan(seenFrom(furnishedRoom(), sensor));
+      for (std::size_t beam = first; beam + 4 <= last; ++beam) ranges[beam] = behind[beam];
+    }
+    const DetectionResult& detection =
+        detector.process(perception.process(ScanView(ranges, scanner.geometry)), scan / kRate);
+    for (const TrackedObject& object : detection.objects) moving += object.state == ObstacleState::Moving;
+  }
+  EXPECT_EQ(moving, 0);
+}
+
 TEST(MotionDetector, TimeGoingBackwardsResetsAndADuplicateStampIsSkipped) {
   SyntheticScanner scanner;
   ScanPerception perception;

@@ -61,8 +61,9 @@ struct PersonTrack {
 /// Small objects close together move as one: the two legs of a walking person. Tracked leg by
 /// leg, the leg that stands while the other swings is rightly static, a leg hidden behind the
 /// other ends its track and starts a new one when it reappears, so a person would be MOVING only
-/// part of the time. A group track follows the person through those changes: each scan its
-/// displacement is the mean of its members' displacements (the midpoint of the legs), its
+/// part of the time. A group track follows the person through those changes: each scan in which
+/// every member's displacement was measured, its displacement is their mean (the midpoint of the
+/// legs), its
 /// motion is classified by the same rules as an object's (except that a group of two or more
 /// needs no real displacements: legs hide each other's ends), and while it is MOVING every member
 /// that has itself moved over the last gait cycle is MOVING too, with the group's velocity.

@@ -82,6 +82,9 @@ class ObjectTracker {
                                            const std::vector<ObjectDisplacement>& displacements);
 
   const std::vector<TrackedObject>& objects() const { return objects_; }
+  /// The displacements of the track of current object `object` (an index into objects()) newer
+  /// than `since` (s): how far its matched points moved, and in how many scans they were measured.
+  WindowMotion displacementsSince(std::uint32_t object, double since) const;
   /// Where its tracks' ids come from; other trackers of the same detector take theirs here too.
   TrackIds& ids() { return ids_; }
   /// Forgets every track (ids keep increasing).

@@ -59,6 +59,10 @@ class StaticSurfaceCheck {
   /// no remembered scan is old enough or none is older than it, or when the older scan is older
   /// than `max_age` seconds (the odometry between far-apart scans errs by more than the tolerance).
   /// Returns how many points were checked when it did, else 0.
+  /// s, stamp of the newest remembered scan more than `age` seconds older than `stamp` (the one
+  /// enteredSpaceSeenEmpty compares with first); NaN when none is.
+  double stampOlderThan(double stamp, double age) const;
+
   std::size_t enteredSpaceSeenEmpty(const ScanFeatures& features, const ScanObject& object, const Pose2& sensor_pose,
                                     double stamp, double age, double max_age, double tolerance,
                                     const RangeNoiseModel& noise, double fraction, std::size_t min_checked,
