@@ -205,15 +205,9 @@ sensor_msgs::LaserScanPtr makeStaticScan(const sensor_msgs::LaserScan& scan,
 }
 
 void appendObstacleMarkers(const MovingObstacleArray& obstacles, double lifetime_seconds,
-                           visualization_msgs::MarkerArray& markers) {
+                           visualization_msgs::MarkerArray& markers, std::int32_t& ids_in_use) {
   const std_msgs::ColorRGBA state_colours[3] = {colourRGBA(0.6f, 0.6f, 0.6f), colourRGBA(0.2f, 0.4f, 0.9f),
                                                 colourRGBA(0.9f, 0.1f, 0.1f)};
-  visualization_msgs::Marker clear;
-  clear.header = obstacles.header;
-  clear.ns = "obstacles";
-  clear.action = visualization_msgs::Marker::DELETEALL;
-  markers.markers.push_back(clear);
-
   visualization_msgs::Marker outlines;
   outlines.header = obstacles.header;
   outlines.ns = "obstacles";
@@ -223,7 +217,7 @@ void appendObstacleMarkers(const MovingObstacleArray& obstacles, double lifetime
   outlines.pose.orientation.w = 1.0;
   outlines.scale.x = 0.03;
   outlines.lifetime = ros::Duration(lifetime_seconds);
-  int next_id = 1;
+  std::int32_t next_id = 1;
   for (const MovingObstacle& obstacle : obstacles.obstacles) {
     const std_msgs::ColorRGBA& colour = state_colours[std::min<int>(obstacle.state, 2)];
     const auto drawOutline = [&](const std::vector<geometry_msgs::Point>& outline) {
@@ -267,6 +261,13 @@ void appendObstacleMarkers(const MovingObstacleArray& obstacles, double lifetime
     markers.markers.push_back(label);
   }
   markers.markers.push_back(outlines);
+  // The arrows and labels of objects no longer MOVING.
+  visualization_msgs::Marker stale;
+  stale.header = obstacles.header;
+  stale.ns = outlines.ns;
+  stale.action = visualization_msgs::Marker::DELETE;
+  for (stale.id = next_id; stale.id < ids_in_use; ++stale.id) markers.markers.push_back(stale);
+  ids_in_use = next_id;
 }
 
 }  // namespace laser_moving_obstacles

@@ -259,7 +259,7 @@ void Detector::publish(const sensor_msgs::LaserScan& scan) {
     header.frame_id = pipeline_->frames().sensor_frame;
     visualization_msgs::MarkerArrayPtr markers = makeScanMarkers(pipeline_->features(), header, marker_lifetime_,
                                                                    pipeline_->frames().sensor_upside_down);
-    appendObstacleMarkers(*obstacles, marker_lifetime_, *markers);
+    appendObstacleMarkers(*obstacles, marker_lifetime_, *markers, obstacle_marker_ids_);
     markers_publisher_.publish(markers);
   }
 }

@@ -180,6 +180,7 @@ int main(int argc, char** argv) {
     std::size_t skipped = 0, resets = 0, fallbacks = 0, moving_reports = 0, bad_transforms = 0, refused_priors = 0;
     std::size_t overruled_priors = 0;
     std::string first_bad_transform;
+    std::int32_t obstacle_marker_ids = 0;  // in use by the last markers written
     const auto wall_start = std::chrono::steady_clock::now();
     rosbag::View view(input, rosbag::TopicQuery(options.scan_topic));
     for (const rosbag::MessageInstance& message : view) {
@@ -234,7 +235,7 @@ int main(int argc, char** argv) {
           std_msgs::Header header = scan->header;
           header.frame_id = pipeline.frames().sensor_frame;
           visualization_msgs::MarkerArrayPtr markers = makeScanMarkers(pipeline.features(), header, 0.0, pipeline.frames().sensor_upside_down);
-          appendObstacleMarkers(*obstacles, 0.0, *markers);
+          appendObstacleMarkers(*obstacles, 0.0, *markers, obstacle_marker_ids);
           output.write("/markers", message.getTime(), markers);
         }
       }

@@ -90,13 +90,40 @@ TEST_F(DetectionMessagesTest, APersonIsOneObstacleAndItsLegsAreOnlyItsParts) {
 TEST_F(DetectionMessagesTest, MarkersDrawEachLegOfAPersonOnItsOwn) {
   const MovingObstacleArrayPtr array = makeObstacleArray(features_, result_, frames_, ros::Time(3.0));
   visualization_msgs::MarkerArray markers;
-  appendObstacleMarkers(*array, 0.0, markers);
+  std::int32_t ids_in_use = 0;
+  appendObstacleMarkers(*array, 0.0, markers, ids_in_use);
   const auto outlines = std::find_if(markers.markers.begin(), markers.markers.end(), [](const visualization_msgs::Marker& m) {
     return m.type == visualization_msgs::Marker::LINE_LIST;
   });
   ASSERT_NE(outlines, markers.markers.end());
   // Wall: two segments; each leg: one; nothing joins the legs.
   EXPECT_EQ(outlines->points.size(), 2u * (2 + 1 + 1));
+}
+
+TEST_F(DetectionMessagesTest, MarkersOfObjectsNoLongerMovingAreDeletedOneByOneNeverAllAtOnce) {
+  const MovingObstacleArrayPtr moving = makeObstacleArray(features_, result_, frames_, ros::Time(3.0));
+  const auto count = [](const visualization_msgs::MarkerArray& markers, std::uint8_t action) {
+    return std::count_if(markers.markers.begin(), markers.markers.end(),
+                         [&](const visualization_msgs::Marker& m) { return m.action == action; });
+  };
+  std::int32_t ids_in_use = 0;
+  visualization_msgs::MarkerArray first;
+  appendObstacleMarkers(*moving, 0.0, first, ids_in_use);
+  const long arrows_and_labels = count(first, visualization_msgs::Marker::ADD) - 1;  // but the outlines
+  ASSERT_GT(arrows_and_labels, 0);
+  EXPECT_EQ(ids_in_use, arrows_and_labels + 1);
+  EXPECT_EQ(count(first, visualization_msgs::Marker::DELETE), 0);
+
+  // Nothing MOVING in the next scan: the arrows and labels go, by id; the outlines are replaced.
+  MovingObstacleArray still = *moving;
+  for (MovingObstacle& obstacle : still.obstacles) obstacle.state = MovingObstacle::STATIC;
+  visualization_msgs::MarkerArray second;
+  appendObstacleMarkers(still, 0.0, second, ids_in_use);
+  EXPECT_EQ(count(second, visualization_msgs::Marker::ADD), 1);
+  EXPECT_EQ(count(second, visualization_msgs::Marker::DELETE), arrows_and_labels);
+  EXPECT_EQ(ids_in_use, 1);
+  for (const visualization_msgs::MarkerArray* markers : {&first, &second})
+    EXPECT_EQ(count(*markers, visualization_msgs::Marker::DELETEALL), 0);
 }
 
 TEST_F(DetectionMessagesTest, EveryObstacleAndPartCarriesTheReasonForItsStateAndTheLabelSaysIt) {
@@ -117,7 +144,8 @@ TEST_F(DetectionMessagesTest, EveryObstacleAndPartCarriesTheReasonForItsStateAnd
   EXPECT_EQ(array->obstacles[2].reason, MovingObstacle::REASON_HIDDEN);
 
   visualization_msgs::MarkerArray markers;
-  appendObstacleMarkers(*array, 0.0, markers);
+  std::int32_t ids_in_use = 0;
+  appendObstacleMarkers(*array, 0.0, markers, ids_in_use);
   std::vector<std::string> labels;
   for (const visualization_msgs::Marker& marker : markers.markers)
     if (marker.type == visualization_msgs::Marker::TEXT_VIEW_FACING) labels.push_back(marker.text);

@@ -72,6 +72,8 @@ class MarkersOnRecording(unittest.TestCase):
             self.assertEqual(sorted(markers), sorted(SCAN_NAMESPACES))
             for marker in message.markers:
                 self.assertIn(marker.ns, SCAN_NAMESPACES + (OBSTACLE_NAMESPACE,))
+                # RViz 1.14 applies DELETEALL to every namespace: the scan's markers would vanish.
+                self.assertNotEqual(marker.action, marker.DELETEALL, 'a DELETEALL in the markers')
                 self.assertEqual(marker.header.stamp, scan.header.stamp)
                 expected = expected_frame if marker.ns in SCAN_NAMESPACES else 'odom'
                 self.assertEqual(marker.header.frame_id, expected)

@@ -62,7 +62,10 @@ sensor_msgs::LaserScanPtr makeStaticScan(const sensor_msgs::LaserScan& scan,
 
 /// Markers of the tracked objects in the fixed frame: outlines (a person's leg by leg) coloured by
 /// state (grey unknown, blue static, red moving), velocity arrows and ids of moving objects.
+/// `ids_in_use`: how many marker ids the previous call used, updated; those this call no longer
+/// uses are deleted one by one. Not DELETEALL: RViz 1.14 applies it to every namespace, and would
+/// remove the scan's markers published before it in the same array.
 void appendObstacleMarkers(const MovingObstacleArray& obstacles, double lifetime_seconds,
-                           visualization_msgs::MarkerArray& markers);
+                           visualization_msgs::MarkerArray& markers, std::int32_t& ids_in_use);
 
 }  // namespace laser_moving_obstacles

@@ -66,6 +66,7 @@ class Detector {
   bool publish_tf_ = true;
   double tf_ownership_wait_ = 0.5;  // s
   double marker_lifetime_ = 0.5;    // s
+  std::int32_t obstacle_marker_ids_ = 0;  // in use by the last markers published
 
   // Repeated warnings: per reason, per frame, once
   WarningThrottle skip_warnings_{5.0}, mounting_warnings_{10.0}, prior_warnings_{10.0};
