@@ -43,8 +43,9 @@ marker_lifetime: 0.5           # s
 odom_frame: odom               # fixed frame of moving_obstacles and laser_odom
 base_frame: base_link          # the robot; base_frame -> scan frame from TF is the sensor's mounting
 use_wheel_odometry: true       # TF odom_frame -> base_frame from another node is the ICP prior
-publish_tf: true               # publish odom_frame -> base_frame, unless another node already does
+publish_tf: false              # publish odom_frame -> base_frame, until another node does
 tf_ownership_wait: 0.5         # s of scans to look for another publisher before publishing TF
+tf_wait: 0.1                   # s a scan may wait for the wheel odometry at its stamp
 
 # Matching of significant points between scans (Fig. 21)
 match_distance: 0.15           # m, pairing gate for a static point

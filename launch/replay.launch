@@ -9,6 +9,7 @@
   <arg name="params" default="$(find laser_moving_obstacles)/config/default.yaml"/>
   <arg name="manager" default="laser_nodelet_manager"/>
   <arg name="rviz" default="false"/>
+  <arg name="publish_tf" default="true" doc="odom -> base_link from the laser odometry, unless the bag has it"/>
 
   <param name="use_sim_time" value="true"/>
   <node unless="$(arg loop)" pkg="rosbag" type="play" name="player" output="screen"
@@ -20,6 +21,7 @@
     <arg name="start_manager" value="true"/>
     <arg name="scan" value="$(arg scan)"/>
     <arg name="params" value="$(arg params)"/>
+    <arg name="publish_tf" value="$(arg publish_tf)"/>
   </include>
   <include if="$(arg rviz)" file="$(find laser_moving_obstacles)/launch/rviz.launch"/>
 </launch>

@@ -18,13 +18,13 @@ export LMO_REPO LMO_SHARED LMO_WS
 LMO_DEBIAN_PACKAGES=(
   catkin ros-core-dev ros-message-generation ros-message-runtime libroscpp-dev
   libnodelet-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev libtf2-ros-dev libtf2-eigen-dev
-  libtf2-geometry-msgs-dev tf2-tools libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev
+  libtf2-geometry-msgs-dev libtf2-msgs-dev tf2-tools libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev
   libvisualization-msgs-dev libdiagnostic-updater-dev libdynamic-reconfigure-config-init-mutex-dev
   python3-dynamic-reconfigure librosbag-dev python3-rospy python3-rosbag python3-roslaunch
   python3-rostest python3-rosunit python3-sensor-msgs python3-nav-msgs python3-geometry-msgs
   python3-visualization-msgs python3-tf2-ros python3-rosgraph-msgs python3-tf2-msgs python3-diagnostic-msgs python3-rosnode python3-rosgraph libgtest-dev
-  libmrpt-slam-dev libmrpt-maps-dev libmrpt-obs-dev libmrpt-ros1bridge-dev libnanoflann-dev libeigen3-dev
-  python3-numpy python3-scipy python3-matplotlib python3-yaml python3-pytest
+  libmrpt-slam-dev libmrpt-maps-dev libmrpt-obs-dev libnanoflann-dev libeigen3-dev
+  python3-numpy python3-scipy python3-matplotlib python3-yaml python3-pytest catkin-lint
   libbenchmark-dev python3-setuptools python3-rospkg rosbash rviz cmake g++ make
 )
 

@@ -1,5 +1,6 @@
 #include "laser_moving_obstacles/ros/scan_pipeline.h"
 
+#include <cmath>
 #include <exception>
 
 #include "laser_moving_obstacles/ros/scan_conversion.h"
@@ -190,6 +191,24 @@ MovingObstacleArrayPtr ScanPipeline::makeObstacles(const ros::Time& stamp) const
 
 nav_msgs::OdometryPtr ScanPipeline::makeOdometry(const ros::Time& stamp) const {
   return makeLaserOdometry(detector_.result(), frames_, stamp, interval_);
+}
+
+std::vector<std::uint32_t> ScanPipeline::staticBeams() const {
+  const ScanFeatures& features = perception_.features();
+  const std::size_t count = features.points.size();
+  std::vector<bool> on_surface(count, false);  // in message order
+  for (std::uint32_t beam = 0; beam < count; ++beam) {
+    const bool valid = features.beam_status.size() != count || features.beam_status[beam] == BeamStatus::Valid;
+    on_surface[orientation_.messageBeam(beam, count)] = valid && std::isfinite(features.points[beam].x());
+  }
+  for (std::uint32_t beam : moving_beams_) {
+    if (beam < count) on_surface[beam] = false;
+  }
+  std::vector<std::uint32_t> beams;
+  for (std::uint32_t beam = 0; beam < count; ++beam) {
+    if (on_surface[beam]) beams.push_back(beam);
+  }
+  return beams;
 }
 
 }  // namespace laser_moving_obstacles

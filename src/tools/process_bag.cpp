@@ -136,8 +136,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "process_bag: %s\n", file.error.c_str());
         return 2;
       }
-      const std::set<std::string> node_settings = {"odom_frame", "base_frame", "use_wheel_odometry", "publish_tf",
-                                                   "tf_ownership_wait", "marker_lifetime"};
+      const std::set<std::string>& node_settings = nodeSettingNames();
       for (const std::string& key : file.unknown_keys) {
         if (!node_settings.count(key)) std::fprintf(stderr, "process_bag: %s: unknown parameter %s ignored\n",
                                                     options.params.c_str(), key.c_str());

@@ -16,8 +16,7 @@ TEST(DefaultParameters, ConfigFileMatchesTheCodesDefaults) {
   DetectorParams from_file;
   const ParamsFileResult result = loadDetectorParamsFile(path, from_file);
   ASSERT_TRUE(result.error.empty()) << result.error;
-  const std::set<std::string> node_settings = {"odom_frame", "base_frame", "use_wheel_odometry", "publish_tf",
-                                               "tf_ownership_wait", "marker_lifetime"};
+  const std::set<std::string>& node_settings = nodeSettingNames();
   for (const std::string& key : result.unknown_keys) {
     EXPECT_TRUE(node_settings.count(key)) << "config/default.yaml sets unknown parameter " << key;
   }

@@ -17,7 +17,7 @@ keeps the newest five and drops the rest. Asserts:
 - the resident memory of its process (the nodelet manager's, read from /proc) is flat once the
   TF buffer has filled;
 - every scan published is counted in the diagnostics: processed, skipped or dropped before the
-  detector;
+  detector, and the diagnostics warned of the scans lost;
 - no output is NaN or infinite, and it logged no error.
 
 Duration: 45 s of load (LOAD_DURATION), not a minute: 17 000 scans, of which the detector
@@ -39,6 +39,7 @@ import unittest
 
 import rospy
 import rostest
+from diagnostic_msgs.msg import DiagnosticStatus
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'support'))
 from detector_harness import (ROOM_WALLS, SCAN_PERIOD, DetectorDiagnostics, DetectorOutputs,  # noqa: E402
@@ -191,6 +192,11 @@ class DetectorLoad(unittest.TestCase, LiveOutputChecks):
         # The newest diagnostics came after the load, during the slower scans that followed it.
         self.assertGreaterEqual(counted, self.load_scans)
         self.assertLessEqual(counted, len(self.stream.published))
+
+    def test_lost_scans_are_a_warning(self):
+        warnings = [message for _, level, message in self.diagnostics.statuses if level == DiagnosticStatus.WARN]
+        self.assertTrue(any('lost before the detector' in message for message in warnings),
+                        'the diagnostics never warned of the scans lost under load: %s' % sorted(set(warnings)))
 
     def test_outputs_finite_and_no_errors(self):
         kept_expected = len(self.outputs.obstacle_order) // KEEP_OBSTACLES_EVERY

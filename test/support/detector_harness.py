@@ -179,15 +179,16 @@ class DetectorOutputs(object):
 class ScanStream(object):
     """Publishes scans on `topic` in a thread, each stamped with the time it is published, as a
     driver does. `scan_at(stamp, index)` builds each scan; `before_scan` are called with the stamp
-    first (a wheel-odometry TF of that stamp). `published` holds (stamp, monotonic time) of each.
+    first (a wheel-odometry TF of that stamp), `after_scan` once it is published (a late one). `published` holds (stamp, monotonic time) of each.
     Scans late by a thread switch are made up for by publishing the next ones at once while the
     stream is less than MAX_CATCH_UP behind; beyond, it gives up the lost time rather than burst."""
 
     MAX_CATCH_UP = 0.02  # s: 8 scans at 400 Hz, less than one at 40 Hz
 
-    def __init__(self, scan_at, topic='scan', before_scan=()):
+    def __init__(self, scan_at, topic='scan', before_scan=(), after_scan=()):
         self.scan_at = scan_at
         self.before_scan = list(before_scan)
+        self.after_scan = list(after_scan)
         self.publisher = rospy.Publisher(topic, LaserScan, queue_size=50)
         self.published = []
         self.period = SCAN_PERIOD
@@ -216,6 +217,8 @@ class ScanStream(object):
                 callback(stamp)
             self.publisher.publish(self.scan_at(stamp, len(self.published)))
             self.published.append((stamp, time.monotonic()))
+            for callback in self.after_scan:
+                callback(stamp)
             next_time += self.period
             delay = next_time - time.monotonic()
             if delay > 0.0:

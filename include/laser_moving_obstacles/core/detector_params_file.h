@@ -1,5 +1,6 @@
 #pragma once
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,14 @@ struct ParamsFileResult {
   std::string error;                      ///< empty when the file was read
   std::vector<std::string> unknown_keys;  ///< top-level keys that are not pipeline parameters
 };
+
+/// Keys of a parameter file that the ROS node reads itself (frames, TF, markers): known, but not
+/// pipeline parameters.
+inline const std::set<std::string>& nodeSettingNames() {
+  static const std::set<std::string> names = {"odom_frame", "base_frame", "use_wheel_odometry", "publish_tf",
+                                              "tf_ownership_wait", "tf_wait", "marker_lifetime"};
+  return names;
+}
 
 /// Overrides `params` with the values of a YAML file of `name: value` lines (the format of
 /// config/default.yaml). Keys that forEachParameter() does not know are returned, not applied.

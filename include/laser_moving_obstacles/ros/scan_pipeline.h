@@ -79,6 +79,9 @@ class ScanPipeline {
   const ScanOrientation& orientation() const { return orientation_; }
   /// Beams of the last scan on MOVING objects, as indices into its ranges, ascending.
   const std::vector<std::uint32_t>& movingBeams() const { return moving_beams_; }
+  /// Beams of the last scan that saw a surface, not on MOVING objects and not the robot's body
+  /// (nor nearer than min_range), as indices into its ranges, ascending. Computed on each call.
+  std::vector<std::uint32_t> staticBeams() const;
 
   MovingObstacleArrayPtr makeObstacles(const ros::Time& stamp) const;
   nav_msgs::OdometryPtr makeOdometry(const ros::Time& stamp) const;
