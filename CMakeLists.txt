@@ -96,6 +96,7 @@ endforeach()
 # not installed: rostest finds them in the source tree.
 catkin_install_python(PROGRAMS
   scripts/tools/demo_evaluation
+  scripts/tools/detector_rviz
   scripts/tools/detection_sweep
   scripts/tools/evaluate
   scripts/tools/hokuyo_sim

@@ -9,13 +9,17 @@
   <arg name="params" default="$(find laser_moving_obstacles)/config/default.yaml"/>
   <arg name="manager" default="laser_nodelet_manager"/>
   <arg name="rviz" default="false"/>
+  <arg name="fixed_frame" default="" doc="RViz fixed frame (empty: odom when TF connects it to the scan, else the scan's frame)"/>
   <arg name="publish_tf" default="true" doc="odom -> base_link from the laser odometry, unless the bag has it"/>
+  <arg name="mounting" default="" doc="for a bag without it, the static TF base_link -> scan frame as static_transform_publisher's arguments, e.g. '0 0 0 0 0 0 base_link laser'"/>
 
   <param name="use_sim_time" value="true"/>
   <node unless="$(arg loop)" pkg="rosbag" type="play" name="player" output="screen"
         args="--clock --rate $(arg rate) --start $(arg start) $(arg bag)"/>
   <node if="$(arg loop)" pkg="rosbag" type="play" name="player" output="screen"
         args="--clock --loop --rate $(arg rate) --start $(arg start) $(arg bag)"/>
+  <node if="$(eval mounting != '')" pkg="tf2_ros" type="static_transform_publisher" name="recording_mounting"
+        args="$(arg mounting)"/>
   <include file="$(find laser_moving_obstacles)/launch/detector_nodelet.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="start_manager" value="true"/>
@@ -23,5 +27,8 @@
     <arg name="params" value="$(arg params)"/>
     <arg name="publish_tf" value="$(arg publish_tf)"/>
   </include>
-  <include if="$(arg rviz)" file="$(find laser_moving_obstacles)/launch/rviz.launch"/>
+  <include if="$(arg rviz)" file="$(find laser_moving_obstacles)/launch/rviz.launch">
+    <arg name="fixed_frame" value="$(arg fixed_frame)"/>
+    <arg name="scan" value="$(arg scan)"/>
+  </include>
 </launch>

@@ -1,5 +1,10 @@
-<!-- RViz with the detector's display configuration. -->
+<!-- RViz with the detector's display configuration (rviz/detector.rviz).
+     roslaunch laser_moving_obstacles rviz.launch                  # fixed frame from the graph
+     roslaunch laser_moving_obstacles rviz.launch fixed_frame:=map -->
 <launch>
-  <arg name="fixed_frame" default="odom" doc="odom, or the scan's frame when there is no TF"/>
-  <node pkg="rviz" type="rviz" name="rviz" args="-d $(find laser_moving_obstacles)/rviz/detector.rviz -f $(arg fixed_frame)"/>
+  <arg name="fixed_frame" default="" doc="RViz fixed frame; empty: odom when TF connects it to the scan's frame, else the scan's frame"/>
+  <arg name="scan" default="scan" doc="LaserScan topic whose frame is looked at"/>
+  <arg name="odom_frame" default="odom"/>
+  <node pkg="laser_moving_obstacles" type="detector_rviz" name="rviz" output="screen"
+        args="--fixed-frame '$(arg fixed_frame)' --scan $(arg scan) --odom-frame $(arg odom_frame)"/>
 </launch>

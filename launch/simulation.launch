@@ -8,6 +8,7 @@
   <arg name="params" default="$(find laser_moving_obstacles)/config/default.yaml"/>
   <arg name="manager" default="laser_nodelet_manager"/>
   <arg name="rviz" default="false"/>
+  <arg name="fixed_frame" default="" doc="RViz fixed frame (empty: odom when TF connects it to the scan, else the scan's frame)"/>
 
   <include file="$(find laser_moving_obstacles)/launch/hokuyo_sim.launch">
     <arg name="world" value="$(arg world)"/>
@@ -20,5 +21,7 @@
     <arg name="start_manager" value="true"/>
     <arg name="params" value="$(arg params)"/>
   </include>
-  <include if="$(arg rviz)" file="$(find laser_moving_obstacles)/launch/rviz.launch"/>
+  <include if="$(arg rviz)" file="$(find laser_moving_obstacles)/launch/rviz.launch">
+    <arg name="fixed_frame" value="$(arg fixed_frame)"/>
+  </include>
 </launch>

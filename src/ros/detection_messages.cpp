@@ -204,17 +204,46 @@ sensor_msgs::LaserScanPtr makeStaticScan(const sensor_msgs::LaserScan& scan,
   return cleaned;
 }
 
-void appendObstacleMarkers(const MovingObstacleArray& obstacles, double lifetime_seconds,
-                           visualization_msgs::MarkerArray& markers, std::int32_t& ids_in_use) {
+namespace {
+
+Eigen::Isometry3d isometryOf(const geometry_msgs::Pose& pose) {
+  Eigen::Isometry3d isometry = Eigen::Isometry3d::Identity();
+  isometry.translate(Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z));
+  isometry.rotate(Eigen::Quaterniond(pose.orientation.w, pose.orientation.x, pose.orientation.y,
+                                     pose.orientation.z).normalized());
+  return isometry;
+}
+
+geometry_msgs::Pose poseOf(const Eigen::Isometry3d& isometry) {
+  geometry_msgs::Pose pose;
+  pose.position.x = isometry.translation().x();
+  pose.position.y = isometry.translation().y();
+  pose.position.z = isometry.translation().z();
+  const Eigen::Quaterniond rotation(isometry.rotation());
+  pose.orientation.w = rotation.w();
+  pose.orientation.x = rotation.x();
+  pose.orientation.y = rotation.y();
+  pose.orientation.z = rotation.z();
+  return pose;
+}
+
+}  // namespace
+
+void appendObstacleMarkers(const MovingObstacleArray& obstacles, const std::string& sensor_frame,
+                           double lifetime_seconds, visualization_msgs::MarkerArray& markers,
+                           std::int32_t& ids_in_use) {
   const std_msgs::ColorRGBA state_colours[3] = {colourRGBA(0.6f, 0.6f, 0.6f), colourRGBA(0.2f, 0.4f, 0.9f),
                                                 colourRGBA(0.9f, 0.1f, 0.1f)};
+  // Points stay in the fixed frame; each marker's pose places that frame in the scan's.
+  const Eigen::Isometry3d fixed_in_sensor = isometryOf(obstacles.sensor_pose).inverse();
   visualization_msgs::Marker outlines;
   outlines.header = obstacles.header;
+  outlines.header.frame_id = sensor_frame;
   outlines.ns = "obstacles";
   outlines.id = 0;
   outlines.type = visualization_msgs::Marker::LINE_LIST;
   outlines.action = visualization_msgs::Marker::ADD;
-  outlines.pose.orientation.w = 1.0;
+  outlines.pose = poseOf(fixed_in_sensor);
   outlines.scale.x = 0.03;
   outlines.lifetime = ros::Duration(lifetime_seconds);
   std::int32_t next_id = 1;
@@ -252,8 +281,8 @@ void appendObstacleMarkers(const MovingObstacleArray& obstacles, double lifetime
     label.id = next_id++;
     label.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
     label.points.clear();
-    label.pose.position = obstacle.position;
-    label.pose.position.z = 0.3;
+    label.pose = poseOf(
+        fixed_in_sensor * Eigen::Translation3d(obstacle.position.x, obstacle.position.y, obstacle.position.z + 0.3));
     label.scale.z = 0.2;
     label.color = colourRGBA(1.f, 1.f, 1.f);
     // Its id and why it is MOVING.
@@ -263,7 +292,7 @@ void appendObstacleMarkers(const MovingObstacleArray& obstacles, double lifetime
   markers.markers.push_back(outlines);
   // The arrows and labels of objects no longer MOVING.
   visualization_msgs::Marker stale;
-  stale.header = obstacles.header;
+  stale.header = outlines.header;
   stale.ns = outlines.ns;
   stale.action = visualization_msgs::Marker::DELETE;
   for (stale.id = next_id; stale.id < ids_in_use; ++stale.id) markers.markers.push_back(stale);

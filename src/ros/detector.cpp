@@ -355,7 +355,7 @@ void Detector::publish(const sensor_msgs::LaserScan& scan) {
     header.frame_id = pipeline_->frames().sensor_frame;
     visualization_msgs::MarkerArrayPtr markers = makeScanMarkers(pipeline_->features(), header, marker_lifetime_,
                                                                    pipeline_->frames().sensor_upside_down);
-    appendObstacleMarkers(*obstacles, marker_lifetime_, *markers, obstacle_marker_ids_);
+    appendObstacleMarkers(*obstacles, header.frame_id, marker_lifetime_, *markers, obstacle_marker_ids_);
     markers_publisher_.publish(markers);
   }
 }

@@ -234,7 +234,7 @@ int main(int argc, char** argv) {
           std_msgs::Header header = scan->header;
           header.frame_id = pipeline.frames().sensor_frame;
           visualization_msgs::MarkerArrayPtr markers = makeScanMarkers(pipeline.features(), header, 0.0, pipeline.frames().sensor_upside_down);
-          appendObstacleMarkers(*obstacles, 0.0, *markers, obstacle_marker_ids);
+          appendObstacleMarkers(*obstacles, header.frame_id, 0.0, *markers, obstacle_marker_ids);
           output.write("/markers", message.getTime(), markers);
         }
       }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -91,7 +92,7 @@ TEST_F(DetectionMessagesTest, MarkersDrawEachLegOfAPersonOnItsOwn) {
   const MovingObstacleArrayPtr array = makeObstacleArray(features_, result_, frames_, ros::Time(3.0));
   visualization_msgs::MarkerArray markers;
   std::int32_t ids_in_use = 0;
-  appendObstacleMarkers(*array, 0.0, markers, ids_in_use);
+  appendObstacleMarkers(*array, "laser", 0.0, markers, ids_in_use);
   const auto outlines = std::find_if(markers.markers.begin(), markers.markers.end(), [](const visualization_msgs::Marker& m) {
     return m.type == visualization_msgs::Marker::LINE_LIST;
   });
@@ -108,7 +109,7 @@ TEST_F(DetectionMessagesTest, MarkersOfObjectsNoLongerMovingAreDeletedOneByOneNe
   };
   std::int32_t ids_in_use = 0;
   visualization_msgs::MarkerArray first;
-  appendObstacleMarkers(*moving, 0.0, first, ids_in_use);
+  appendObstacleMarkers(*moving, "laser", 0.0, first, ids_in_use);
   const long arrows_and_labels = count(first, visualization_msgs::Marker::ADD) - 1;  // but the outlines
   ASSERT_GT(arrows_and_labels, 0);
   EXPECT_EQ(ids_in_use, arrows_and_labels + 1);
@@ -118,12 +119,50 @@ TEST_F(DetectionMessagesTest, MarkersOfObjectsNoLongerMovingAreDeletedOneByOneNe
   MovingObstacleArray still = *moving;
   for (MovingObstacle& obstacle : still.obstacles) obstacle.state = MovingObstacle::STATIC;
   visualization_msgs::MarkerArray second;
-  appendObstacleMarkers(still, 0.0, second, ids_in_use);
+  appendObstacleMarkers(still, "laser", 0.0, second, ids_in_use);
   EXPECT_EQ(count(second, visualization_msgs::Marker::ADD), 1);
   EXPECT_EQ(count(second, visualization_msgs::Marker::DELETE), arrows_and_labels);
   EXPECT_EQ(ids_in_use, 1);
   for (const visualization_msgs::MarkerArray* markers : {&first, &second})
     EXPECT_EQ(count(*markers, visualization_msgs::Marker::DELETEALL), 0);
+}
+
+TEST_F(DetectionMessagesTest, ObstacleMarkersAreInTheScanFrameWhereverTheSensorIs) {
+  frames_.fixed_from_origin = Pose2(1.0, 2.0, 0.5);  // the sensor away from the fixed frame's origin
+  const MovingObstacleArrayPtr array = makeObstacleArray(features_, result_, frames_, ros::Time(3.0));
+  visualization_msgs::MarkerArray markers;
+  std::int32_t ids_in_use = 0;
+  appendObstacleMarkers(*array, "laser", 0.0, markers, ids_in_use);
+  const geometry_msgs::Pose& sensor = array->sensor_pose;
+  const double sensor_yaw = 2.0 * std::atan2(sensor.orientation.z, sensor.orientation.w);
+  // A point of the fixed frame, seen from the sensor.
+  const auto inSensor = [&](const geometry_msgs::Point& p) {
+    const double dx = p.x - sensor.position.x, dy = p.y - sensor.position.y;
+    return Eigen::Vector2d(std::cos(sensor_yaw) * dx + std::sin(sensor_yaw) * dy,
+                           -std::sin(sensor_yaw) * dx + std::cos(sensor_yaw) * dy);
+  };
+  std::size_t labels = 0;
+  for (const visualization_msgs::Marker& marker : markers.markers) {
+    EXPECT_EQ(marker.header.frame_id, "laser");
+    if (marker.type == visualization_msgs::Marker::LINE_LIST) {
+      // The marker's pose is the fixed frame's in the sensor's: its origin is where the sensor sees it.
+      geometry_msgs::Point origin;
+      const Eigen::Vector2d expected = inSensor(origin);
+      EXPECT_NEAR(marker.pose.position.x, expected.x(), 1e-9);
+      EXPECT_NEAR(marker.pose.position.y, expected.y(), 1e-9);
+      EXPECT_NEAR(2.0 * std::atan2(marker.pose.orientation.z, marker.pose.orientation.w), -sensor_yaw, 1e-9);
+    }
+    if (marker.type != visualization_msgs::Marker::TEXT_VIEW_FACING) continue;
+    const auto obstacle = std::find_if(array->obstacles.begin(), array->obstacles.end(), [&](const MovingObstacle& o) {
+      return marker.text.rfind(std::to_string(o.id) + " ", 0) == 0;
+    });
+    ASSERT_NE(obstacle, array->obstacles.end()) << marker.text;
+    const Eigen::Vector2d expected = inSensor(obstacle->position);
+    EXPECT_NEAR(marker.pose.position.x, expected.x(), 1e-9) << marker.text;
+    EXPECT_NEAR(marker.pose.position.y, expected.y(), 1e-9) << marker.text;
+    ++labels;
+  }
+  EXPECT_GT(labels, 0u);
 }
 
 TEST_F(DetectionMessagesTest, EveryObstacleAndPartCarriesTheReasonForItsStateAndTheLabelSaysIt) {
@@ -145,7 +184,7 @@ TEST_F(DetectionMessagesTest, EveryObstacleAndPartCarriesTheReasonForItsStateAnd
 
   visualization_msgs::MarkerArray markers;
   std::int32_t ids_in_use = 0;
-  appendObstacleMarkers(*array, 0.0, markers, ids_in_use);
+  appendObstacleMarkers(*array, "laser", 0.0, markers, ids_in_use);
   std::vector<std::string> labels;
   for (const visualization_msgs::Marker& marker : markers.markers)
     if (marker.type == visualization_msgs::Marker::TEXT_VIEW_FACING) labels.push_back(marker.text);

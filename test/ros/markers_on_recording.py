@@ -75,8 +75,8 @@ class MarkersOnRecording(unittest.TestCase):
                 # RViz 1.14 applies DELETEALL to every namespace: the scan's markers would vanish.
                 self.assertNotEqual(marker.action, marker.DELETEALL, 'a DELETEALL in the markers')
                 self.assertEqual(marker.header.stamp, scan.header.stamp)
-                expected = expected_frame if marker.ns in SCAN_NAMESPACES else 'odom'
-                self.assertEqual(marker.header.frame_id, expected)
+                # All in the scan's frame: they show in RViz whether or not TF reaches the scanner.
+                self.assertEqual(marker.header.frame_id, expected_frame)
             obstacle_outlines = [marker for marker in message.markers
                                  if marker.ns == OBSTACLE_NAMESPACE and marker.type == marker.LINE_LIST]
             self.assertEqual(len(obstacle_outlines), 1)

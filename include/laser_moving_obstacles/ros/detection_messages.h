@@ -60,12 +60,15 @@ nav_msgs::OdometryPtr makeLaserOdometry(const DetectionResult& result, const Det
 sensor_msgs::LaserScanPtr makeStaticScan(const sensor_msgs::LaserScan& scan,
                                          const std::vector<std::uint32_t>& moving_beams);
 
-/// Markers of the tracked objects in the fixed frame: outlines (a person's leg by leg) coloured by
-/// state (grey unknown, blue static, red moving), velocity arrows and ids of moving objects.
-/// `ids_in_use`: how many marker ids the previous call used, updated; those this call no longer
-/// uses are deleted one by one. Not DELETEALL: RViz 1.14 applies it to every namespace, and would
-/// remove the scan's markers published before it in the same array.
-void appendObstacleMarkers(const MovingObstacleArray& obstacles, double lifetime_seconds,
-                           visualization_msgs::MarkerArray& markers, std::int32_t& ids_in_use);
+/// Markers of the tracked objects: outlines (a person's leg by leg) coloured by state (grey
+/// unknown, blue static, red moving), velocity arrows and ids of moving objects. They are in
+/// `sensor_frame`, the scan's, with the fixed frame's pose in it (from obstacles.sensor_pose) as
+/// each marker's pose: RViz shows them with the scan whether or not TF connects the fixed frame to
+/// the scanner (a recording without TF). `ids_in_use`: how many marker ids the previous call used,
+/// updated; those this call no longer uses are deleted one by one. Not DELETEALL: RViz 1.14
+/// applies it to every namespace, and would remove the scan's markers published before it.
+void appendObstacleMarkers(const MovingObstacleArray& obstacles, const std::string& sensor_frame,
+                           double lifetime_seconds, visualization_msgs::MarkerArray& markers,
+                           std::int32_t& ids_in_use);
 
 }  // namespace laser_moving_obstacles
