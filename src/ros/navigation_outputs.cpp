@@ -17,6 +17,7 @@ sensor_msgs::PointCloud2Ptr makeBeamCloud(const sensor_msgs::LaserScan& scan, co
   modifier.resize(beams.size());
   cloud->height = 1;
   cloud->is_dense = true;
+  if (beams.empty()) return cloud;  // an iterator over no data would read data.front()
   sensor_msgs::PointCloud2Iterator<float> x(*cloud, "x"), y(*cloud, "y"), z(*cloud, "z");
   for (std::uint32_t beam : beams) {
     const double angle = scan.angle_min + static_cast<double>(beam) * scan.angle_increment;

@@ -131,24 +131,26 @@ std::vector<std::string> chooseScanTopics(const Options& options, const std::vec
   return chosen;
 }
 
-/// Reads the parameter file, if any, into `params`; false after saying what is wrong.
+/// Reads the parameter file, if any, into `params`; false after saying what is wrong in one line.
+/// Unknown keys are warned about only in a file that is otherwise good.
 bool loadParams(const Options& options, DetectorParams& params) {
-  if (!options.params.empty()) {
-    const ParamsFileResult file = loadDetectorParamsFile(options.params, params);
-    if (!file.error.empty()) {
-      std::fprintf(stderr, "process_bag: %s\n", file.error.c_str());
-      return false;
-    }
-    for (const std::string& key : file.unknown_keys) {
-      if (!nodeSettingNames().count(key)) std::fprintf(stderr, "process_bag: %s: unknown parameter %s ignored\n",
-                                                        options.params.c_str(), key.c_str());
-    }
+  ParamsFileResult file;
+  if (!options.params.empty()) file = loadDetectorParamsFile(options.params, params);
+  if (!file.error.empty()) {
+    std::fprintf(stderr, "process_bag: %s\n", file.error.c_str());
+    return false;
   }
   const std::string problem = describeDetectorParamsProblem(params);
-  if (problem.empty()) return true;
-  std::fprintf(stderr, "process_bag: %s%sinvalid parameter %s\n", options.params.c_str(),
-               options.params.empty() ? "" : ": ", problem.c_str());
-  return false;
+  if (!problem.empty()) {
+    std::fprintf(stderr, "process_bag: %s%sinvalid parameter %s\n", options.params.c_str(),
+                 options.params.empty() ? "" : ": ", problem.c_str());
+    return false;
+  }
+  for (const std::string& key : file.unknown_keys) {
+    if (!nodeSettingNames().count(key)) std::fprintf(stderr, "process_bag: %s: unknown parameter %s ignored\n",
+                                                      options.params.c_str(), key.c_str());
+  }
+  return true;
 }
 
 /// One scan topic's pipeline, the outputs' topic prefix, and what it met.

@@ -27,7 +27,8 @@ def build_parser():
     parser.add_argument('--topics', nargs='+', default=None,
                         help='bags only: topics to play (default: all)')
     parser.add_argument('--remap', nargs='+', default=[], metavar='FROM:=TO',
-                        help='rename topics, e.g. /front_scan:=scan')
+                        help='rename topics, e.g. /front_scan:=scan (also when writing a bag); a '
+                        'FROM:=TO outside --remap is a ROS remapping of the played topics')
     parser.add_argument('--clock-frequency', type=float, default=100.0,
                         help='Hz, /clock rate between messages (default 100)')
     return parser
@@ -57,7 +58,24 @@ def run(arguments, stdout=sys.stdout, stderr=sys.stderr):
         return report_failure('replay_dataset', error, stderr)
 
 
+def split_own_remappings(argv):
+    """(argv without the values of --remap, those values): rospy.myargv() drops every FROM:=TO
+    argument as a ROS remapping, those given to --remap included."""
+    rest, remappings, in_remap = [], [], False
+    for argument in argv:
+        if in_remap and ':=' in argument and not argument.startswith('-'):
+            remappings.append(argument)
+            continue
+        in_remap = argument == '--remap'
+        if not in_remap:
+            rest.append(argument)
+    return rest, remappings
+
+
 def main(argv=None):
     import rospy
-    argv = rospy.myargv(sys.argv if argv is None else argv)
-    return run(build_parser().parse_args(argv[1:]))
+    rest, remappings = split_own_remappings(sys.argv if argv is None else argv)
+    # A FROM:=TO outside --remap is ROS's: rospy applies it to the published topics.
+    arguments = build_parser().parse_args(rospy.myargv(rest)[1:])
+    arguments.remap = remappings
+    return run(arguments)
