@@ -8,7 +8,7 @@ from laser_moving_obstacles.tool_errors import ArgumentParser
 from .detection_summary import detection_summary, number
 from .odometry_comparison import WHEEL_ODOMETRY_LABEL, read_truth_and_wheel_odometry, trajectory_errors
 from .pipeline_runs import evaluate_run, process, simulate
-from .reproduce import default_params_file
+from laser_moving_obstacles.package_files import default_params_file
 from .scenarios import DEMO_SCENE, WHEEL_PRIOR
 
 

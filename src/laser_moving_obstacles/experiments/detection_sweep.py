@@ -20,7 +20,7 @@ from laser_moving_obstacles.evaluation.detection import (false_moving_in_static_
 from laser_moving_obstacles.evaluation.loaders import run_and_truth_pairs
 
 from .pipeline_runs import process, simulate
-from .reproduce import default_params_file
+from laser_moving_obstacles.package_files import default_params_file
 
 # As the tests judge a run (test/python/detection).
 GATE = 0.5                 # m, a MOVING detection to the true person

@@ -6,6 +6,7 @@ import sys
 import tempfile
 import time
 
+from laser_moving_obstacles.package_files import default_params_file, package_share_dir
 from laser_moving_obstacles.tool_errors import ArgumentParser
 
 from laser_moving_obstacles.evaluation.report import write_json
@@ -20,16 +21,11 @@ from .run_series import read_run_series, summary_statistics
 from .scenarios import LOCALISATION_MODES, PAPER_EXPERIMENTS, TABLE2_SCENE, WHEEL_PRIOR
 from .table2 import compare_with_paper, measure_table2
 
-REGENERATE_COMMAND = 'rosrun laser_moving_obstacles reproduce_paper'
+REGENERATE_COMMAND = 'rosrun laser_moving_obstacles reproduce_paper --docs docs'
 
 
 def package_root():
-    return os.path.realpath(os.path.join(os.path.dirname(__file__), '..', '..', '..'))
-
-
-def default_params_file():
-    """The package's config/default.yaml, the nodelet's defaults."""
-    return os.path.join(package_root(), 'config', 'default.yaml')
+    return package_share_dir()
 
 
 def shown_path(path):
@@ -148,8 +144,9 @@ def build_parser():
         description='Reproduces Dekan et al. (2018): Table 2 and the four experiments of "Verification and '
                     'experiments" on simulated runs, and the laser odometry on the real figure-eight recording. '
                     'Writes DOCS/results.md and DOCS/results/*.png.')
-    parser.add_argument('--docs', default=os.path.join(package_root(), 'docs'),
-                        help="folder of results.md (default: the package's docs/)")
+    parser.add_argument('--docs', default='paper_results',
+                        help='folder of results.md and its figures (default: paper_results/ in the '
+                        'current folder; the checkout\'s own page is made with --docs docs)')
     parser.add_argument('--work', help='folder for the bags (default: a temporary folder, removed at the end)')
     parser.add_argument('--params', help="detector parameter file (default: the package's config/default.yaml)")
     parser.add_argument('--data', help='folder of the real recordings (default: ../shared/data/real)')

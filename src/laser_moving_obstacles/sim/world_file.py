@@ -6,6 +6,8 @@ import os
 import numpy as np
 import yaml
 
+from laser_moving_obstacles.package_files import package_share_dir
+
 from .located_yaml import LocatedDict, LocatedList, load_located_yaml
 from .materials import MATERIAL_NAMES
 from .moving_obstacles import RigidObstacle, WalkingPerson
@@ -20,21 +22,9 @@ MAX_MAGNITUDE = 1e6  # of every number (SI units): a world within 1000 km; beyon
 MIN_POSITIVE = 1e-6  # of a positive size, speed, rate or time: smaller ones overflow what they divide
 MAX_DURATION = 3600.0  # s, an hour: its scans are sampled at once (at 40 Hz a 0.6 GB bag)
 MAX_ID = 2 ** 32 - 1  # the ground truth's messages carry ids as uint32
-WORLDS_DIRECTORY = os.path.normpath(os.path.join(os.path.dirname(__file__), '..', '..', '..',
-                                                 'config', 'worlds'))
-
-
 def worlds_directory():
-    """config/worlds of the source tree, or of the installed package (found by rospkg)."""
-    if os.path.isdir(WORLDS_DIRECTORY):
-        return WORLDS_DIRECTORY
-    try:
-        import rospkg
-        return os.path.join(rospkg.RosPack().get_path('laser_moving_obstacles'), 'config', 'worlds')
-    except ImportError:
-        return WORLDS_DIRECTORY
-    except rospkg.ResourceNotFound:
-        return WORLDS_DIRECTORY
+    """config/worlds of the package (the source tree, or the installed package)."""
+    return os.path.join(package_share_dir(), 'config', 'worlds')
 
 
 class WorldFileError(ValueError):

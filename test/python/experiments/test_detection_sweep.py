@@ -8,7 +8,7 @@ import pytest
 from laser_moving_obstacles.experiments.detection_sweep import (_seed_list, format_comparison, format_report, main,
                                                                 sweep)
 from laser_moving_obstacles.experiments.pipeline_runs import ProcessBagError, find_process_bag
-from laser_moving_obstacles.experiments.reproduce import default_params_file
+from laser_moving_obstacles.package_files import default_params_file
 
 
 def test_seed_lists():

@@ -5,7 +5,7 @@ import pytest
 
 from laser_moving_obstacles.experiments.demo_evaluation import demo_evaluation, format_table
 from laser_moving_obstacles.experiments.pipeline_runs import ProcessBagError, find_process_bag, process, simulate
-from laser_moving_obstacles.experiments.reproduce import default_params_file
+from laser_moving_obstacles.package_files import default_params_file
 from laser_moving_obstacles.experiments.table2 import measure_table2
 
 
