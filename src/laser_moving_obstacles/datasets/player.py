@@ -28,7 +28,7 @@ class DatasetPlayer:
 
     def __init__(self, source, rate=1.0, start=0.0, duration=None, loop=False,
                  clock_frequency=100.0, publisher_factory=None, sleep=time.sleep,
-                 monotonic=time.monotonic, is_shutdown=None, log=None):
+                 monotonic=time.monotonic, is_shutdown=None, log=None, progress=None):
         if rate <= 0.0:
             raise ValueError('rate must be > 0, got %g' % rate)
         if clock_frequency <= 0.0:
@@ -47,6 +47,7 @@ class DatasetPlayer:
         self.clock_publisher = self.publisher_factory('/clock', Clock, False)
         self.passes = 0
         self.published = 0
+        self.progress = progress  # a laser_moving_obstacles.progress.Progress, or None
 
     @staticmethod
     def _rospy_publisher(name, message_class, latch):
@@ -102,6 +103,9 @@ class DatasetPlayer:
                     clock_now = stamp
                     self._publish_clock(stamp)
             self._publish(topic, message)
+            if self.progress is not None:
+                self.progress.report('%.1f s of the recording played, %d messages' % ((stamp - begin).to_sec(),
+                                                                                     self.published))
         self.passes += 1
         return self.published - count_before
 

@@ -1,6 +1,7 @@
 """Command line of ``replay_dataset``: play a dataset with /clock, or convert it to a bag."""
 import sys
 
+from laser_moving_obstacles.progress import Progress
 from laser_moving_obstacles.tool_errors import ArgumentParser, report_failure
 
 from .bag_output import write_bag
@@ -29,6 +30,7 @@ def build_parser():
     parser.add_argument('--remap', nargs='+', default=[], metavar='FROM:=TO',
                         help='rename topics, e.g. /front_scan:=scan (also when writing a bag); a '
                         'FROM:=TO outside --remap is a ROS remapping of the played topics')
+    parser.add_argument('--quiet', action='store_true', help='no progress lines while playing')
     parser.add_argument('--clock-frequency', type=float, default=100.0,
                         help='Hz, /clock rate between messages (default 100)')
     return parser
@@ -50,7 +52,8 @@ def run(arguments, stdout=sys.stdout, stderr=sys.stderr):
         rospy.init_node('replay_dataset', disable_signals=False)
         player = DatasetPlayer(source, rate=arguments.rate, start=arguments.start,
                                duration=arguments.duration, loop=arguments.loop,
-                               clock_frequency=arguments.clock_frequency)
+                               clock_frequency=arguments.clock_frequency,
+                               progress=Progress('replay_dataset', quiet=arguments.quiet, every=10.0))
         player.play()
         rospy.loginfo('replay_dataset: %d messages in %d pass(es)', player.published, player.passes)
         return 0

@@ -19,8 +19,10 @@ from laser_moving_obstacles.evaluation.detection import (false_moving_in_static_
                                                          moving_reports_on_static_things, onset_latencies)
 from laser_moving_obstacles.evaluation.loaders import run_and_truth_pairs
 
-from .pipeline_runs import process, simulate
 from laser_moving_obstacles.package_files import default_params_file
+from laser_moving_obstacles.progress import Progress
+
+from .pipeline_runs import process, simulate
 
 # As the tests judge a run (test/python/detection).
 GATE = 0.5                 # m, a MOVING detection to the true person
@@ -69,19 +71,31 @@ def _call(task):
     return function(job)
 
 
-def sweep(seeds, work, params, jobs=1, static_scenes=True, duration=None):
+def _describe(result):
+    kind = 'walk' if 'onsets' in result else 'static scene'
+    return '%s, %s robot, seed %d done' % (kind, result['robot'], result['seed'])
+
+
+def sweep(seeds, work, params, jobs=1, static_scenes=True, duration=None, quiet=True):
     """Runs every walk of `seeds` from both robots, and the static scenes when asked; `duration`
-    (s) shortens every run. Returns {'walks': [...], 'static': [...]}, in the order run."""
+    (s) shortens every run; progress on stderr unless `quiet`. Returns {'walks': [...],
+    'static': [...]}, in the order run."""
     tasks = [(moving_obstacle_run, (label, world, duration or world_duration, seed, work, params))
              for label, world, world_duration in MOVING_WORLDS for seed in seeds]
     if static_scenes:
         tasks += [(static_scene_run, (label, world, duration or world_duration, seed, work, params))
                   for (label, world, world_duration), scene_seeds in STATIC_SCENES for seed in scene_seeds]
+    progress = Progress('detection_sweep', len(tasks), quiet)
+    results = []
     if jobs > 1:
         with multiprocessing.Pool(jobs) as pool:
-            results = pool.map(_call, tasks)
+            for result in pool.imap(_call, tasks):  # in order, as each is done
+                results.append(result)
+                progress.step(_describe(result))
     else:
-        results = [_call(task) for task in tasks]
+        for task in tasks:
+            results.append(_call(task))
+            progress.step(_describe(results[-1]))
     walks = [result for result in results if 'onsets' in result]
     return {'walks': walks, 'static': [result for result in results if 'onsets' not in result]}
 
@@ -205,6 +219,7 @@ def build_parser():
     parser.add_argument('--duration', type=float, help='s of every run, shorter for a quick look (default: '
                                                        'each world\'s, 30 s or 40 s; static scenes 20 s or 40 s)')
     parser.add_argument('--json', help='also write the figures of every run to this file, for --compare')
+    parser.add_argument('--quiet', action='store_true', help='no progress lines on stderr')
     parser.add_argument('--compare', help='a file written by --json: print, after the report, what changed '
                                           'from those runs to these')
     return parser
@@ -227,11 +242,11 @@ def main(argv=None):
         if arguments.work:
             os.makedirs(arguments.work, exist_ok=True)
             results = sweep(arguments.seeds, arguments.work, params, max(1, arguments.jobs),
-                            not arguments.no_static, arguments.duration)
+                            not arguments.no_static, arguments.duration, arguments.quiet)
         else:
             with tempfile.TemporaryDirectory(prefix='detection_sweep_') as work:
                 results = sweep(arguments.seeds, work, params, max(1, arguments.jobs),
-                                not arguments.no_static, arguments.duration)
+                                not arguments.no_static, arguments.duration, arguments.quiet)
     except (OSError, RuntimeError, ValueError) as error:
         sys.stderr.write('detection_sweep: error: %s\n' % error)
         return 2
