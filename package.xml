@@ -52,6 +52,9 @@
   <test_depend>gtest</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>benchmark</test_depend>
+  <test_depend>rosnode</test_depend>
+  <test_depend>rosgraph</test_depend>
+  <test_depend>python3-catkin-lint</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelets.xml"/>

@@ -15,35 +15,38 @@ LMO_SHARED=${LMO_SHARED:-$(cd "$LMO_REPO/.." && pwd)/shared}
 LMO_WS=${LMO_WS:-${XDG_CACHE_HOME:-$HOME/.cache}/laser_moving_obstacles/ws-$(printf '%s' "$LMO_REPO" | md5sum | cut -c1-12)}
 export LMO_REPO LMO_SHARED LMO_WS
 
-LMO_DEBIAN_PACKAGES=(
-  catkin ros-core-dev ros-message-generation ros-message-runtime libroscpp-dev
-  libnodelet-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev libtf2-ros-dev libtf2-eigen-dev
-  libtf2-geometry-msgs-dev libtf2-msgs-dev tf2-tools libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev
-  libvisualization-msgs-dev libdiagnostic-updater-dev libdynamic-reconfigure-config-init-mutex-dev
-  python3-dynamic-reconfigure librosbag-dev python3-rospy python3-rosbag python3-roslaunch
-  python3-rostest python3-rosunit python3-sensor-msgs python3-nav-msgs python3-geometry-msgs
-  python3-visualization-msgs python3-tf2-ros python3-rosgraph-msgs python3-tf2-msgs python3-diagnostic-msgs python3-rosnode python3-rosgraph libgtest-dev
-  libmrpt-slam-dev libmrpt-maps-dev libmrpt-obs-dev libnanoflann-dev libeigen3-dev
-  python3-numpy python3-scipy python3-matplotlib python3-yaml python3-pytest catkin-lint
-  libbenchmark-dev python3-setuptools python3-rospkg rosbash rviz cmake g++ make
-)
 
 lmo_log() { printf '[laser_moving_obstacles] %s\n' "$*" >&2; }
 
+# Runs apt-get as root, or through sudo.
+lmo_apt_get() {
+  local sudo=()
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { lmo_log "need root or sudo to run apt-get $*"; return 1; }
+    sudo=(sudo)
+  fi
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get "$@"
+}
+
+# The Debian packages of package.xml's dependencies (scripts/lib/debian_packages.py), and what
+# building takes besides; Debian's python3 reads package.xml, so it comes first.
+lmo_debian_packages() {
+  if [ ! -x /usr/bin/python3 ]; then
+    { lmo_apt_get update -qq && lmo_apt_get install -y -qq --no-install-recommends python3; } >&2
+  fi
+  /usr/bin/python3 "$LMO_REPO/scripts/lib/debian_packages.py" "$LMO_REPO/package.xml"
+}
+
 lmo_install_dependencies() {
-  local missing=()
+  local packages missing=()
   local pkg
-  for pkg in "${LMO_DEBIAN_PACKAGES[@]}"; do
+  packages=$(lmo_debian_packages) || { lmo_log "cannot read the dependencies of package.xml"; return 1; }
+  for pkg in $packages; do
     dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed' || missing+=("$pkg")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
   lmo_log "installing ${#missing[@]} missing Debian packages: ${missing[*]}"
-  local sudo=()
-  if [ "$(id -u)" -ne 0 ]; then
-    command -v sudo >/dev/null || { lmo_log "need root or sudo to install: ${missing[*]}"; return 1; }
-    sudo=(sudo)
-  fi
-  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+  lmo_apt_get update -qq
   # A package this Debian release does not have is reported, not fatal: the build then says what
   # it lacks.
   local available=()
@@ -55,7 +58,7 @@ lmo_install_dependencies() {
     fi
   done
   [ ${#available[@]} -eq 0 ] && return 0
-  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${available[@]}"
+  lmo_apt_get install -y -qq --no-install-recommends "${available[@]}"
 }
 
 # Makes the catkin workspace $1 build this checkout.
