@@ -3,8 +3,10 @@
          type="laser_moving_obstacles::DetectorNodelet"
          base_class_type="nodelet::Nodelet">
     <description>
-      Finds segments, simplified polylines and real and apparent significant points in each
-      LaserScan on `scan`, and publishes them as `markers`.
+      Finds moving obstacles in each LaserScan on `scan` (laser odometry with MRPT's ICP, matching
+      of significant points, moving/static classification, one obstacle per person) and publishes
+      `moving_obstacles`, `laser_odom`, `scan_static`, `static_points`, `moving_points`,
+      `moving_people`, `markers`, `/diagnostics` and, with publish_tf, TF odom -> base_link.
     </description>
   </class>
 </library>
