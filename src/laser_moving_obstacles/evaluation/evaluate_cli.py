@@ -33,8 +33,12 @@ def build_parser():
     return parser
 
 
+def _three_decimals(value):
+    return 'n/a' if value is None else '%.3f' % value
+
+
 def summary_lines(metrics):
-    """A few lines for the terminal."""
+    """A few lines for the terminal, rounded to what they mean."""
     lines = []
     for label, result in (metrics.get('odometry') or {}).items():
         relative = result['relative'] or {}
@@ -46,8 +50,9 @@ def summary_lines(metrics):
     if detection:
         first = detection['precision_recall'][0]
         lines.append('moving objects (gate %.2f m): precision %s, recall %s, F1 %s; MOTA %s; MOVING reports on a '
-                     'moving object %s' % (first['gate_m'], first['precision'], first['recall'], first['f1'],
-                                           detection['clear_mot']['mota'], first['report_precision']))
+                     'moving object %s' % (first['gate_m'], *(_three_decimals(value) for value in (
+                         first['precision'], first['recall'], first['f1'], detection['clear_mot']['mota'],
+                         first['report_precision']))))
         static = detection['static_scenes']
         lines.append('false MOVING per 1000 scans without motion: %s (%d MOVING reports in %d scans)' % (
             '%.1f' % static['per_1000_scans'] if static['per_1000_scans'] is not None else 'n/a',

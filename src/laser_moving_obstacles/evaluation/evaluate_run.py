@@ -179,7 +179,8 @@ def evaluate(run_path, ground_truth_path, out_dir, options=None, command=''):
                 metrics['notes'].append('ground truth gives no beam counts: every true object counted as visible')
             if options.plots and 'precision_recall_curve' in metrics['detection']:
                 plot_files['precision_recall'] = os.path.basename(plots.plot_precision_recall(
-                    os.path.join(out_dir, 'precision_recall.png'), metrics['detection']['precision_recall_curve']))
+                    os.path.join(out_dir, 'precision_recall.png'), metrics['detection']['precision_recall_curve'],
+                    metrics['detection']['precision_recall'][0]))
         if truth['scan_ideal'] is not None:
             metrics['simplification'] = simplification_table(arrays, truth, options)
     else:

@@ -59,19 +59,30 @@ def plot_displacements(path, tracks, max_objects=40):
     return _save(figure, path)
 
 
-def plot_precision_recall(path, curve):
-    """Precision against recall as the moving threshold varies."""
+def plot_precision_recall(path, curve, operating_point=None):
+    """Precision against recall as the moving threshold varies, and the detector's own MOVING
+    states (``operating_point``: a precision_recall() dict) marked on it."""
     points = [(p['recall'], p['precision'], p['threshold_m']) for p in curve
               if p['recall'] is not None and p['precision'] is not None]
     figure, axes = plt.subplots(figsize=(5.5, 5))
     if points:
         recall, precision, thresholds = np.array(points).T
-        axes.plot(recall, precision, 'o-')
-        for r, p, t in points[::max(1, len(points) // 8)]:
-            axes.annotate('%.2f m' % t, (r, p), fontsize=7)
+        axes.plot(recall, precision, 'o-', markersize=4,
+                  label='MOVING when the displacement over the window exceeds a threshold')
+        # A label every so often, and none closer than 0.06 to the last one labelled.
+        labelled = None
+        for r, p, t in points:
+            if labelled is None or np.hypot(r - labelled[0], p - labelled[1]) > 0.06:
+                axes.annotate('%.2f m' % t, (r, p), textcoords='offset points', xytext=(4, -10), fontsize=7)
+                labelled = (r, p)
+    if operating_point and operating_point.get('recall') is not None and operating_point.get('precision') is not None:
+        axes.plot([operating_point['recall']], [operating_point['precision']], 'r*', markersize=14,
+                  label='the detector (P %.3f, R %.3f)' % (operating_point['precision'], operating_point['recall']))
     axes.set_xlabel('recall')
     axes.set_ylabel('precision')
     axes.set_xlim(0.0, 1.02)
-    axes.set_ylim(0.0, 1.02)
+    axes.set_ylim(0.0, 1.05)
     axes.grid(True, alpha=0.3)
+    if axes.get_legend_handles_labels()[0]:
+        axes.legend(loc='lower left', fontsize=8)
     return _save(figure, path)
