@@ -200,11 +200,14 @@ void Detector::waitForWheelOdometry(const ros::Time& stamp) {
   const std::string& odom = settings.odom_frame;
   const std::string& base = settings.base_frame;
   if (tf_buffer_.canTransform(odom, base, stamp)) return;
+  // Asked first, so that a robot without wheel odometry costs no exception per scan.
   std::optional<ros::Time> latest;
-  try {
-    latest = tf_buffer_.lookupTransform(odom, base, ros::Time(0)).header.stamp;
-  } catch (const std::exception&) {
-    // never seen (yet)
+  if (tf_buffer_.canTransform(odom, base, ros::Time(0))) {
+    try {
+      latest = tf_buffer_.lookupTransform(odom, base, ros::Time(0)).header.stamp;
+    } catch (const std::exception&) {
+      return;  // gone between the two calls (a time jump cleared the buffer): no wait
+    }
   }
   if (latest && *latest >= stamp) return;  // a gap in TF, or older than its history: waiting brings nothing
   // Since a wait ran out, the wheel odometry is away until TF has reached that stamp again.

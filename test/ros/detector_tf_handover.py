@@ -22,34 +22,16 @@ import unittest
 import rospy
 import rostest
 from rosgraph_msgs.msg import Log
-from tf2_msgs.msg import TFMessage
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'support'))
 from detector_harness import (DetectorDiagnostics, DetectorOutputs, LiveOutputChecks, ScanStream,  # noqa: E402
-                              TransformPublisher, make_scan, wait_for)
+                              TransformPublisher, TransformRecorder, make_scan, wait_for)
 
 ROBOT_SPEED = 0.15        # m/s along x
 ROBOT_START_X = -1.0      # m; 8 s later it is at x = 0.2
 PHASES = (('no wheel odometry', 3.0), ('wheel odometry started', 5.0))
 HANDOVER_TIME = 1.0       # s after the wheel odometry starts, the detector no longer publishes TF
 WHEELS_LATE = 0.03        # s from a scan to its wheel odometry (the detector waits up to tf_wait, 0.1 s)
-
-
-class TransformSenders(object):
-    """Who published odom -> base_link on /tf, with the stamps: (publisher, stamp) of each."""
-
-    def __init__(self):
-        self.sent = []
-        rospy.Subscriber('/tf', TFMessage, self.on_tf, queue_size=500)
-
-    def on_tf(self, message):
-        publisher = message._connection_header.get('callerid', '')
-        for transform in message.transforms:
-            if transform.header.frame_id.lstrip('/') == 'odom' and transform.child_frame_id.lstrip('/') == 'base_link':
-                self.sent.append((publisher, transform.header.stamp))
-
-    def stamps_from_others_than(self, node):
-        return [stamp for publisher, stamp in list(self.sent) if publisher != node]
 
 
 class DetectorTfHandover(unittest.TestCase, LiveOutputChecks):
@@ -59,7 +41,7 @@ class DetectorTfHandover(unittest.TestCase, LiveOutputChecks):
         detector_name = rospy.get_param('~detector_name', '/moving_obstacle_detector')
         cls.outputs = DetectorOutputs(detector_name)
         cls.diagnostics = DetectorDiagnostics(detector_name)
-        cls.senders = TransformSenders()
+        cls.senders = TransformRecorder()
         cls.wheels_on = False
         cls.wheels = TransformPublisher('odom', 'base_link')
         cls.stream = ScanStream(lambda stamp, _: make_scan(stamp, cls.true_x(stamp)),

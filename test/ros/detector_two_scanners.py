@@ -18,12 +18,11 @@ import unittest
 
 import rospy
 import rostest
-from tf2_msgs.msg import TFMessage
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'support'))
 from detector_harness import (FRONT_MOUNTING, REAR_MOUNTING, SCAN_PERIOD, DetectorDiagnostics,  # noqa: E402
-                              DetectorOutputs, LiveOutputChecks, ScanStream, make_scan, planar_distance,
-                              scanner_ranges)
+                              DetectorOutputs, LiveOutputChecks, ScanStream, TransformRecorder, make_scan,
+                              planar_distance, scanner_ranges)
 
 ROBOT_SPEED = 0.15     # m/s along x
 ROBOT_START_X = -1.0   # m
@@ -39,8 +38,7 @@ class DetectorTwoScanners(unittest.TestCase, LiveOutputChecks):
         cls.rear = DetectorOutputs('/rear/moving_obstacle_detector', namespace='/rear')
         cls.front_diagnostics = DetectorDiagnostics('/front/moving_obstacle_detector')
         cls.rear_diagnostics = DetectorDiagnostics('/rear/moving_obstacle_detector')
-        cls.odom_stamps = []
-        rospy.Subscriber('/tf', TFMessage, cls.on_tf, queue_size=500)
+        cls.odometry_transforms = TransformRecorder()
         cls.front_stream = ScanStream(lambda stamp, _: cls.scan(stamp, 'laser', FRONT_MOUNTING), topic='/front_scan')
         cls.rear_stream = ScanStream(lambda stamp, _: cls.scan(stamp, 'laser_rear', REAR_MOUNTING), topic='/rear_scan')
         for stream in (cls.front_stream, cls.rear_stream):
@@ -55,12 +53,6 @@ class DetectorTwoScanners(unittest.TestCase, LiveOutputChecks):
         cls.front_stream.stop()
         cls.rear_stream.stop()
         time.sleep(1.5)
-
-    @classmethod
-    def on_tf(cls, message):
-        for transform in message.transforms:
-            if transform.header.frame_id == 'odom' and transform.child_frame_id == 'base_link':
-                cls.odom_stamps.append(transform.header.stamp)
 
     @classmethod
     def true_x(cls, stamp):
@@ -78,9 +70,10 @@ class DetectorTwoScanners(unittest.TestCase, LiveOutputChecks):
         self.assertEqual(self.front_diagnostics.values.get('TF owner'), 'this node')
         self.assertEqual(self.rear_diagnostics.values.get('TF owner'), 'another node')
         front_stamps = set(self.front_stream.stamps())
-        from_rear_scans = [stamp for stamp in self.odom_stamps if stamp not in front_stamps]
+        published = self.odometry_transforms.stamps()
+        from_rear_scans = [stamp for stamp in published if stamp not in front_stamps]
         self.assertEqual(from_rear_scans, [], 'odom -> base_link published at rear scans')
-        self.assertGreater(len(self.odom_stamps), 0.5 * len(front_stamps))
+        self.assertGreater(len(published), 0.5 * len(front_stamps))
 
     def test_both_follow_the_robot_and_agree(self):
         front = self.front.odometry_by_stamp()

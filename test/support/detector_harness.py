@@ -266,6 +266,27 @@ class TransformPublisher(object):
                 self.publisher.publish(TFMessage([transform]))
 
 
+class TransformRecorder(object):
+    """(publisher, stamp) of every parent_frame -> child_frame transform that comes on /tf."""
+
+    def __init__(self, parent_frame='odom', child_frame='base_link'):
+        self.frames = (parent_frame, child_frame)
+        self.sent = []
+        rospy.Subscriber('/tf', TFMessage, self.on_tf, queue_size=500)
+
+    def on_tf(self, message):
+        publisher = message._connection_header.get('callerid', '')
+        for transform in message.transforms:
+            if (transform.header.frame_id.lstrip('/'), transform.child_frame_id.lstrip('/')) == self.frames:
+                self.sent.append((publisher, transform.header.stamp))
+
+    def stamps(self):
+        return [stamp for _, stamp in list(self.sent)]
+
+    def stamps_from_others_than(self, node):
+        return [stamp for publisher, stamp in list(self.sent) if publisher != node]
+
+
 def node_pid(node_name):
     """The process id of a ROS node (a nodelet manager, a node), asked of the node itself."""
     caller = rospy.get_name()
