@@ -75,9 +75,11 @@ std::optional<geometry_msgs::Transform> ScanPipeline::lookup(const tf2::BufferCo
                                                             const std::string& source, const ros::Time& stamp) {
   geometry_msgs::Transform transform;
   try {
+    // Asked first: a robot without wheel odometry would otherwise throw and catch on every scan.
+    if (!tf.canTransform(target, source, stamp)) return std::nullopt;
     transform = tf.lookupTransform(target, source, stamp).transform;
   } catch (const std::exception&) {
-    // Not in TF; or a stamp so far from TF's that tf2's duration arithmetic throws.
+    // A stamp so far from TF's that tf2's duration arithmetic throws.
     return std::nullopt;
   }
   const std::string problem = describeTransformProblem(transform);
