@@ -77,14 +77,15 @@ add_executable(detector_node src/ros/detector_node_main.cpp)
 target_link_libraries(detector_node ${catkin_LIBRARIES})
 
 # ---------------------------------------------------------------------------
-# Offline tools: each src/tools/<name>.cpp (but benchmarks) is an executable <name>.
+# Offline tools: each src/tools/<name>.cpp (but the benchmarks and the memory soak, which are
+# built with the tests from test/support and not installed) is an executable <name>.
 file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tools/*.cpp)
-list(FILTER TOOL_SOURCES EXCLUDE REGEX ".*/benchmark_[^/]*\\.cpp$")
+list(FILTER TOOL_SOURCES EXCLUDE REGEX ".*/(benchmark_[^/]*|memory_soak)\\.cpp$")
 set(TOOL_TARGETS)
 foreach(tool_source ${TOOL_SOURCES})
   get_filename_component(tool ${tool_source} NAME_WE)
   add_executable(${tool} ${tool_source})
-  target_include_directories(${tool} PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/test/support)
+  target_include_directories(${tool} PRIVATE ${PROJECT_SOURCE_DIR}/include)
   target_link_libraries(${tool} ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_core ${catkin_LIBRARIES})
   add_dependencies(${tool} ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
   target_compile_options(${tool} PRIVATE -Wall -Wextra)
@@ -120,6 +121,13 @@ install(DIRECTORY config launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINAT
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
+
+  # The memory soak: the whole pipeline over simulated scans (scripts/benchmark --soak).
+  add_executable(memory_soak src/tools/memory_soak.cpp)
+  target_include_directories(memory_soak PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/test/support)
+  target_link_libraries(memory_soak ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+  add_dependencies(memory_soak ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
+  target_compile_options(memory_soak PRIVATE -Wall -Wextra)
 
   # Benchmarks: each src/tools/benchmark_<name>.cpp, on the core alone.
   find_package(benchmark QUIET)

@@ -51,19 +51,15 @@ Detector::Detector(ros::NodeHandle nh, ros::NodeHandle private_nh, std::string n
               problem.c_str());
     params = DetectorParams();
   }
+  const NodeSettings node = loadNodeSettings(private_nh_, name_);
   PipelineSettings settings;
-  private_nh_.param("odom_frame", settings.odom_frame, settings.odom_frame);
-  private_nh_.param("base_frame", settings.base_frame, settings.base_frame);
-  private_nh_.param("use_wheel_odometry", settings.use_wheel_odometry, settings.use_wheel_odometry);
-  settings.odom_frame = withoutLeadingSlash(settings.odom_frame);
-  settings.base_frame = withoutLeadingSlash(settings.base_frame);
-  private_nh_.param("publish_tf", publish_tf_, publish_tf_);
-  private_nh_.param("tf_ownership_wait", tf_ownership_wait_, tf_ownership_wait_);
-  private_nh_.param("tf_wait", tf_wait_, tf_wait_);
-  private_nh_.param("marker_lifetime", marker_lifetime_, marker_lifetime_);
-  if (!(marker_lifetime_ >= 0.0)) marker_lifetime_ = 0.5;
-  if (!(tf_ownership_wait_ >= 0.0)) tf_ownership_wait_ = 0.5;
-  if (!(tf_wait_ >= 0.0)) tf_wait_ = 0.1;
+  settings.odom_frame = withoutLeadingSlash(node.odom_frame);
+  settings.base_frame = withoutLeadingSlash(node.base_frame);
+  settings.use_wheel_odometry = node.use_wheel_odometry;
+  publish_tf_ = node.publish_tf;
+  tf_ownership_wait_ = node.tf_ownership_wait;
+  tf_wait_ = node.tf_wait;
+  marker_lifetime_ = node.marker_lifetime;
   if (!publish_tf_) tf_owner_ = TfOwner::Other;
   pipeline_ = std::make_unique<ScanPipeline>(params, settings);
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_, nh_);

@@ -1,5 +1,9 @@
 #include "laser_moving_obstacles/ros/detector_parameters.h"
 
+#include <ros/console.h>
+
+#include <cstring>
+#include <stdexcept>
 #include <type_traits>
 
 namespace laser_moving_obstacles {
@@ -18,6 +22,51 @@ DetectorParams loadDetectorParams(const ros::NodeHandle& nh) {
     }
   });
   return params;
+}
+
+namespace {
+
+const ParameterSpec& nodeSettingSpec(const char* name) {
+  for (const ParameterSpec& spec : kNodeSettingSpecs)
+    if (std::strcmp(spec.name, name) == 0) return spec;
+  throw std::logic_error(std::string("no node setting ") + name);  // a name missing from the table
+}
+
+std::string textSetting(const ros::NodeHandle& nh, const char* name) {
+  std::string value;
+  nh.param<std::string>(name, value, nodeSettingSpec(name).default_text);
+  return value;
+}
+
+bool boolSetting(const ros::NodeHandle& nh, const char* name) {
+  bool value = false;
+  nh.param(name, value, nodeSettingSpec(name).default_value != 0.0);
+  return value;
+}
+
+/// A number of the node's own; its range in the table names no other parameter.
+double durationSetting(const ros::NodeHandle& nh, const std::string& node_name, const char* name) {
+  const ParameterSpec& spec = nodeSettingSpec(name);
+  double value = spec.default_value;
+  nh.param(name, value, value);
+  if (withinBounds(spec, value, spec.lower.value, spec.upper.value)) return value;
+  ROS_ERROR("[%s] invalid parameter %s = %g: must be in %s %s; using %g", node_name.c_str(), name, value,
+            spec.range_text, spec.unit, spec.default_value);
+  return spec.default_value;
+}
+
+}  // namespace
+
+NodeSettings loadNodeSettings(const ros::NodeHandle& private_nh, const std::string& node_name) {
+  NodeSettings settings;
+  settings.odom_frame = textSetting(private_nh, "odom_frame");
+  settings.base_frame = textSetting(private_nh, "base_frame");
+  settings.use_wheel_odometry = boolSetting(private_nh, "use_wheel_odometry");
+  settings.publish_tf = boolSetting(private_nh, "publish_tf");
+  settings.tf_ownership_wait = durationSetting(private_nh, node_name, "tf_ownership_wait");
+  settings.tf_wait = durationSetting(private_nh, node_name, "tf_wait");
+  settings.marker_lifetime = durationSetting(private_nh, node_name, "marker_lifetime");
+  return settings;
 }
 
 }  // namespace laser_moving_obstacles

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iterator>
+#include <type_traits>
 #include <map>
 #include <set>
 #include <string>
@@ -34,6 +36,64 @@ TEST(DefaultParameters, ConfigFileMatchesTheCodesDefaults) {
     // near a segmentation threshold breaks up differently, and tracks follow).
     EXPECT_NEAR(file_values[name], code_value, 1e-9 * std::max(1.0, std::fabs(code_value))) << name;
   }
+}
+
+// The C++ structs' defaults are what config/parameter_table.yaml says, and its rows are the
+// fields forEachParameter() visits, in its order and of its kind.
+TEST(DefaultParameters, TheCodesDefaultsAreTheTables) {
+  DetectorParams defaults;
+  std::size_t index = 0;
+  forEachParameter(defaults, [&index](const char* name, const auto& field) {
+    using Field = std::decay_t<decltype(field)>;
+    ASSERT_LT(index, std::size(kDetectorParameterSpecs));
+    const ParameterSpec& spec = kDetectorParameterSpecs[index++];
+    EXPECT_STREQ(name, spec.name);
+    const ParameterType kind = std::is_same_v<Field, bool>          ? ParameterType::Bool
+                               : std::is_floating_point_v<Field> ? ParameterType::Double
+                                                                 : ParameterType::Int;
+    EXPECT_EQ(static_cast<int>(kind), static_cast<int>(spec.type)) << name;
+    EXPECT_NEAR(static_cast<double>(field), spec.default_value, 1e-12 * std::max(1.0, std::fabs(spec.default_value)))
+        << name;
+  });
+  EXPECT_EQ(index, std::size(kDetectorParameterSpecs));
+  EXPECT_EQ(describeDetectorParamsProblem(defaults), "");
+}
+
+// Every number just outside its range is refused, naming the parameter and the range.
+TEST(DefaultParameters, EveryValueOutsideItsRangeIsRefusedNamingIt) {
+  for (std::size_t i = 0; i < std::size(kDetectorParameterSpecs); ++i) {
+    const ParameterSpec& spec = kDetectorParameterSpecs[i];
+    if (spec.type == ParameterType::Bool) continue;
+    for (const ParameterBound* bound : {&spec.lower, &spec.upper}) {
+      if (bound->parameter >= 0 || !std::isfinite(bound->value)) continue;
+      const bool below = bound == &spec.lower;
+      // Just beyond a closed bound (by an integer's step or a relative 1e-6), or on an open one.
+      const double step = spec.type == ParameterType::Int ? 1.0 : 1e-6 * std::max(1.0, std::fabs(bound->value));
+      const double outside = bound->inclusive ? bound->value + (below ? -step : step) : bound->value;
+      if (spec.type == ParameterType::Int && outside < 0.0) continue;  // unsigned fields cannot hold it
+      DetectorParams params;
+      std::size_t index = 0;
+      forEachParameter(params, [&](const char*, auto& field) {
+        if (index++ == i) field = static_cast<std::decay_t<decltype(field)>>(outside);
+      });
+      const std::string problem = describeDetectorParamsProblem(params);
+      EXPECT_EQ(problem.rfind(std::string(spec.name) + " = ", 0), 0u) << spec.name << " = " << outside << ": " << problem;
+      EXPECT_NE(problem.find(spec.range_text), std::string::npos) << problem;
+    }
+  }
+}
+
+// A range naming another parameter is checked against that parameter's value, and says it.
+TEST(DefaultParameters, ARangeNamingAnotherParameterSaysItsValue) {
+  DetectorParams params;
+  params.perception.significant_points.min_corner_angle = 2.0;
+  params.perception.significant_points.max_corner_angle = 1.5;
+  EXPECT_EQ(describeDetectorParamsProblem(params),
+            "corner_max_angle = 1.5: must be in [corner_min_angle, pi] rad (corner_min_angle = 2)");
+  params.perception.significant_points.max_corner_angle = 2.0;
+  EXPECT_EQ(describeDetectorParamsProblem(params), "");
+  params.detection.odometry.min_goodness = std::nan("");
+  EXPECT_EQ(describeDetectorParamsProblem(params).rfind("odometry_min_goodness = nan: must be in [0, 1]", 0), 0u);
 }
 
 TEST(DefaultParameters, BrokenFilesAreReportedWithTheirPath) {

@@ -15,10 +15,13 @@ struct ParamsFileResult {
 };
 
 /// Keys of a parameter file that the ROS node reads itself (frames, TF, markers): known, but not
-/// pipeline parameters.
+/// pipeline parameters (kNodeSettingSpecs).
 inline const std::set<std::string>& nodeSettingNames() {
-  static const std::set<std::string> names = {"odom_frame", "base_frame", "use_wheel_odometry", "publish_tf",
-                                              "tf_ownership_wait", "tf_wait", "marker_lifetime"};
+  static const std::set<std::string> names = [] {
+    std::set<std::string> settings;
+    for (const ParameterSpec& spec : kNodeSettingSpecs) settings.insert(spec.name);
+    return settings;
+  }();
   return names;
 }
 

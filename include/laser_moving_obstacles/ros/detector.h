@@ -77,10 +77,11 @@ class Detector {
   ros::SteadyTimer diagnostics_timer_;
 
   // Settings
+  // Node settings (loadNodeSettings()).
   bool publish_tf_ = false;
-  double tf_ownership_wait_ = 0.5;  // s
-  double tf_wait_ = 0.1;            // s
-  double marker_lifetime_ = 0.5;    // s
+  double tf_ownership_wait_ = 0.0;  // s
+  double tf_wait_ = 0.0;            // s
+  double marker_lifetime_ = 0.0;    // s
   std::int32_t obstacle_marker_ids_ = 0;  // in use by the last markers published
 
   // Repeated warnings: per reason, per frame, once

@@ -2,6 +2,8 @@
 
 #include <ros/node_handle.h>
 
+#include <string>
+
 #include "laser_moving_obstacles/core/detector_params.h"
 
 namespace laser_moving_obstacles {
@@ -9,5 +11,18 @@ namespace laser_moving_obstacles {
 /// Reads the pipeline's parameters from a (private) node handle; a parameter that is not set keeps
 /// its default. Names and units: README and config/default.yaml.
 DetectorParams loadDetectorParams(const ros::NodeHandle& private_nh);
+
+/// The settings the node reads itself (kNodeSettingSpecs), each defaulting as the table says; a
+/// number outside its range is logged, naming it, and its default used.
+struct NodeSettings {
+  std::string odom_frame;
+  std::string base_frame;
+  bool use_wheel_odometry = false;
+  bool publish_tf = false;
+  double tf_ownership_wait = 0.0;  ///< s
+  double tf_wait = 0.0;            ///< s
+  double marker_lifetime = 0.0;    ///< s
+};
+NodeSettings loadNodeSettings(const ros::NodeHandle& private_nh, const std::string& node_name);
 
 }  // namespace laser_moving_obstacles

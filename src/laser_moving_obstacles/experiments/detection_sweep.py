@@ -2,7 +2,7 @@
 test/python/detection judge one: per seed of each moving-obstacle world, the latency of every
 start of a motion, the share of scans with the person MOVING, and the scans with furniture or a
 standing person MOVING; per static scene, the false MOVING reports per 1000 scans. The figures of
-the README's "What it reaches" come from it. With --json the figures are also written to a file, and
+the README's "How good it is" come from it. With --json the figures are also written to a file, and
 with --compare an earlier such file is set against this run, run by run: how a parameter file or a
 change of the code moves them."""
 import json
