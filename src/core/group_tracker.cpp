@@ -101,10 +101,8 @@ bool GroupTracker::sharesMember(const GroupTrack& track, const ObjectGroup& grou
 
 void GroupTracker::associate(double stamp, const std::vector<TrackedObject>& objects) {
   // Each previous group (or one lost within the memory), moved on by its velocity, continues in
-  // the nearest current group. Not in one whose members have all stood still unless it held one
-  // of them, or had stood still itself: when a walking person's legs are not seen for a scan, the
-  // pieces of a wall beside them (seen between table legs) would take over their track, which
-  // the legs then find too far away. The track waits in the memory instead.
+  // the nearest current group; not in one whose members all stood still, unless it shared one or
+  // stood still itself (docs/detection.md, "A still group does not take over a walking person's track").
   candidates_.clear();
   const double gate_squared = params_.association_distance * params_.association_distance;
   for (std::uint32_t g = 0; g < groups_.size(); ++g) {
@@ -224,91 +222,94 @@ void GroupTracker::findParts(GroupTrack& track, double stamp, const MotionClassi
   track.part_last_seen.resize(kept);
 }
 
-void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_position, double stamp,
-                           const MotionClassificationParams& motion,
-                           std::vector<TrackedObject>& objects) {
-  ObjectGroup& group = track.group;
-
-  // The midpoint of the members moves by the mean of their displacements.
-  Eigen::Vector2d step = Eigen::Vector2d::Zero();
-  double duration = 0.0;
-  std::size_t measured = 0, real = 0;
+GroupTracker::MemberEvidence GroupTracker::gatherMembers(const ObjectGroup& group, double stamp,
+                                                         const MotionClassificationParams& motion,
+                                                         const std::vector<TrackedObject>& objects) {
+  MemberEvidence members;
   member_ids_.clear();
-  bool any_moving = false, supported = false, fast_member = false, member_corroborated = false;
-  std::size_t moved = 0;  // members that have moved by their own tracks: legs
   for (const std::uint32_t i : group.members) {
     const TrackedObject& object = objects[i];
     member_ids_.push_back(object.id);
     const bool moved_by_its_track = movedByItsTrack(object, motion);
-    moved += moved_by_its_track;
-    any_moving |= object.state == ObstacleState::Moving;
-    member_corroborated |= object.centroid_corroborated;
+    members.moved += moved_by_its_track;
+    members.any_moving |= object.state == ObstacleState::Moving;
+    members.corroborated |= object.centroid_corroborated;
     const bool tracked_long_enough = reaches(object.gait_duration, motion.min_observation_time);
-    fast_member |= movesFastWhileYoung(motion, object.gait_duration, object.gait_speed);
-    supported |= object.state == ObstacleState::Moving || (tracked_long_enough && moved_by_its_track);
+    members.fast |= movesFastWhileYoung(motion, object.gait_duration, object.gait_speed);
+    members.supported |= object.state == ObstacleState::Moving || (tracked_long_enough && moved_by_its_track);
     if (object.latest_sample.stamp != stamp) continue;
-    step += object.latest_sample.displacement;
-    duration += object.latest_sample.duration;
-    real += object.latest_sample.real;
-    ++measured;
+    members.step += object.latest_sample.displacement;
+    members.duration += object.latest_sample.duration;
+    members.real += object.latest_sample.real;
+    ++members.measured;
   }
   std::sort(member_ids_.begin(), member_ids_.end());
-  if (moved >= 2) track.last_pair = stamp;
+  return members;
+}
+
+void GroupTracker::addMidpointStep(GroupTrack& track, const MemberEvidence& members,
+                                   const Eigen::Vector2d& previous_position, double stamp) {
+  const ObjectGroup& group = track.group;
   const bool first_scan = track.observations == 0;
   // Only when every member's displacement was measured is their mean the midpoint's: a leg without
   // one (a new track, a split or merge) is often the swinging one, and the others alone would say
   // the person stands.
-  const bool midpoint_measured = measured == group.members.size();
-  if (!first_scan && midpoint_measured) {
+  const std::size_t measured = members.measured;
+  if (!first_scan && measured == group.members.size()) {
     DisplacementSample sample;
     sample.stamp = stamp;
-    sample.duration = duration / static_cast<double>(measured);
-    sample.displacement = step / static_cast<double>(measured);
-    sample.real = 2 * real > measured;
+    sample.duration = members.duration / static_cast<double>(measured);
+    sample.displacement = members.step / static_cast<double>(measured);
+    sample.real = 2 * members.real > measured;
     sample.start_position = previous_position;
     track.history.add(sample);
   }
   if (!first_scan && member_ids_ != track.member_ids) {
     // Members came or went: the mean position jumps without anyone moving.
-    const Eigen::Vector2d moved =
-        measured > 0 ? Eigen::Vector2d(step / static_cast<double>(measured)) : Eigen::Vector2d::Zero();
+    const Eigen::Vector2d moved = measured > 0 ? Eigen::Vector2d(members.step / static_cast<double>(measured))
+                                               : Eigen::Vector2d::Zero();
     track.history.shiftStartPositions(group.position - (previous_position + moved));
   }
-  track.member_ids.swap(member_ids_);
-  track.last_stamp = stamp;
-  ++track.observations;
-  track.history.expire(stamp, motion);
+}
 
-  // A member MOVING by its own points has shown the motion significant and real: the group then
-  // only has to move at all (the lower, holding threshold). Without such a member the group must
-  // pass the whole test on its own displacements (the midpoint of the legs scatters less than
-  // either leg, whose swing and stance the significance test counts as noise), and a member must
-  // have travelled faster than moving_speed by its own track, over half of min_observation_time at
-  // least: legs hide each other, so a leg's track seldom lasts a whole window. For the same reason a
-  // walking person's displacements are often apparent (a leg behind the other, or behind a chair
-  // leg while the robot drives): a group of two or more needs no real ones, its members' tracks
-  // vouching for the motion. A group of one is that object alone (unless it held two legs over the
-  // last gait cycle: one hides the other for a moment): once shown moving, apparent displacements
-  // keep it so. The midpoint of two or more legs corroborates the group's
-  // displacements as a leg's centroid does its own (MotionHistory::classify), but only where a
-  // member's own centroid does: the mean position of a group also moves as pieces of a surface
-  // come and go (the side of a dark sofa at the scan's edge, broken up by its dropouts).
+void GroupTracker::classifyGroup(GroupTrack& track, const MemberEvidence& members, double stamp,
+                                 const MotionClassificationParams& motion) const {
+  ObjectGroup& group = track.group;
+  // With a member MOVING by its own points the group need only hold the lower threshold; without,
+  // it passes the whole test on its own displacements while a member moved fast by its own track.
+  // A group of two or more legs needs no real displacements, and its midpoint corroborates them
+  // only where a member's own centroid does (docs/decisions/0016).
   const ObstacleState previous = group.motion.state;
-  ObstacleState evidence = any_moving ? ObstacleState::Moving : previous;
+  ObstacleState evidence = members.any_moving ? ObstacleState::Moving : previous;
   const bool several =
       group.members.size() >= 2 || within(stamp - track.last_pair, motion.gait_cycle_duration);
   const RealSupport real_support = several ? RealSupport::Never : RealSupport::ToBecome;
   group.motion = track.history.classify(motion, stamp, group.position, track.first_seen, track.observations,
-                                        evidence, real_support, several && member_corroborated);
-  if (group.motion.state == ObstacleState::Moving && fast_member) evidence = ObstacleState::Moving;
+                                        evidence, real_support, several && members.corroborated);
+  if (group.motion.state == ObstacleState::Moving && members.fast) evidence = ObstacleState::Moving;
   // Grouping only carries motion that a member's own points show, now or, through members too
   // young to tell (legs seen again), within the memory.
-  if (supported) track.last_supported = stamp;
+  if (members.supported) track.last_supported = stamp;
   if (group.motion.state == ObstacleState::Moving &&
       (evidence != ObstacleState::Moving || !within(stamp - track.last_supported, params_.memory))) {
     group.motion.state = ObstacleState::Static;
     group.motion.reason = StateReason::Parts;  // no member shows the motion
   }
+}
+
+void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_position, double stamp,
+                           const MotionClassificationParams& motion,
+                           std::vector<TrackedObject>& objects) {
+  ObjectGroup& group = track.group;
+  // The midpoint of the members moves by the mean of their displacements.
+  const MemberEvidence members = gatherMembers(group, stamp, motion, objects);
+  if (members.moved >= 2) track.last_pair = stamp;
+  addMidpointStep(track, members, previous_position, stamp);
+  track.member_ids.swap(member_ids_);
+  track.last_stamp = stamp;
+  ++track.observations;
+  track.history.expire(stamp, motion);
+  classifyGroup(track, members, stamp, motion);
   if (group.motion.state != ObstacleState::Moving) return;
 
   for (const std::uint32_t i : group.members) {

@@ -281,6 +281,121 @@ LaserOdometry::Alignment LaserOdometry::secondOpinion(const Alignment& first, co
   return first;
 }
 
+void LaserOdometry::startAtOrigin(const Point2* points, std::size_t count, std::size_t usable, double stamp) {
+  estimate_ = OdometryEstimate();
+  estimate_.points = usable;
+  estimate_.key_scan_renewed = true;
+  matcher_->makeCurrentTheKey(points, count, params_);
+  estimate_.constraint_ratio = matcher_->key_constraint.ratio;
+  key_pose_ = Pose2();
+  initialized_ = true;
+  last_stamp_ = stamp;
+}
+
+LaserOdometry::ScanPrior LaserOdometry::priorAt(double stamp, const std::optional<Pose2>& prior_motion) {
+  ScanPrior prior;
+  prior.dt = std::max(stamp - last_stamp_, 1e-6);
+  const double dt = prior.dt;
+  last_stamp_ = stamp;
+  estimate_.prior_refused = prior_motion && !plausiblePrior(*prior_motion, dt);
+  prior.from_wheels = prior_motion && !estimate_.prior_refused;
+  const Eigen::Vector3d& velocity = estimate_.velocity;
+  prior.motion = prior.from_wheels ? *prior_motion
+                                   : Pose2(velocity.x() * dt, velocity.y() * dt, velocity.z() * dt);
+  prior.covariance = priorCovariance(prior.motion, prior.from_wheels);
+  prior.previous_pose = estimate_.pose;
+  prior.previous_covariance = estimate_.covariance;
+  prior.guess = prior.previous_pose * prior.motion;
+  return prior;
+}
+
+LaserOdometry::Alignment LaserOdometry::alignWithKey(const ScanPrior& prior, std::size_t usable,
+                                                     std::size_t key_points, OdometryStatus& status) {
+  Alignment icp;
+  if (usable < params_.min_points || key_points < params_.min_points) {
+    status = OdometryStatus::TooFewPoints;
+    return icp;
+  }
+  const Pose2& previous_pose = prior.previous_pose;
+  icp = align(key_pose_.inverse() * prior.guess, usable);
+  status = icp.status;
+  if (status == OdometryStatus::Ok && prior.from_wheels &&
+      beyondPriorGate(prior.motion.inverse() * (previous_pose.inverse() * icp.pose))) {
+    // The wheels are a prior, not a referee. When the constant-velocity guess, the other prior,
+    // disagrees with them too, ICP from it tells which of the two is wrong; when both priors
+    // agree against ICP, ICP is what went wrong.
+    const Pose2 constant_velocity = constantVelocityMotion(prior.dt);
+    if (beyondPriorGate(prior.motion.inverse() * constant_velocity)) {
+      const Alignment second = align(key_pose_.inverse() * (previous_pose * constant_velocity), usable);
+      icp = secondOpinion(icp, second, status);
+      estimate_.prior_overruled = status == OdometryStatus::Ok;
+    } else {
+      status = OdometryStatus::PriorDisagreement;
+    }
+  }
+  estimate_.converged = icp.iterations < params_.max_iterations;
+  return icp;
+}
+
+void LaserOdometry::acceptAlignment(Alignment& icp, const ScanPrior& prior, OdometryStatus& status, Pose2& motion,
+                                    Eigen::Matrix3d& motion_covariance) const {
+  const Pose2& previous_pose = prior.previous_pose;
+  const double dt = prior.dt;
+  const Matcher& matcher = *matcher_;
+  if (matcher.key_constraint.ratio < params_.min_constraint_ratio) {
+    // Along the free direction (in odom axes) ICP only follows its initial guess: use the prior.
+    const Eigen::Vector2d weak = key_pose_.rotate(matcher.key_constraint.weak_direction);
+    const Eigen::Vector2d icp_xy(icp.pose.x, icp.pose.y), guess_xy(prior.guess.x, prior.guess.y);
+    const Eigen::Vector2d corrected = icp_xy + weak * weak.dot(guess_xy - icp_xy);
+    icp.pose.x = corrected.x();
+    icp.pose.y = corrected.y();
+    const Eigen::Matrix3d prior_in_odom = rotateCovariance(prior.covariance, previous_pose.yaw);
+    const double along = weak.dot(prior_in_odom.topLeftCorner<2, 2>() * weak);
+    icp.covariance.topLeftCorner<2, 2>() += along * weak * weak.transpose();
+    status = OdometryStatus::Degenerate;
+  }
+  const Pose2 icp_motion = previous_pose.inverse() * icp.pose;
+  const Pose2 difference = prior.motion.inverse() * icp_motion;
+  if (icp_motion.distance() / dt > params_.max_speed || std::fabs(icp_motion.yaw) / dt > params_.max_yaw_rate) {
+    status = OdometryStatus::TooFast;
+  } else if (!prior.from_wheels && velocity_known_ && tooAbrupt(difference, prior.covariance, dt)) {
+    status = OdometryStatus::TooAbrupt;
+  } else {
+    motion = icp_motion;
+    motion_covariance = rotateCovariance(icp.covariance, -previous_pose.yaw);  // previous frame
+  }
+}
+
+void LaserOdometry::moveBy(const ScanPrior& prior, const Pose2& motion, const Eigen::Matrix3d& motion_covariance) {
+  const Pose2& previous_pose = prior.previous_pose;
+  Eigen::Matrix3d wrt_previous, wrt_motion;
+  compositionJacobians(previous_pose, motion, wrt_previous, wrt_motion);
+  estimate_.pose = previous_pose * motion;
+  estimate_.covariance = wrt_previous * prior.previous_covariance * wrt_previous.transpose() +
+                         wrt_motion * motion_covariance * wrt_motion.transpose();
+  estimate_.covariance_reset = !estimate_.covariance.allFinite();
+  if (estimate_.covariance_reset) estimate_.covariance = Eigen::Matrix3d::Identity() * kUnknownVariance;
+  assert(std::isfinite(estimate_.pose.x) && std::isfinite(estimate_.pose.y) && std::isfinite(estimate_.pose.yaw));
+  estimate_.motion = motion;
+  estimate_.motion_covariance = motion_covariance;
+}
+
+void LaserOdometry::renewKeyScan(const Point2* points, std::size_t count, std::size_t usable, bool fallback) {
+  // A new key scan after enough motion, after a fallback (the old key may not overlap), or every
+  // scan in scan-to-scan mode.
+  const Pose2 from_key = key_pose_.inverse() * estimate_.pose;
+  estimate_.key_scan_renewed = !params_.use_key_scan || fallback ||
+                               from_key.distance() > params_.key_scan_distance ||
+                               std::fabs(from_key.yaw) > params_.key_scan_angle;
+  if (estimate_.key_scan_renewed && usable >= params_.min_points) {
+    matcher_->makeCurrentTheKey(points, count, params_);
+    key_pose_ = estimate_.pose;
+  } else {
+    estimate_.key_scan_renewed = false;
+  }
+  estimate_.constraint_ratio = matcher_->key_constraint.ratio;
+}
+
 const OdometryEstimate& LaserOdometry::update(const Point2* points, std::size_t count, double stamp,
                                               const std::optional<Pose2>& prior_motion) {
   assert(std::isfinite(stamp));
@@ -288,82 +403,21 @@ const OdometryEstimate& LaserOdometry::update(const Point2* points, std::size_t 
   Matcher& matcher = *matcher_;
   const std::size_t usable = matcher.load(points, count, params_.point_to_line_iterations > 0);
   const std::size_t key_points = matcher.keyMap().size();
-
   if (!initialized_) {
-    estimate_ = OdometryEstimate();
-    estimate_.points = usable;
-    estimate_.key_scan_renewed = true;
-    matcher.makeCurrentTheKey(points, count, params_);
-    estimate_.constraint_ratio = matcher.key_constraint.ratio;
-    key_pose_ = Pose2();
-    initialized_ = true;
-    last_stamp_ = stamp;
+    startAtOrigin(points, count, usable, stamp);
     return estimate_;
   }
 
-  const double dt = std::max(stamp - last_stamp_, 1e-6);
-  last_stamp_ = stamp;
-  estimate_.prior_refused = prior_motion && !plausiblePrior(*prior_motion, dt);
-  const bool from_wheels = prior_motion && !estimate_.prior_refused;
-  const Eigen::Vector3d& velocity = estimate_.velocity;
-  const Pose2 prior = from_wheels ? *prior_motion
-                                  : Pose2(velocity.x() * dt, velocity.y() * dt, velocity.z() * dt);
-  const Eigen::Matrix3d prior_covariance = priorCovariance(prior, from_wheels);
-  const Pose2 previous_pose = estimate_.pose;
-  const Eigen::Matrix3d previous_covariance = estimate_.covariance;
-  const Pose2 guess = previous_pose * prior;
-
+  const ScanPrior prior = priorAt(stamp, prior_motion);
+  const double dt = prior.dt;
+  const bool from_wheels = prior.from_wheels;
   OdometryStatus status = OdometryStatus::Ok;
   estimate_.converged = true;
   estimate_.prior_overruled = false;
-  Pose2 motion = prior;
-  Eigen::Matrix3d motion_covariance = prior_covariance;
-  Alignment icp;
-  if (usable < params_.min_points || key_points < params_.min_points) {
-    status = OdometryStatus::TooFewPoints;
-  } else {
-    icp = align(key_pose_.inverse() * guess, usable);
-    status = icp.status;
-    if (status == OdometryStatus::Ok && from_wheels &&
-        beyondPriorGate(prior.inverse() * (previous_pose.inverse() * icp.pose))) {
-      // The wheels are a prior, not a referee. When the constant-velocity guess, the other prior,
-      // disagrees with them too, ICP from it tells which of the two is wrong; when both priors
-      // agree against ICP, ICP is what went wrong.
-      const Pose2 constant_velocity = constantVelocityMotion(dt);
-      if (beyondPriorGate(prior.inverse() * constant_velocity)) {
-        const Alignment second = align(key_pose_.inverse() * (previous_pose * constant_velocity), usable);
-        icp = secondOpinion(icp, second, status);
-        estimate_.prior_overruled = status == OdometryStatus::Ok;
-      } else {
-        status = OdometryStatus::PriorDisagreement;
-      }
-    }
-    estimate_.converged = icp.iterations < params_.max_iterations;
-  }
-  if (status == OdometryStatus::Ok) {
-    if (matcher.key_constraint.ratio < params_.min_constraint_ratio) {
-      // Along the free direction (in odom axes) ICP only follows its initial guess: use the prior.
-      const Eigen::Vector2d weak = key_pose_.rotate(matcher.key_constraint.weak_direction);
-      const Eigen::Vector2d icp_xy(icp.pose.x, icp.pose.y), guess_xy(guess.x, guess.y);
-      const Eigen::Vector2d corrected = icp_xy + weak * weak.dot(guess_xy - icp_xy);
-      icp.pose.x = corrected.x();
-      icp.pose.y = corrected.y();
-      const Eigen::Matrix3d prior_in_odom = rotateCovariance(prior_covariance, previous_pose.yaw);
-      const double along = weak.dot(prior_in_odom.topLeftCorner<2, 2>() * weak);
-      icp.covariance.topLeftCorner<2, 2>() += along * weak * weak.transpose();
-      status = OdometryStatus::Degenerate;
-    }
-    const Pose2 icp_motion = previous_pose.inverse() * icp.pose;
-    const Pose2 difference = prior.inverse() * icp_motion;
-    if (icp_motion.distance() / dt > params_.max_speed || std::fabs(icp_motion.yaw) / dt > params_.max_yaw_rate) {
-      status = OdometryStatus::TooFast;
-    } else if (!from_wheels && velocity_known_ && tooAbrupt(difference, prior_covariance, dt)) {
-      status = OdometryStatus::TooAbrupt;
-    } else {
-      motion = icp_motion;
-      motion_covariance = rotateCovariance(icp.covariance, -previous_pose.yaw);  // previous frame
-    }
-  }
+  Pose2 motion = prior.motion;
+  Eigen::Matrix3d motion_covariance = prior.covariance;
+  Alignment icp = alignWithKey(prior, usable, key_points, status);
+  if (status == OdometryStatus::Ok) acceptAlignment(icp, prior, status, motion, motion_covariance);
   if (isFallback(status)) estimate_.prior_overruled = false;
   if (from_wheels && status == OdometryStatus::Ok) {
     wheel_drift_.add(*prior_motion, motion);
@@ -373,36 +427,14 @@ const OdometryEstimate& LaserOdometry::update(const Point2* points, std::size_t 
   estimate_.wheel_drift = wheel_drift_.estimate();
 
   const bool fallback = isFallback(status);
-  Eigen::Matrix3d wrt_previous, wrt_motion;
-  compositionJacobians(previous_pose, motion, wrt_previous, wrt_motion);
-  estimate_.pose = previous_pose * motion;
-  estimate_.covariance = wrt_previous * previous_covariance * wrt_previous.transpose() +
-                         wrt_motion * motion_covariance * wrt_motion.transpose();
-  estimate_.covariance_reset = !estimate_.covariance.allFinite();
-  if (estimate_.covariance_reset) estimate_.covariance = Eigen::Matrix3d::Identity() * kUnknownVariance;
-  assert(std::isfinite(estimate_.pose.x) && std::isfinite(estimate_.pose.y) && std::isfinite(estimate_.pose.yaw));
-  estimate_.motion = motion;
-  estimate_.motion_covariance = motion_covariance;
+  moveBy(prior, motion, motion_covariance);
   if (!fallback || from_wheels) estimate_.velocity = Eigen::Vector3d(motion.x, motion.y, motion.yaw) / dt;
   velocity_known_ = !fallback || (velocity_known_ && status != OdometryStatus::TooAbrupt);
   estimate_.status = status;
   estimate_.goodness = icp.goodness;
   estimate_.iterations = icp.iterations;
   estimate_.points = usable;
-
-  // A new key scan after enough motion, after a fallback (the old key may not overlap), or every
-  // scan in scan-to-scan mode.
-  const Pose2 from_key = key_pose_.inverse() * estimate_.pose;
-  estimate_.key_scan_renewed = !params_.use_key_scan || fallback ||
-                               from_key.distance() > params_.key_scan_distance ||
-                               std::fabs(from_key.yaw) > params_.key_scan_angle;
-  if (estimate_.key_scan_renewed && usable >= params_.min_points) {
-    matcher.makeCurrentTheKey(points, count, params_);
-    key_pose_ = estimate_.pose;
-  } else {
-    estimate_.key_scan_renewed = false;
-  }
-  estimate_.constraint_ratio = matcher.key_constraint.ratio;
+  renewKeyScan(points, count, usable, fallback);
   return estimate_;
 }
 

@@ -287,42 +287,8 @@ MotionEstimate MotionHistory::classify(const MotionClassificationParams& params,
   return estimate;
 }
 
-MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& params, double since,
-                                            double stamp, const Eigen::Vector2d& position, double first_seen,
-                                            std::uint32_t observations, ObstacleState previous,
-                                            RealSupport real_support, bool centroid_corroborates) const {
-  const bool paper_mode = params.mode == ClassificationMode::PaperFaithful;
-  // (Its largest displacement is not needed.)
-  const WindowMotion window = windowFrom<false>(firstAfter(since), position);
-  if (window.count == 0 || window.duration <= 0.0) return unobserved();
-
-  MotionEstimate estimate;
-  const Eigen::Vector2d& sum = window.sum;
-  const double duration = window.duration;
-  estimate.displacement = sum.norm();
-
-  // Velocity over the window. The covariance of the summed displacement follows from the
-  // residuals e_i of the samples about it, with their lag-1 autocovariance: when the same points
-  // are matched scan after scan the displacements are differences of positions and their noise
-  // cancels in the sum (C1 = -C0 / 2 gives Cov = C0), when the matched points change it does not
-  // (C1 = 0 gives n C0). Never below the noise of the window's two end positions, 2 sigma^2.
-  // The residuals are taken about a velocity that grows linearly over the window where the track
-  // speeds up significantly (a person setting off, a leg starting its swing): that change of
-  // speed is motion, not noise. A centroid that slides while an occluded object is revealed slows
-  // down instead, and a trend that the scatter does not show is left out. Slowing down is motion
-  // too where the object's centroid moves steadily all the while (centroidAgreement): a far leg
-  // coming out from behind an occluder, whose swing ends in a stance. The centroid of a revealed
-  // object jumps while it shows and then stands, which a straight line fits poorly.
-  const Eigen::Vector2d velocity = sum / duration;
-  const bool was_moving = previous == ObstacleState::Moving;
-  const CentroidAgreement centroid =
-      centroid_corroborates && !paper_mode && !was_moving
-          ? centroidAgreement(params, window, stamp, position)
-          : CentroidAgreement::None;
-  // (Eq. 16 as printed has no trend: a zero acceleration makes mean_time irrelevant.)
-  const VelocityTrend trend = paper_mode ? VelocityTrend()
-                                         : velocityTrend(window, params.min_speed_significance,
-                                                         centroid == CentroidAgreement::Steady);
+Eigen::Matrix2d MotionHistory::sumCovariance(const WindowMotion& window, const Eigen::Vector2d& velocity,
+                                             const VelocityTrend& trend, double position_sigma) const {
   // The lag-0 sum of e_i e_i^T and the lag-1 sum of (e_i e_(i-1)^T + e_(i-1) e_i^T) / 2 are
   // symmetric: their diagonal and one off-diagonal entry are summed (the lag-1 diagonal's halved
   // sum of two equal products is one of them exactly).
@@ -345,7 +311,7 @@ MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& pa
     }
     previous_residual = residual;
   }
-  const double position_variance = params.position_sigma * params.position_sigma;
+  const double position_variance = position_sigma * position_sigma;
   Eigen::Matrix2d sum_covariance;
   sum_covariance << lag0_xx + 2.0 * lag1_xx, lag0_xy + 2.0 * lag1_xy, lag0_xy + 2.0 * lag1_xy,
       lag0_yy + 2.0 * lag1_yy;
@@ -354,27 +320,32 @@ MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& pa
   const double smallest = 0.5 * (a + c) - std::hypot(0.5 * (a - c), b);
   if (smallest < 0.0) sum_covariance -= smallest * Eigen::Matrix2d::Identity();
   sum_covariance += 2.0 * position_variance * Eigen::Matrix2d::Identity();
-  estimate.velocity = velocity;
-  estimate.velocity_covariance = sum_covariance / (duration * duration);
+  return sum_covariance;
+}
 
-  // Standard deviation of the summed displacement along its own direction.
-  const Eigen::Vector2d direction = estimate.displacement > 0.0
-                                        ? Eigen::Vector2d(sum / estimate.displacement)
-                                        : Eigen::Vector2d(1.0, 0.0);
-  const double sum_sigma = std::sqrt(std::max(direction.dot(sum_covariance * direction), 1e-12));
+namespace {
 
-  if (paper_mode) {  // eq. 16
-    if (observations < static_cast<std::uint32_t>(params.paper_min_observations)) return estimate;
-    const double threshold = params.paper_displacement_threshold;
-    const double moving_probability = normalCdf((estimate.displacement - threshold) / sum_sigma);
-    const bool moving = estimate.displacement > threshold;
-    estimate.state = moving ? ObstacleState::Moving : ObstacleState::Static;
-    estimate.reason = StateReason::Displacement;
-    estimate.confidence = static_cast<float>(moving ? moving_probability : 1.0 - moving_probability);
-    return estimate;
-  }
+/// Eq. 16 as printed: with at least paper_min_observations, MOVING when the summed displacement
+/// (of standard deviation `sum_sigma`, m) exceeds paper_displacement_threshold.
+void classifyAsPrinted(const MotionClassificationParams& params, std::uint32_t observations, double sum_sigma,
+                       MotionEstimate& estimate) {
+  if (observations < static_cast<std::uint32_t>(params.paper_min_observations)) return;
+  const double threshold = params.paper_displacement_threshold;
+  const double moving_probability = normalCdf((estimate.displacement - threshold) / sum_sigma);
+  const bool moving = estimate.displacement > threshold;
+  estimate.state = moving ? ObstacleState::Moving : ObstacleState::Static;
+  estimate.reason = StateReason::Displacement;
+  estimate.confidence = static_cast<float>(moving ? moving_probability : 1.0 - moving_probability);
+}
 
-  if (!reaches(stamp - first_seen, params.min_observation_time)) return estimate;
+/// The rate-independent rule: MOVING faster than moving_speed (holdingSpeed once MOVING), by
+/// significant displacements over min_observation_time, real ones where `real_support` needs them,
+/// with the centroid moving too. `centroid_agrees`: the centroid's own velocity corroborates them.
+void classifyRateIndependent(const MotionClassificationParams& params, const WindowMotion& window, double stamp,
+                             double first_seen, double sum_sigma, bool was_moving, RealSupport real_support,
+                             bool centroid_agrees, MotionEstimate& estimate) {
+  if (!reaches(stamp - first_seen, params.min_observation_time)) return;
+  const double duration = window.duration;
   const double speed = estimate.displacement / duration;
   const double speed_sigma = sum_sigma / duration;
   const double threshold = was_moving ? holdingSpeed(params) : params.moving_speed;
@@ -384,18 +355,15 @@ MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& pa
   // must move too.
   const bool supported = real_support == RealSupport::Never || real_fraction >= params.min_real_fraction ||
                          (was_moving && real_support == RealSupport::ToBecome);
-  // The displacements of a far leg's few significant points scatter by centimetres: at its speed
-  // they take most of a window to become significant. The centroid of its beams scatters less.
-  // Where the centroid's own velocity is significant, fast enough and along the displacements,
-  // the two measures agree, and the displacements need a lower significance.
+  // A far leg's few significant points scatter by centimetres, its centroid less: where the
+  // centroid's own velocity agrees, the displacements need a lower significance.
   double significance_needed = params.min_speed_significance;
-  if (centroid != CentroidAgreement::None) {
+  if (centroid_agrees) {
     significance_needed = std::min(significance_needed, params.corroborated_speed_significance);
     estimate.centroid_corroborated = true;
   }
   // Becoming MOVING takes displacements over min_observation_time: scans without one (the object
-  // split or merged) do not count, nor do those before it was last seen intact (classify()), so a
-  // track is not MOVING on a couple of displacements.
+  // split or merged) do not count, nor do those before it was last seen intact (classify()).
   const bool observed_long_enough =
       was_moving || (reaches(duration, params.min_observation_time) && window.count >= kMinSamplesToBecomeMoving);
   const bool moving = speed > threshold && supported && observed_long_enough &&
@@ -405,6 +373,52 @@ MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& pa
   estimate.state = moving ? ObstacleState::Moving : ObstacleState::Static;
   estimate.reason = StateReason::Displacement;
   estimate.confidence = static_cast<float>(moving ? moving_probability : 1.0 - moving_probability);
+}
+
+}  // namespace
+
+MotionEstimate MotionHistory::classifySince(const MotionClassificationParams& params, double since,
+                                            double stamp, const Eigen::Vector2d& position, double first_seen,
+                                            std::uint32_t observations, ObstacleState previous,
+                                            RealSupport real_support, bool centroid_corroborates) const {
+  const bool paper_mode = params.mode == ClassificationMode::PaperFaithful;
+  // (Its largest displacement is not needed.)
+  const WindowMotion window = windowFrom<false>(firstAfter(since), position);
+  if (window.count == 0 || window.duration <= 0.0) return unobserved();
+
+  MotionEstimate estimate;
+  const Eigen::Vector2d& sum = window.sum;
+  const double duration = window.duration;
+  estimate.displacement = sum.norm();
+
+  // Velocity over the window; the covariance of the summed displacement from the residuals of the
+  // samples about it and their lag-1 autocovariance, about a velocity trend where the track
+  // speeds up (or, its centroid moving steadily, slows down) significantly. See docs/decisions/0012.
+  const Eigen::Vector2d velocity = sum / duration;
+  const bool was_moving = previous == ObstacleState::Moving;
+  const CentroidAgreement centroid =
+      centroid_corroborates && !paper_mode && !was_moving
+          ? centroidAgreement(params, window, stamp, position)
+          : CentroidAgreement::None;
+  // (Eq. 16 as printed has no trend: a zero acceleration makes mean_time irrelevant.)
+  const VelocityTrend trend = paper_mode ? VelocityTrend()
+                                         : velocityTrend(window, params.min_speed_significance,
+                                                         centroid == CentroidAgreement::Steady);
+  const Eigen::Matrix2d sum_covariance = sumCovariance(window, velocity, trend, params.position_sigma);
+  estimate.velocity = velocity;
+  estimate.velocity_covariance = sum_covariance / (duration * duration);
+
+  // Standard deviation of the summed displacement along its own direction.
+  const Eigen::Vector2d direction = estimate.displacement > 0.0
+                                        ? Eigen::Vector2d(sum / estimate.displacement)
+                                        : Eigen::Vector2d(1.0, 0.0);
+  const double sum_sigma = std::sqrt(std::max(direction.dot(sum_covariance * direction), 1e-12));
+  if (paper_mode) {
+    classifyAsPrinted(params, observations, sum_sigma, estimate);
+  } else {
+    classifyRateIndependent(params, window, stamp, first_seen, sum_sigma, was_moving, real_support,
+                            centroid != CentroidAgreement::None, estimate);
+  }
   return estimate;
 }
 

@@ -15,21 +15,17 @@ namespace {
 constexpr double kMinStaticSurfaceAge = 0.1;
 
 /// Points of an object whose places the earlier scans must have seen for its free-space entry to
-/// count: one beam may be a mixed pixel. A leg 7 m away is seen by two; a chair leg as far, as
-/// narrow as the beam spacing, may lie between one scan's beams, seldom between two scans'.
+/// count (one beam may be a mixed pixel; docs/decisions/0018).
 constexpr std::size_t kMinFreeSpaceEntryPoints = 2;
 
-/// With fewer points checked than this, the entry must have been seen in the scan before too:
-/// two stray returns side by side (dust, a mixed pixel) are an object for one scan only.
+/// With fewer points checked than this, the entry must have been seen in the scan before too.
 constexpr std::size_t kFreeSpaceEntryPointsInOneScan = 3;
 
-/// Points of an object checked for its free-space entry at most, spread over it: enough for a
-/// leg near the sensor, and a wall is told from a mover by its first few.
+/// Points of an object checked for its free-space entry at most, spread over it.
 constexpr std::size_t kMaxFreeSpaceEntryPoints = 8;
 
-/// The scan compared for a free-space entry is at most this many times free_space_entry_age
-/// older: between scans far apart (a scanner at 1 Hz) the odometry errs by more than the 3 cm a
-/// point may lie beside a beam, and static things seem to enter space seen empty.
+/// The scan compared for a free-space entry is at most this many times free_space_entry_age older:
+/// the odometry between scans far apart errs by more than the tolerance.
 constexpr double kFreeSpaceEntryMaxAgeRatio = 2.0;
 
 using Clock = std::chrono::steady_clock;
@@ -81,14 +77,11 @@ void MotionDetector::forgetTracks() {
   previous_reported_entries_.clear();
 }
 
-// Points that drift along a surface which stays put do not make it move: an object is only
-// reported MOVING when most of it is where an earlier scan saw no surface. The earlier scan is the
-// one the object, at its estimated speed, has moved twice the tolerance away from (within the
-// tracker's window): a walking leg is compared with a scan too recent for the other leg to have
-// stood where it is now. A leg that stands between two steps is where that scan saw it, but not
-// where the scan of one gait cycle earlier did: a surface seen then too stays put.
+// A MOVING object lying where a recent scan (the one it has moved twice the tolerance away from at
+// its speed) saw a surface is STATIC, unless one gait cycle earlier its place was free: a leg
+// standing between two steps (docs/decisions/0017).
 void MotionDetector::checkStaticSurfaces(const ScanFeatures& features, double stamp, bool group_members) {
-  const ObjectTrackerParams& rules = params_.tracker;
+  const MotionClassificationParams& rules = params_.tracker;
   const Pose2 sensor_from_fixed = result_.odometry.pose.inverse();
   for (TrackedObject& object : result_.objects) {
     if (object.state != ObstacleState::Moving || object.moving_with_group != group_members) continue;
@@ -99,40 +92,43 @@ void MotionDetector::checkStaticSurfaces(const ScanFeatures& features, double st
     const double speed = object.velocity.norm();
     const double window = rules.window_duration;
     const double age = std::min(window, std::max(kMinStaticSurfaceAge, speed > 0.0 ? 2.0 * tolerance / speed : window));
-    // Negative: unknown then (hidden, invalid beams, out of view).
-    const auto seen_before = [&](double seconds) {
-      return static_surfaces_.seenBeforeFraction(features, scan_object, result_.odometry.pose, stamp, seconds,
-                                                 params_.static_surface_tolerance, params_.range_noise);
+    // Empty where unknown (hidden, invalid beams, out of view).
+    const auto on_surface_seen = [&](double seconds) {
+      return static_surfaces_.fractionOnSurfaceSeenBefore(features, scan_object, result_.odometry.pose, stamp,
+                                                          seconds, params_.static_surface_tolerance,
+                                                          params_.range_noise);
     };
     // An object MOVING by its own points is STATIC where a surface was seen recently, unless its
     // place was seen free one gait cycle earlier (a leg standing between two steps). A member
     // MOVING with its group needs its place seen free one gait cycle earlier.
-    if (!group_members && seen_before(age) < params_.static_surface_fraction) continue;
-    const double gait_cycle_before = seen_before(rules.gait_cycle_duration);
-    if (gait_cycle_before < 0.0 || gait_cycle_before >= params_.static_surface_fraction) {
+    if (!group_members) {
+      const std::optional<double> recently = on_surface_seen(age);
+      if (!recently || *recently < params_.static_surface_fraction) continue;
+    }
+    const std::optional<double> gait_cycle_before = on_surface_seen(rules.gait_cycle_duration);
+    if (!gait_cycle_before || *gait_cycle_before >= params_.static_surface_fraction) {
       object.state = ObstacleState::Static;
       object.reason = StateReason::StaticSurface;
     }
   }
 }
 
-// A track that now lies where the scans a moment ago (two in a row: one may miss a thin object)
-// saw through to something farther has moved there: nothing static enters space seen empty.
-// This tells a leg's swing, or a person coming out from the line of the other leg, within
-// free_space_entry_age, before its displacements have covered min_observation_time. Those scans
-// are a moment earlier, or none is compared (see kFreeSpaceEntryMaxAgeRatio). The track must be
-// older than them, so that it was there to be seen: an object that has just come into view (a
-// panel seen edge-on until then) may lie where they looked past it. Its matched points, where
-// measured since, must have moved by static_surface_tolerance at least. An object of fewer than
-// kFreeSpaceEntryPointsInOneScan points must have entered in the scan before too (its track then
-// young or not). The report is for this scan; the track's own state is unchanged. A track so
-// reported in the scan before stays MOVING while its displacements, significant yet or not, give
-// it more than moving_speed, for free_space_entry_age: the entry already showed that it moves.
+// A track older than the scans compared that now lies where they saw through has moved there
+// (docs/decisions/0018), if its matched points moved at all since. The report is for this scan;
+// a track so reported stays MOVING for free_space_entry_age while faster than moving_speed.
 void MotionDetector::reportFreeSpaceEntries(const ScanFeatures& features, double stamp) {
   previous_free_space_entries_.swap(free_space_entries_);
   free_space_entries_.clear();
   if (!(params_.free_space_entry_fraction <= 1.0)) return;
   reported_entries_.clear();
+  FreeSpaceEntryCriteria entry;
+  entry.age = params_.free_space_entry_age;
+  entry.max_age = kFreeSpaceEntryMaxAgeRatio * params_.free_space_entry_age;
+  entry.tolerance = params_.static_surface_tolerance;
+  entry.noise = params_.range_noise;
+  entry.fraction = params_.free_space_entry_fraction;
+  entry.min_checked = kMinFreeSpaceEntryPoints;
+  entry.max_checks = kMaxFreeSpaceEntryPoints;
   for (TrackedObject& object : result_.objects) {
     const auto entered = std::find_if(previous_reported_entries_.begin(), previous_reported_entries_.end(),
                                       [&](const ReportedEntry& entry) { return entry.id == object.id; });
@@ -147,10 +143,8 @@ void MotionDetector::reportFreeSpaceEntries(const ScanFeatures& features, double
     if (object.state == ObstacleState::Moving) continue;
     const ScanObject& scan_object = features.objects[object.object];
     if (features.cutByScanEdge(scan_object)) continue;  // a turning sensor shows more or less of it
-    const std::size_t points = static_surfaces_.enteredSpaceSeenEmpty(
-        features, scan_object, result_.odometry.pose, stamp, params_.free_space_entry_age,
-        kFreeSpaceEntryMaxAgeRatio * params_.free_space_entry_age, params_.static_surface_tolerance,
-        params_.range_noise, params_.free_space_entry_fraction, kMinFreeSpaceEntryPoints, kMaxFreeSpaceEntryPoints);
+    const std::size_t points =
+        static_surfaces_.freeSpaceEntryCheckedPoints(features, scan_object, result_.odometry.pose, stamp, entry);
     if (points == 0) continue;
     // Nothing enters space seen empty without moving: a track whose matched points were measured
     // to stay put since the scan compared is where it was, and what lies in that space now is a

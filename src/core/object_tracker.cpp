@@ -33,7 +33,7 @@ Eigen::Vector2d objectCentroid(const ScanFeatures& features, const ScanObject& o
 }
 
 /// m, `sigmas` standard deviations of the difference of two positions of an object standing still.
-double positionDifferenceBound(double sigmas, const ObjectTrackerParams& params) {
+double positionDifferenceBound(double sigmas, const MotionClassificationParams& params) {
   return sigmas * std::sqrt(2.0) * params.position_sigma;
 }
 
@@ -43,7 +43,7 @@ constexpr double kLegPartnerDistance = 0.5;
 
 }  // namespace
 
-ObjectTracker::ObjectTracker(const ObjectTrackerParams& params) : params_(params) {}
+ObjectTracker::ObjectTracker(const MotionClassificationParams& params) : params_(params) {}
 
 void ObjectTracker::reset() {
   tracks_.clear();
@@ -85,7 +85,7 @@ void ObjectTracker::recoverLostTrack(std::size_t lost, const Eigen::Vector2d& po
   track.last_stamp = stamp;
 }
 
-bool ObjectTracker::mayBeLegSeenInMoments(const Track& track, double stamp,
+bool ObjectTracker::mayBeSwingingLegBesideStanceLeg(const Track& track, double stamp,
                                           const ScanFeatures& current) const {
   const TrackedObject& object = track.object;
   if (object.state != ObstacleState::Unknown || object.gait_speed <= params_.moving_speed ||
@@ -120,7 +120,7 @@ void ObjectTracker::keepLostTracks(double stamp, const ScanFeatures& current) {
         (object.state == ObstacleState::Unknown &&
          movesFastWhileYoung(params_, object.gait_duration, object.gait_steady_speed))) {
       track.lost_memory = params_.lost_track_memory;
-    } else if (mayBeLegSeenInMoments(track, stamp, current)) {
+    } else if (mayBeSwingingLegBesideStanceLeg(track, stamp, current)) {
       // Its next moment comes within a few scans, or it was not a leg.
       track.lost_memory = std::min(params_.lost_track_memory, fastYoungObservationTime(params_));
     } else {
@@ -165,16 +165,7 @@ void ObjectTracker::countVotes(const ScanFeatures& current,
   });
 }
 
-const std::vector<TrackedObject>& ObjectTracker::update(
-    double stamp, const Pose2& sensor_pose, const ScanFeatures& current,
-    const std::vector<SignificantPoint>& previous_points,
-    const std::vector<SignificantPointPair>& pairs,
-    const std::vector<ObjectDisplacement>& displacements) {
-  const std::size_t object_count = current.objects.size();
-  assert(displacements.size() == object_count);  // one per current object
-  countVotes(current, previous_points, pairs);
-
-  // Each track continues in at most one object and each object continues at most one track.
+void ObjectTracker::assignContinuations(std::size_t object_count) {
   object_track_.assign(object_count, -1);
   track_taken_.assign(tracks_.size(), 0);
   for (const Vote& vote : votes_) {
@@ -182,12 +173,12 @@ const std::vector<TrackedObject>& ObjectTracker::update(
     object_track_[vote.object] = static_cast<std::int32_t>(vote.track);
     track_taken_[vote.track] = 1;
   }
+}
 
+void ObjectTracker::buildNextTracks(double stamp, const Pose2& sensor_pose, const ScanFeatures& current,
+                                    bool recover_lost) {
+  const std::size_t object_count = current.objects.size();
   next_tracks_.resize(object_count);
-  const bool recover_lost =
-      params_.mode == ClassificationMode::RateIndependent && params_.lost_track_memory > 0.0;
-  if (!recover_lost) lost_tracks_.clear();
-  lost_recovered_.assign(lost_tracks_.size(), 0);
   // Split parts first: they copy the history of the track they come from, which the
   // continuations below then move away.
   for (std::uint32_t object = 0; object < object_count; ++object) {
@@ -224,11 +215,11 @@ const std::vector<TrackedObject>& ObjectTracker::update(
     if (object_track_[object] < 0) continue;
     next_tracks_[object] = std::move(tracks_[static_cast<std::size_t>(object_track_[object])]);
   }
+}
 
-  // m, how far apart two positions of an object still standing can lie.
-  const double position_noise = positionDifferenceBound(3.0, params_);
-  // Objects and tracks whose pairs point to more than one partner split or merged: their centroid
-  // jumps without the object moving.
+void ObjectTracker::markReshapedObjects(double stamp, const std::vector<ObjectDisplacement>& displacements,
+                                        double position_noise) {
+  const std::size_t object_count = next_tracks_.size();
   reshaped_objects_.assign(object_count, 0);
   // votes_ holds each (object, track) pair once: more than one vote per object or per track is a
   // merge or a split.
@@ -250,6 +241,68 @@ const std::vector<TrackedObject>& ObjectTracker::update(
       if (displacements[object].robust.norm() > largest) reshaped_objects_[object] = 1;
     }
   }
+}
+
+void ObjectTracker::addDisplacement(Track& track, const ObjectDisplacement& displacement, double stamp,
+                                    const Pose2& sensor_pose) {
+  // The paper averages every pair (eq. 15); the default takes the robust median of the real
+  // pairs, so that apparent points and points wandering along curved outlines do not count.
+  const Eigen::Vector2d in_sensor_frame =
+      params_.mode == ClassificationMode::PaperFaithful ? displacement.mean : displacement.robust;
+  // Real when most of its pairs support motion (MotionSupport): an object seen between two
+  // occluders has one misjudged real end at most, and that end slides with the shadows.
+  DisplacementSample sample;
+  sample.stamp = stamp;
+  sample.duration = stamp - track.last_stamp;
+  sample.displacement = sensor_pose.rotate(in_sensor_frame);
+  sample.real = 2 * displacement.supported_pairs > displacement.pairs;
+  sample.start_position = track.object.position;
+  track.history.add(sample);
+  track.object.latest_sample = sample;
+}
+
+void ObjectTracker::advanceTrack(Track& track, std::uint32_t object, bool has_history,
+                                 const Eigen::Vector2d& previous_position, double stamp, const Pose2& sensor_pose,
+                                 const ScanFeatures& current, double position_noise) {
+  track.last_stamp = stamp;
+  ++track.object.observations;
+  track.object.object = object;
+  track.object.position = sensor_pose.transform(objectCentroid(current, current.objects[object]));
+  const Eigen::Vector2d centroid_jump = track.object.position - previous_position;
+  // A reshaped object adds no displacement: its centroid's jump beyond the noise of two positions
+  // is the change of shape, and the history is re-referenced to it (docs/decisions/0014).
+  if (reshaped_objects_[object] && has_history && centroid_jump.norm() > position_noise) {
+    track.history.shiftStartPositions(centroid_jump);
+  }
+  // Displacements count towards MOVING only from the scan after the first in which the object is
+  // seen whole (not cut by the scan's edge) and not merged (docs/decisions/0013).
+  if (current.cutByScanEdge(current.objects[object]))
+    track.intact_since = INFINITY;
+  else if (track.intact_since == INFINITY || (has_history && object_votes_[object] > 1))
+    track.intact_since = stamp;
+  // Only a track not yet MOVING can use the corroboration: the extent is measured for those.
+  const bool small = track.object.state != ObstacleState::Moving &&
+                     current.extentWithin(current.objects[object], params_.corroboration_max_extent);
+  classify(track, stamp, small);
+}
+
+const std::vector<TrackedObject>& ObjectTracker::update(
+    double stamp, const Pose2& sensor_pose, const ScanFeatures& current,
+    const std::vector<SignificantPoint>& previous_points,
+    const std::vector<SignificantPointPair>& pairs,
+    const std::vector<ObjectDisplacement>& displacements) {
+  const std::size_t object_count = current.objects.size();
+  assert(displacements.size() == object_count);  // one per current object
+  countVotes(current, previous_points, pairs);
+  assignContinuations(object_count);
+  const bool recover_lost =
+      params_.mode == ClassificationMode::RateIndependent && params_.lost_track_memory > 0.0;
+  if (!recover_lost) lost_tracks_.clear();
+  lost_recovered_.assign(lost_tracks_.size(), 0);
+  buildNextTracks(stamp, sensor_pose, current, recover_lost);
+  // m, how far apart two positions of an object still standing can lie.
+  const double position_noise = positionDifferenceBound(3.0, params_);
+  markReshapedObjects(stamp, displacements, position_noise);
 
   objects_.resize(object_count);
   for (std::uint32_t object = 0; object < object_count; ++object) {
@@ -257,54 +310,11 @@ const std::vector<TrackedObject>& ObjectTracker::update(
     const bool has_history = track.object.observations > 0;
     const Eigen::Vector2d previous_position = track.object.position;
     // The pairs of an object that split or merged this scan join significant points of different
-    // shapes (the inner ends of two legs to the outline of one merged blob): their displacement is
-    // the change of shape, not motion, and is left out.
+    // shapes: their displacement is the change of shape, not motion, and is left out.
     if (has_history && !reshaped_objects_[object] && object < displacements.size() &&
-        displacements[object].pairs > 0) {
-      const ObjectDisplacement& displacement = displacements[object];
-      // The paper averages every pair (eq. 15); the default takes the robust median of the real
-      // pairs, so that apparent points and points wandering along curved outlines do not count.
-      const Eigen::Vector2d in_sensor_frame =
-          params_.mode == ClassificationMode::PaperFaithful ? displacement.mean : displacement.robust;
-      // A sample is real when most of its pairs support motion (MotionSupport): an object seen
-      // between two occluders has one misjudged real end at most, and that end slides with the
-      // shadows.
-      DisplacementSample sample;
-      sample.stamp = stamp;
-      sample.duration = stamp - track.last_stamp;
-      sample.displacement = sensor_pose.rotate(in_sensor_frame);
-      sample.real = 2 * displacement.supported_pairs > displacement.pairs;
-      sample.start_position = previous_position;
-      track.history.add(sample);
-      track.object.latest_sample = sample;
-    }
-    track.last_stamp = stamp;
-    ++track.object.observations;
-    track.object.object = object;
-    track.object.position = sensor_pose.transform(objectCentroid(current, current.objects[object]));
-    const Eigen::Vector2d centroid_jump = track.object.position - previous_position;
-    if (reshaped_objects_[object] && has_history && centroid_jump.norm() > position_noise) {
-      // Re-reference the centroid history to the new shape (a reshaped object adds no
-      // displacement, so all of the centroid's jump is the change of shape). A jump within the
-      // noise of two positions stays in the history as noise: a piece that joins an object unseen
-      // (none of its points pairs across) and leaves it seen (two partners) would otherwise leave
-      // every older position off by the jump, and a leg that keeps touching the other leg's
-      // nearest beams would drift.
-      track.history.shiftStartPositions(centroid_jump);
-    }
-    // An object cut by an edge of the scan is seen in part, and a turning sensor shows more or less
-    // of it: a static object coming into view would move. Its displacements then do not count
-    // towards MOVING; those from the scan after the first in which it is seen whole do. Nor do
-    // those from before a merge: they are the motion of one part (the pieces of a near waste bin,
-    // whose noisy outline breaks up and joins again as the robot passes, slide as they do).
-    if (current.cutByScanEdge(current.objects[object]))
-      track.intact_since = INFINITY;
-    else if (track.intact_since == INFINITY || (has_history && object_votes_[object] > 1))
-      track.intact_since = stamp;
-    // Only a track not yet MOVING can use the corroboration: the extent is measured for those.
-    const bool small = track.object.state != ObstacleState::Moving &&
-                       current.extentWithin(current.objects[object], params_.corroboration_max_extent);
-    classify(track, stamp, small);
+        displacements[object].pairs > 0)
+      addDisplacement(track, displacements[object], stamp, sensor_pose);
+    advanceTrack(track, object, has_history, previous_position, stamp, sensor_pose, current, position_noise);
     objects_[object] = track.object;
   }
   if (recover_lost) keepLostTracks(stamp, current);
@@ -322,7 +332,7 @@ void ObjectTracker::classify(Track& track, double stamp, bool centroid_corrobora
   track.history.expire(stamp, params_);
   const MotionEstimate estimate =
       track.history.classify(params_, stamp, object.position, object.first_seen, object.observations,
-                             object.state, RealSupport::ToBecomeAndStay, centroid_corroborates,
+                             object.state, RealSupport::Always, centroid_corroborates,
                              track.intact_since);
   object.state = estimate.state;
   object.reason = estimate.reason;

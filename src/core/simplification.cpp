@@ -89,15 +89,9 @@ void simplifyObject(const SimplificationParams& params, float cos_threshold_squa
 
 }  // namespace
 
-// Eqs. 2-5. Eq. 2's beta_{i,j} is the angle between the leg i->j and the beam of j, so the leg's
-// direction is the beam's angle plus beta; eq. 3 compares the betas of the leg arriving at l_i
-// (from the last kept point, k points back) and of the leg leaving it. Read geometrically, that
-// difference, once the rotation of the beam between the two legs is added back (the printed
-// formula omits it), is the angle the outline turns at l_i. We measure that turn directly from
-// the two legs' vectors. Eq. 4's operators are read so that M is a maximum, as the text says: a
-// point is dropped while the turn is below p and fewer than M points have been dropped in a row.
-// Eq. 5 averages the direction over m beams: here each leg spans at least m beams, and at least
-// min_leg_length metres, so that range noise on closely spaced beams does not count as a turn.
+// Eqs. 2-5, with eq. 3's difference of betas measured as the outline's turn at l_i from the two
+// legs' vectors, M a maximum (eq. 4), and each leg at least m beams and min_leg_length long
+// (eq. 5); see docs/decisions/0005.
 void simplifyObjects(const SimplificationParams& params, ScanFeatures& features) {
   features.polyline_beams.clear();
   const float cos_threshold = static_cast<float>(std::cos(std::min(params.angle_threshold, 0.5 * M_PI)));

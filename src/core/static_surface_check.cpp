@@ -111,12 +111,9 @@ const StaticSurfaceCheck::RememberedScan* StaticSurfaceCheck::newestOlderThan(do
 
 namespace {
 
-/// Whether the beams of a scan that pass within `lateral` (m) of a place at `range` and `bearing`
-/// (its sensor frame) returned from more than `radial` (m) beyond it: at least one of them, and
-/// every one that returned. A beam without return tells nothing either way here: a dark surface,
-/// or one seen at a grazing angle, may return nothing and then be seen.
-/// Unlike ScanVisibility::seesFree (a hidden report's disc, where no return counts as passing),
-/// it takes the beams bracketing the span too, so that a place between two beams is checked by both.
+/// Whether the beams of a scan passing within `lateral` (m) of a place at `range` and `bearing`
+/// (its sensor frame), the bracketing ones too, returned from more than `radial` (m) beyond it:
+/// every one that returned, and at least one (docs/decisions/0018).
 bool seenEmptyAround(const std::vector<Point2>& points, const std::vector<BeamStatus>& beam_status,
                      const ScanGeometry& geometry, double range, double bearing, double lateral, double radial) {
   if (!(range > lateral)) return false;
@@ -206,28 +203,32 @@ StaticSurfaceCheck::PlaceCounts StaticSurfaceCheck::countPlaces(const Comparison
   return counts;
 }
 
-double StaticSurfaceCheck::seenBeforeFraction(const ScanFeatures& features, const ScanObject& object,
-                                              const Pose2& sensor_pose, double stamp, double age,
-                                              double tolerance, const RangeNoiseModel& noise,
-                                              std::size_t max_checks) const {
+std::optional<double> StaticSurfaceCheck::fractionOnSurfaceSeenBefore(const ScanFeatures& features,
+                                                                     const ScanObject& object,
+                                                                     const Pose2& sensor_pose, double stamp,
+                                                                     double age, double tolerance,
+                                                                     const RangeNoiseModel& noise,
+                                                                     std::size_t max_checks) const {
   const RememberedScan* older = newestOlderThan(stamp, age);
-  if (older == nullptr) return -1.0;
+  if (older == nullptr) return std::nullopt;
   const PlaceCounts counts =
       countPlaces(comparisonWith(*older, sensor_pose), features, object, tolerance, noise, max_checks, -1.0);
-  return counts.checked == 0 ? -1.0 : static_cast<double>(counts.surface) / static_cast<double>(counts.checked);
+  if (counts.checked == 0) return std::nullopt;
+  return static_cast<double>(counts.surface) / static_cast<double>(counts.checked);
 }
 
-std::size_t StaticSurfaceCheck::enteredSpaceSeenEmpty(const ScanFeatures& features, const ScanObject& object,
-                                                      const Pose2& sensor_pose, double stamp, double age,
-                                                      double max_age, double tolerance, const RangeNoiseModel& noise,
-                                                      double fraction, std::size_t min_checked,
-                                                      std::size_t max_checks) const {
-  const RememberedScan* older = newestOlderThan(stamp, age);
-  if (older == nullptr || exceeds(stamp - older->stamp, max_age) || !(fraction >= 0.0 && fraction <= 1.0)) return 0;
+std::size_t StaticSurfaceCheck::freeSpaceEntryCheckedPoints(const ScanFeatures& features, const ScanObject& object,
+                                                            const Pose2& sensor_pose, double stamp,
+                                                            const FreeSpaceEntryCriteria& criteria) const {
+  const double fraction = criteria.fraction;
+  const RememberedScan* older = newestOlderThan(stamp, criteria.age);
+  if (older == nullptr || exceeds(stamp - older->stamp, criteria.max_age) || !(fraction >= 0.0 && fraction <= 1.0))
+    return 0;
   const Comparison& comparison = comparisonWith(*older, sensor_pose);
   if (comparison.earlier == nullptr) return 0;
-  const PlaceCounts counts = countPlaces(comparison, features, object, tolerance, noise, max_checks, fraction);
-  if (counts.checked == 0 || counts.checked < min_checked) return 0;
+  const PlaceCounts counts = countPlaces(comparison, features, object, criteria.tolerance, criteria.noise,
+                                         criteria.max_checks, fraction);
+  if (counts.checked == 0 || counts.checked < criteria.min_checked) return 0;
   return static_cast<double>(counts.free) / static_cast<double>(counts.checked) >= fraction ? counts.checked : 0;
 }
 

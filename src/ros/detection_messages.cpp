@@ -61,6 +61,62 @@ bool isUpsideDown(const geometry_msgs::Transform& transform) {
   return 1.0 - 2.0 * (q.x * q.x + q.y * q.y) < 0.0;  // z component of the rotated z axis
 }
 
+namespace {
+
+/// What the track says of an obstacle, in the fixed frame; a hidden object has no significant
+/// points and no outline.
+void describeTrack(const TrackedObject& tracked, const DetectorFrames& frames, const Eigen::Matrix2d& rotation,
+                   MovingObstacle& obstacle) {
+  obstacle.id = tracked.id;
+  obstacle.state = static_cast<std::uint8_t>(tracked.state);
+  obstacle.reason = static_cast<std::uint8_t>(tracked.reason);
+  obstacle.confidence = tracked.confidence;
+  obstacle.position = toPointMessage(frames.fixed_from_origin.transform(tracked.position));
+  const Eigen::Vector2d velocity = frames.fixed_from_origin.rotate(tracked.velocity);
+  obstacle.velocity.x = velocity.x();
+  obstacle.velocity.y = velocity.y();
+  const Eigen::Matrix2d covariance = rotation * tracked.velocity_covariance * rotation.transpose();
+  obstacle.velocity_covariance = {static_cast<float>(covariance(0, 0)), static_cast<float>(covariance(0, 1)),
+                                  static_cast<float>(covariance(1, 0)), static_cast<float>(covariance(1, 1))};
+  obstacle.observations = tracked.observations;
+  obstacle.displacement = static_cast<float>(tracked.displacement);
+  obstacle.first_seen = ros::Time(std::max(0.0, tracked.first_seen));
+}
+
+/// The scan's view of the obstacles: its features, seen from the sensor's pose in the fixed frame.
+struct SeenFrom {
+  const ScanFeatures& features;
+  const Pose2& sensor_pose;
+
+  void appendOutline(const ScanObject& object, std::vector<geometry_msgs::Point>& outline) const {
+    for (std::uint32_t k = object.polyline.begin; k < object.polyline.end; ++k)
+      outline.push_back(
+          toPointMessage(sensor_pose.transform(features.point(features.polyline_beams[k]).cast<double>())));
+  }
+  /// What the scan shows of an object: its significant points and outline.
+  void appendObject(const TrackedObject& tracked, MovingObstacle& obstacle) const {
+    const ScanObject& object = features.objects[tracked.object];
+    for (std::uint32_t k = object.significant_points.begin; k < object.significant_points.end; ++k) {
+      const SignificantPoint& point = features.significant_points[k];
+      obstacle.significant_points.push_back(toPointMessage(sensor_pose.transform(point.position.cast<double>())));
+      obstacle.apparent.push_back(point.apparent);
+    }
+    appendOutline(object, obstacle.outline);
+  }
+  /// A person's part, with its outline where the scan shows it (`seen`).
+  MovingObstaclePart part(const TrackedObject& tracked, const DetectorFrames& frames, bool seen) const {
+    MovingObstaclePart message;
+    message.id = tracked.id;
+    message.state = static_cast<std::uint8_t>(tracked.state);
+    message.reason = static_cast<std::uint8_t>(tracked.reason);
+    message.position = toPointMessage(frames.fixed_from_origin.transform(tracked.position));
+    if (seen) appendOutline(features.objects[tracked.object], message.outline);
+    return message;
+  }
+};
+
+}  // namespace
+
 MovingObstacleArrayPtr makeObstacleArray(const ScanFeatures& features, const DetectionResult& result,
                                          const DetectorFrames& frames, const ros::Time& stamp) {
   MovingObstacleArrayPtr array(new MovingObstacleArray);
@@ -76,48 +132,7 @@ MovingObstacleArrayPtr makeObstacleArray(const ScanFeatures& features, const Det
     array->sensor_pose.orientation.w = 0.0;
   }
   const Eigen::Matrix2d rotation = Eigen::Rotation2Dd(frames.fixed_from_origin.yaw).toRotationMatrix();
-
-  // What the track says; a hidden object has no significant points and no outline.
-  const auto trackedObstacle = [&](const TrackedObject& tracked, MovingObstacle& obstacle) {
-    obstacle.id = tracked.id;
-    obstacle.state = static_cast<std::uint8_t>(tracked.state);
-    obstacle.reason = static_cast<std::uint8_t>(tracked.reason);
-    obstacle.confidence = tracked.confidence;
-    obstacle.position = toPointMessage(frames.fixed_from_origin.transform(tracked.position));
-    const Eigen::Vector2d velocity = frames.fixed_from_origin.rotate(tracked.velocity);
-    obstacle.velocity.x = velocity.x();
-    obstacle.velocity.y = velocity.y();
-    const Eigen::Matrix2d covariance = rotation * tracked.velocity_covariance * rotation.transpose();
-    obstacle.velocity_covariance = {static_cast<float>(covariance(0, 0)), static_cast<float>(covariance(0, 1)),
-                                    static_cast<float>(covariance(1, 0)), static_cast<float>(covariance(1, 1))};
-    obstacle.observations = tracked.observations;
-    obstacle.displacement = static_cast<float>(tracked.displacement);
-    obstacle.first_seen = ros::Time(std::max(0.0, tracked.first_seen));
-  };
-
-  const auto appendOutline = [&](const ScanObject& object, std::vector<geometry_msgs::Point>& outline) {
-    for (std::uint32_t k = object.polyline.begin; k < object.polyline.end; ++k)
-      outline.push_back(toPointMessage(sensor_pose.transform(features.point(features.polyline_beams[k]).cast<double>())));
-  };
-  // What the scan shows of an object: its significant points and outline.
-  const auto seenObject = [&](const TrackedObject& tracked, MovingObstacle& obstacle) {
-    const ScanObject& object = features.objects[tracked.object];
-    for (std::uint32_t k = object.significant_points.begin; k < object.significant_points.end; ++k) {
-      const SignificantPoint& point = features.significant_points[k];
-      obstacle.significant_points.push_back(toPointMessage(sensor_pose.transform(point.position.cast<double>())));
-      obstacle.apparent.push_back(point.apparent);
-    }
-    appendOutline(object, obstacle.outline);
-  };
-  const auto part = [&](const TrackedObject& tracked, bool seen) {
-    MovingObstaclePart message;
-    message.id = tracked.id;
-    message.state = static_cast<std::uint8_t>(tracked.state);
-    message.reason = static_cast<std::uint8_t>(tracked.reason);
-    message.position = toPointMessage(frames.fixed_from_origin.transform(tracked.position));
-    if (seen) appendOutline(features.objects[tracked.object], message.outline);
-    return message;
-  };
+  const SeenFrom scan{features, sensor_pose};
 
   // A person is one obstacle; the objects that are its parts are not reported on their own.
   std::vector<std::uint8_t> is_part(result.objects.size(), 0), is_hidden_part(result.hidden_objects.size(), 0);
@@ -129,23 +144,24 @@ MovingObstacleArrayPtr makeObstacleArray(const ScanFeatures& features, const Det
   for (std::size_t i = 0; i < result.objects.size(); ++i) {
     if (is_part[i]) continue;
     array->obstacles.emplace_back();
-    trackedObstacle(result.objects[i], array->obstacles.back());
-    seenObject(result.objects[i], array->obstacles.back());
+    describeTrack(result.objects[i], frames, rotation, array->obstacles.back());
+    scan.appendObject(result.objects[i], array->obstacles.back());
   }
   for (const TrackedPerson& person : result.people) {
     array->obstacles.emplace_back();
     MovingObstacle& obstacle = array->obstacles.back();
-    trackedObstacle(person.track, obstacle);
+    describeTrack(person.track, frames, rotation, obstacle);
     for (const std::uint32_t i : person.parts) {
-      seenObject(result.objects[i], obstacle);
-      obstacle.parts.push_back(part(result.objects[i], true));
+      scan.appendObject(result.objects[i], obstacle);
+      obstacle.parts.push_back(scan.part(result.objects[i], frames, true));
     }
-    for (const std::uint32_t i : person.hidden_parts) obstacle.parts.push_back(part(result.hidden_objects[i], false));
+    for (const std::uint32_t i : person.hidden_parts)
+      obstacle.parts.push_back(scan.part(result.hidden_objects[i], frames, false));
   }
   for (std::size_t i = 0; i < result.hidden_objects.size(); ++i) {
     if (is_hidden_part[i]) continue;
     array->obstacles.emplace_back();
-    trackedObstacle(result.hidden_objects[i], array->obstacles.back());
+    describeTrack(result.hidden_objects[i], frames, rotation, array->obstacles.back());
   }
   return array;
 }

@@ -88,84 +88,61 @@ std::optional<geometry_msgs::Transform> ScanPipeline::lookup(const tf2::BufferCo
   return std::nullopt;
 }
 
-bool ScanPipeline::process(const sensor_msgs::LaserScan& scan, const tf2::BufferCore& tf,
-                           bool wheel_odometry_allowed) {
-  notes_ = PipelineNotes();
-  notes_.skipped = describeLaserScanProblem(scan);
-  if (!notes_.skipped.empty()) return false;
-
-  const std::string frame = withoutLeadingSlash(scan.header.frame_id);
-  notes_.angles_disagree = announcedBeamCount(scan) != static_cast<long>(scan.ranges.size());
-  if (started_) {
-    notes_.frame_changed = frame != frames_.sensor_frame;
-    notes_.size_changed = scan.ranges.size() != previous_size_;
-    if (notes_.frame_changed || notes_.size_changed) forgetBody();  // another scanner, or another geometry
-    if (scan.header.stamp < previous_stamp_) {
-      // A bag looping or a clock reset: odometry and tracks start over.
-      notes_.time_went_backwards = true;
-      reset();
-    }
+void ScanPipeline::noticeChanges(const sensor_msgs::LaserScan& scan, const std::string& frame) {
+  if (!started_) return;
+  notes_.frame_changed = frame != frames_.sensor_frame;
+  notes_.size_changed = scan.ranges.size() != previous_size_;
+  if (notes_.frame_changed || notes_.size_changed) forgetBody();  // another scanner, or another geometry
+  if (scan.header.stamp < previous_stamp_) {
+    // A bag looping or a clock reset: odometry and tracks start over.
+    notes_.time_went_backwards = true;
+    reset();
   }
+}
 
-  // The mounting: static in practice, looked up at the latest time, and again on every scan while
-  // TF lacks it (a static transform may arrive after the first scans).
-  if (!started_ || notes_.frame_changed || !mounting_known_) {
-    const std::optional<geometry_msgs::Transform> mounting = lookup(tf, settings_.base_frame, frame, ros::Time(0));
-    notes_.no_mounting = !mounting;
-    if (started_ && (notes_.frame_changed || mounting)) {
-      // Another sensor frame, or the mounting just found: the key scan and the tracks belong to
-      // the old sensor pose. Start over from base_frame's current pose, so laser_odom and TF stay
-      // continuous.
-      notes_.mounting_found = !notes_.frame_changed;
-      restartFromCurrentBasePose();
-      forgetBody();  // the beams may now be read in the other order (upside down)
-    }
-    frames_.sensor_frame = frame;
-    // Upside down, the planar mounting is that of the frame turned upright, whose x axis (and so
-    // yaw) is the scanner's.
-    frames_.base_from_sensor = mounting ? toPose2(*mounting) : Pose2();
-    frames_.sensor_upside_down = mounting && isUpsideDown(*mounting);
-    mounting_known_ = mounting.has_value();
+void ScanPipeline::updateMounting(const tf2::BufferCore& tf, const std::string& frame) {
+  if (started_ && !notes_.frame_changed && mounting_known_) return;
+  const std::optional<geometry_msgs::Transform> mounting = lookup(tf, settings_.base_frame, frame, ros::Time(0));
+  notes_.no_mounting = !mounting;
+  if (started_ && (notes_.frame_changed || mounting)) {
+    // Another sensor frame, or the mounting just found: the key scan and the tracks belong to
+    // the old sensor pose. Start over from base_frame's current pose, so laser_odom and TF stay
+    // continuous.
+    notes_.mounting_found = !notes_.frame_changed;
+    restartFromCurrentBasePose();
+    forgetBody();  // the beams may now be read in the other order (upside down)
   }
+  frames_.sensor_frame = frame;
+  // Upside down, the planar mounting is that of the frame turned upright, whose x axis (and so
+  // yaw) is the scanner's.
+  frames_.base_from_sensor = mounting ? toPose2(*mounting) : Pose2();
+  frames_.sensor_upside_down = mounting && isUpsideDown(*mounting);
+  mounting_known_ = mounting.has_value();
+}
 
-  // Wheel odometry of the sensor at this scan's stamp, when wanted and in TF.
+std::optional<Pose2> ScanPipeline::wheelSensorPose(const tf2::BufferCore& tf, const ros::Time& stamp,
+                                                   bool wheel_odometry_allowed) {
+  if (!settings_.use_wheel_odometry || !wheel_odometry_allowed) return std::nullopt;
   std::optional<Pose2> wheel_sensor_pose;
-  if (settings_.use_wheel_odometry && wheel_odometry_allowed) {
-    const std::optional<geometry_msgs::Transform> base =
-        lookup(tf, settings_.odom_frame, settings_.base_frame, scan.header.stamp);
-    if (base) wheel_sensor_pose = toPose2(*base) * frames_.base_from_sensor;
-    notes_.no_wheel_prior = !base;
-  }
-  std::optional<Pose2> prior;
-  if (wheel_sensor_pose && previous_wheel_sensor_pose_) {
-    // The wheels' increment since they were last seen, from where the laser odometry was then,
-    // as a motion since the previous scan (the same thing when they were seen there).
-    const Pose2 previous_pose = detector_.result().odometry.pose;
-    prior = previous_pose.inverse() * wheel_anchor_pose_ * previous_wheel_sensor_pose_->inverse() *
-            *wheel_sensor_pose;
-  }
+  const std::optional<geometry_msgs::Transform> base = lookup(tf, settings_.odom_frame, settings_.base_frame, stamp);
+  if (base) wheel_sensor_pose = toPose2(*base) * frames_.base_from_sensor;
+  notes_.no_wheel_prior = !base;
+  return wheel_sensor_pose;
+}
 
-  if (!started_) {
-    // Place the core's origin (the sensor at the first scan) in the fixed frame: where wheel
-    // odometry says the sensor is, or with base_frame where it was last (the fixed frame's origin
-    // on the very first scan). A restart keeps base_frame where it was: re-anchoring to the
-    // wheels would make the pose jump by their accumulated difference from the laser.
-    if (!restarting_) anchored_to_wheel_odometry_ = wheel_sensor_pose.has_value();
-    frames_.fixed_from_origin = restarting_ || !wheel_sensor_pose ? start_base_pose_ * frames_.base_from_sensor
-                                                                  : *wheel_sensor_pose;
-    restarting_ = false;
-  }
+void ScanPipeline::placeOrigin(const std::optional<Pose2>& wheel_sensor_pose) {
+  // Place the core's origin (the sensor at the first scan) in the fixed frame: where wheel
+  // odometry says the sensor is, or with base_frame where it was last (the fixed frame's origin
+  // on the very first scan). A restart keeps base_frame where it was: re-anchoring to the
+  // wheels would make the pose jump by their accumulated difference from the laser.
+  if (!restarting_) anchored_to_wheel_odometry_ = wheel_sensor_pose.has_value();
+  frames_.fixed_from_origin = restarting_ || !wheel_sensor_pose ? start_base_pose_ * frames_.base_from_sensor
+                                                                : *wheel_sensor_pose;
+  restarting_ = false;
+}
 
-  // The core reads the beams counter-clockwise about an upward axis.
-  orientation_ = orientationOf(scan, frames_.sensor_upside_down);
-  const ScanView view = viewOf(scan, orientation_, reversed_ranges_);
-  perception_.process(view);
-  const DetectionResult& result = detector_.process(perception_.features(), scan.header.stamp.toSec(), prior);
-  if (result.skipped) {
-    notes_.skipped = "same stamp as the previous scan";
-    return false;
-  }
-  learnBody(view);
+void ScanPipeline::finishScan(const sensor_msgs::LaserScan& scan, const DetectionResult& result,
+                              const std::optional<Pose2>& wheel_sensor_pose) {
   // In the message's beam order, still ascending.
   moving_beams_.clear();
   if (orientation_.reversed) {
@@ -184,6 +161,44 @@ bool ScanPipeline::process(const sensor_msgs::LaserScan& scan, const tf2::Buffer
     previous_wheel_sensor_pose_ = wheel_sensor_pose;
     wheel_anchor_pose_ = result.odometry.pose;
   }
+}
+
+bool ScanPipeline::process(const sensor_msgs::LaserScan& scan, const tf2::BufferCore& tf,
+                           bool wheel_odometry_allowed) {
+  notes_ = PipelineNotes();
+  notes_.skipped = describeLaserScanProblem(scan);
+  if (!notes_.skipped.empty()) return false;
+
+  const std::string frame = withoutLeadingSlash(scan.header.frame_id);
+  notes_.angles_disagree = announcedBeamCount(scan) != static_cast<long>(scan.ranges.size());
+  noticeChanges(scan, frame);
+  // The mounting: static in practice, looked up at the latest time, and again on every scan while
+  // TF lacks it (a static transform may arrive after the first scans).
+  updateMounting(tf, frame);
+
+  // Wheel odometry of the sensor at this scan's stamp, when wanted and in TF.
+  const std::optional<Pose2> wheel_sensor_pose = wheelSensorPose(tf, scan.header.stamp, wheel_odometry_allowed);
+  std::optional<Pose2> prior;
+  if (wheel_sensor_pose && previous_wheel_sensor_pose_) {
+    // The wheels' increment since they were last seen, from where the laser odometry was then,
+    // as a motion since the previous scan (the same thing when they were seen there).
+    const Pose2 previous_pose = detector_.result().odometry.pose;
+    prior = previous_pose.inverse() * wheel_anchor_pose_ * previous_wheel_sensor_pose_->inverse() *
+            *wheel_sensor_pose;
+  }
+  if (!started_) placeOrigin(wheel_sensor_pose);
+
+  // The core reads the beams counter-clockwise about an upward axis.
+  orientation_ = orientationOf(scan, frames_.sensor_upside_down);
+  const ScanView view = viewOf(scan, orientation_, reversed_ranges_);
+  perception_.process(view);
+  const DetectionResult& result = detector_.process(perception_.features(), scan.header.stamp.toSec(), prior);
+  if (result.skipped) {
+    notes_.skipped = "same stamp as the previous scan";
+    return false;
+  }
+  learnBody(view);
+  finishScan(scan, result, wheel_sensor_pose);
   return true;
 }
 

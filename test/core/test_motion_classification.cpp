@@ -126,7 +126,7 @@ TEST(MotionHistory, OnlyDisplacementsSinceTheObjectIsSeenWholeMakeItMoving) {
   const double now = 20 * kScanPeriod;
   const Eigen::Vector2d position(0.2, 0.0);
   const auto classify = [&](double intact_since, ObstacleState previous) {
-    return history.classify(params, now, position, now - 1.0, 40, previous, RealSupport::ToBecomeAndStay, false,
+    return history.classify(params, now, position, now - 1.0, 40, previous, RealSupport::Always, false,
                             intact_since);
   };
   const MotionEstimate always_whole = classify(-INFINITY, ObstacleState::Static);
@@ -253,7 +253,7 @@ TEST(MotionHistory, ACentroidMovingAlongTheDisplacementsCorroboratesThem) {
   const auto classify = [&](const Eigen::Vector2d& centroid_velocity, bool corroborates) {
     const Eigen::Vector2d position = centroid_velocity * now;
     return farLegOf(centroid_velocity)
-        .classify(params, now, position, 0.0, 10, ObstacleState::Static, RealSupport::ToBecomeAndStay, corroborates);
+        .classify(params, now, position, 0.0, 10, ObstacleState::Static, RealSupport::Always, corroborates);
   };
   // The displacements alone are 2-3 standard deviations from standing: STATIC by themselves.
   const MotionEstimate alone = classify(Eigen::Vector2d(0.8, 0.0), false);
@@ -302,7 +302,7 @@ TEST(MotionHistory, ASteadyCentroidMakesSlowingDownMotion) {
     return Eigen::Vector2d(0.0583 * std::min(k, 3) + (k % 3 == 1 ? 0.005 : -0.0025), 0.0);
   };
   const auto classify = [&](const MotionHistory& history, const Eigen::Vector2d& position, bool corroborates) {
-    return history.classify(params, now, position, 0.0, 10, ObstacleState::Static, RealSupport::ToBecomeAndStay,
+    return history.classify(params, now, position, 0.0, 10, ObstacleState::Static, RealSupport::Always,
                             corroborates);
   };
   const MotionHistory leg = swingThenStanceOf(steady), revealed = swingThenStanceOf(jumping);
@@ -402,9 +402,9 @@ TEST(MotionHistory, ExpiringAsItGoesKeepsWhatAFreshHistoryOfTheSameSamplesHolds)
       ASSERT_EQ(a.speedWithoutLargest(), b.speedWithoutLargest());
     }
     const MotionEstimate a = history.classify(params, stamp, position, 0.0, 50, ObstacleState::Static,
-                                              RealSupport::ToBecomeAndStay, true, stamp - 0.3);
+                                              RealSupport::Always, true, stamp - 0.3);
     const MotionEstimate b = fresh.classify(params, stamp, position, 0.0, 50, ObstacleState::Static,
-                                            RealSupport::ToBecomeAndStay, true, stamp - 0.3);
+                                            RealSupport::Always, true, stamp - 0.3);
     ASSERT_EQ(a.state, b.state);
     ASSERT_EQ(a.confidence, b.confidence);
     ASSERT_EQ(a.velocity, b.velocity);

@@ -20,7 +20,7 @@ using testing_support::WorldPoint;
 /// Matching, displacement and tracking over hand-made scans, the odometry known.
 class TrackingRun {
  public:
-  explicit TrackingRun(const ObjectTrackerParams& params = ObjectTrackerParams()) : tracker_(params) {}
+  explicit TrackingRun(const MotionClassificationParams& params = MotionClassificationParams()) : tracker_(params) {}
 
   const std::vector<TrackedObject>& step(double stamp, const std::vector<WorldObject>& objects,
                                          const Pose2& sensor_pose = Pose2()) {
@@ -54,8 +54,8 @@ class TrackingRun {
 const WorldObject kBox = realObject({{2.0, 1.0}, {2.4, 1.0}, {2.4, 1.4}, {2.0, 1.4}});
 const WorldObject kWall = realObject({{-3.0, 4.0}, {0.0, 4.0}, {3.0, 4.0}});
 
-ObjectTrackerParams paperParams() {
-  ObjectTrackerParams params;
+MotionClassificationParams paperParams() {
+  MotionClassificationParams params;
   params.mode = ClassificationMode::PaperFaithful;
   return params;
 }
@@ -91,7 +91,7 @@ struct MotionRunResult {
   Eigen::Vector2d final_velocity = Eigen::Vector2d::Zero();
 };
 
-MotionRunResult runOnset(const ObjectTrackerParams& params, double rate, double speed,
+MotionRunResult runOnset(const MotionClassificationParams& params, double rate, double speed,
                          const Pose2& sensor_pose = Pose2()) {
   TrackingRun run(params);
   MotionRunResult result;
@@ -121,7 +121,7 @@ TEST(ObjectTracker, MovingObjectIsMovingWithinHalfASecondAtAnyScanRate) {
   for (double rate : {10.0, 40.0}) {
     for (double speed : {0.5, 1.0, 1.5}) {
       SCOPED_TRACE(testing::Message() << rate << " Hz, " << speed << " m/s");
-      const MotionRunResult result = runOnset(ObjectTrackerParams(), rate, speed);
+      const MotionRunResult result = runOnset(MotionClassificationParams(), rate, speed);
       EXPECT_FALSE(result.moving_before_onset);
       EXPECT_GE(result.latency, 0.0);
       EXPECT_LE(result.latency, 0.5);
@@ -135,7 +135,7 @@ TEST(ObjectTracker, MovingObjectIsMovingWithinHalfASecondAtAnyScanRate) {
 }
 
 TEST(ObjectTracker, VelocityIsInTheFixedFrameWhateverTheSensorPose) {
-  const MotionRunResult result = runOnset(ObjectTrackerParams(), 10.0, 1.0, Pose2(-1.0, 0.5, M_PI / 2));
+  const MotionRunResult result = runOnset(MotionClassificationParams(), 10.0, 1.0, Pose2(-1.0, 0.5, M_PI / 2));
   EXPECT_GE(result.latency, 0.0);
   EXPECT_LE(result.latency, 0.5);
   EXPECT_NEAR(result.final_velocity.x(), 1.0, 0.02);
@@ -143,7 +143,7 @@ TEST(ObjectTracker, VelocityIsInTheFixedFrameWhateverTheSensorPose) {
 }
 
 TEST(ObjectTracker, PositionAndVelocityCovarianceOfAConstantVelocityObject) {
-  ObjectTrackerParams params;
+  MotionClassificationParams params;
   TrackingRun run(params);
   const Pose2 sensor(0.5, -1.0, 0.7);
   TrackedObject last;
@@ -189,14 +189,14 @@ TEST(ObjectTracker, PaperModeDependsOnTheScanRateTheDefaultDoesNot) {
   // 0.5 m/s: 10 scans span 1 s at 10 Hz (0.5 m > 0.2 m) but 0.25 s at 40 Hz (0.125 m < 0.2 m).
   EXPECT_GE(runOnset(paperParams(), 10.0, 0.5).latency, 0.0);
   EXPECT_LT(runOnset(paperParams(), 40.0, 0.5).latency, 0.0);
-  EXPECT_GE(runOnset(ObjectTrackerParams(), 40.0, 0.5).latency, 0.0);
+  EXPECT_GE(runOnset(MotionClassificationParams(), 40.0, 0.5).latency, 0.0);
 }
 
 TEST(ObjectTracker, DisplacementSeenOnlyThroughApparentPointsIsNotMovingByDefault) {
   // Hand-fed: an object whose pairs are all apparent and report 0.1 m per scan (an occlusion
   // shadow's edge sweeping over a background). The paper counts it; the default does not.
   for (ClassificationMode mode : {ClassificationMode::RateIndependent, ClassificationMode::PaperFaithful}) {
-    ObjectTrackerParams params;
+    MotionClassificationParams params;
     params.mode = mode;
     ObjectTracker tracker(params);
     const ScanFeatures features = makeFeatures({kBox});
@@ -242,7 +242,7 @@ TEST(ObjectTracker, AJumpFasterThanAnyObjectIsAChangeOfShapeNotMotion) {
 
 /// Scans of a post walking along y at 1 m/s, at 40 Hz, unseen in scans [hidden_from, hidden_to)
 /// and seen again `offset` (m, along x) from where it walks.
-std::vector<std::vector<TrackedObject>> hiddenWalk(const ObjectTrackerParams& params, int hidden_from,
+std::vector<std::vector<TrackedObject>> hiddenWalk(const MotionClassificationParams& params, int hidden_from,
                                                    int hidden_to, double offset) {
   const WorldObject post = realObject({{3.0, -0.04}, {2.96, 0.0}, {3.0, 0.04}});
   TrackingRun run(params);
@@ -260,7 +260,7 @@ std::vector<std::vector<TrackedObject>> hiddenWalk(const ObjectTrackerParams& pa
 TEST(ObjectTracker, AMovingObjectHiddenForAMomentKeepsItsTrack) {
   // Hidden for 0.1 s (a leg behind the other), it is seen again where it was heading: the same
   // id, still MOVING at its speed, the gap a displacement that is not real.
-  const auto scans = hiddenWalk(ObjectTrackerParams(), 30, 34, 0.0);
+  const auto scans = hiddenWalk(MotionClassificationParams(), 30, 34, 0.0);
   ASSERT_EQ(scans[29].size(), 1u);
   ASSERT_EQ(scans[34].size(), 1u);
   EXPECT_EQ(scans[29][0].state, ObstacleState::Moving);
@@ -274,7 +274,7 @@ TEST(ObjectTracker, AMovingObjectHiddenForAMomentKeepsItsTrack) {
 }
 
 TEST(ObjectTracker, ANewObjectFarFromWhereALostTrackWasHeadingStartsItsOwn) {
-  ObjectTrackerParams params;
+  MotionClassificationParams params;
   const auto away = hiddenWalk(params, 30, 34, 0.5);  // seen again 0.5 m aside
   EXPECT_NE(away[34][0].id, away[29][0].id);
   EXPECT_EQ(away[34][0].state, ObstacleState::Unknown);
@@ -288,7 +288,7 @@ TEST(ObjectTracker, ANewObjectFarFromWhereALostTrackWasHeadingStartsItsOwn) {
 TEST(ObjectTracker, AYoungTrackMovingFastHiddenForAMomentKeepsItsTrack) {
   // Hidden from 0.125 s to 0.175 s, before it is old enough to be classified, it had moved at
   // 1 m/s over half of min_observation_time: seen again where it was heading, it keeps its id.
-  const ObjectTrackerParams params;
+  const MotionClassificationParams params;
   const auto scans = hiddenWalk(params, 5, 7, 0.0);
   ASSERT_EQ(scans[4].size(), 1u);
   ASSERT_EQ(scans[7].size(), 1u);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 
 #include "laser_moving_obstacles/core/scan_perception.h"
@@ -42,6 +43,24 @@ int objectAt(const ScanFeatures& features, double angle) {
 }
 
 const RangeNoiseModel kNoise;
+
+/// A fraction that is known, NaN where it is not (failing every comparison).
+double known(const std::optional<double>& fraction) {
+  return fraction.value_or(std::numeric_limits<double>::quiet_NaN());
+}
+
+/// Entry into space seen empty by the scans more than 0.4 s older (at most `max_age`), within 3 cm,
+/// for 75 % of at least `min_checked` points.
+FreeSpaceEntryCriteria entryCriteria(double max_age = 1.0, std::size_t min_checked = 3) {
+  FreeSpaceEntryCriteria criteria;
+  criteria.age = 0.4;
+  criteria.max_age = max_age;
+  criteria.tolerance = 0.03;
+  criteria.noise = kNoise;
+  criteria.fraction = 0.75;
+  criteria.min_checked = min_checked;
+  return criteria;
+}
 
 /// A wall 4 m away, seen from the origin.
 std::vector<Shape> wallAhead() { return {Shape::segment(Eigen::Vector2d(4, -3), Eigen::Vector2d(4, 3))}; }
@@ -96,7 +115,7 @@ TEST(StaticSurfaceCheck, AWallWhoseVisibleEndSlidesWasSeenBefore) {
   const Observation now = observe(world, now_pose, 2);
   const int wall = objectAt(now.features, M_PI / 2);
   ASSERT_GE(wall, 0);
-  EXPECT_GT(check.seenBeforeFraction(now.features, now.features.objects[wall], now_pose, 0.5, 0.4, 0.03, kNoise), 0.9);
+  EXPECT_GT(known(check.fractionOnSurfaceSeenBefore(now.features, now.features.objects[wall], now_pose, 0.5, 0.4, 0.03, kNoise)), 0.9);
 }
 
 TEST(StaticSurfaceCheck, AMovedObjectWasNotThereBefore) {
@@ -106,11 +125,11 @@ TEST(StaticSurfaceCheck, AMovedObjectWasNotThereBefore) {
   const Observation& now = scene.now;
   const int person = objectAt(now.features, 0.0);
   ASSERT_GE(person, 0);
-  EXPECT_LT(check.seenBeforeFraction(now.features, now.features.objects[person], Pose2(), 0.5, 0.4, 0.03, kNoise), 0.1);
+  EXPECT_LT(known(check.fractionOnSurfaceSeenBefore(now.features, now.features.objects[person], Pose2(), 0.5, 0.4, 0.03, kNoise)), 0.1);
   // The wall behind it was seen before.
   const int wall_object = objectAt(now.features, 0.6);
   ASSERT_GE(wall_object, 0);
-  EXPECT_GT(check.seenBeforeFraction(now.features, now.features.objects[wall_object], Pose2(), 0.5, 0.4, 0.03, kNoise), 0.9);
+  EXPECT_GT(known(check.fractionOnSurfaceSeenBefore(now.features, now.features.objects[wall_object], Pose2(), 0.5, 0.4, 0.03, kNoise)), 0.9);
 }
 
 TEST(StaticSurfaceCheck, UsesAScanOldEnoughAndForgetsOlderOnes) {
@@ -124,17 +143,17 @@ TEST(StaticSurfaceCheck, UsesAScanOldEnoughAndForgetsOlderOnes) {
   ASSERT_GE(post, 0);
   const ScanObject& object = observation.features.objects[post];
   // Nothing remembered, or nothing old enough: unknown.
-  EXPECT_LT(check.seenBeforeFraction(observation.features, object, Pose2(), 1.0, 0.5, 0.03, kNoise), 0.0);
+  EXPECT_FALSE(check.fractionOnSurfaceSeenBefore(observation.features, object, Pose2(), 1.0, 0.5, 0.03, kNoise));
   check.remember(0.8, Pose2(), observation.features, 0.5);
-  EXPECT_LT(check.seenBeforeFraction(observation.features, object, Pose2(), 1.0, 0.5, 0.03, kNoise), 0.0);
+  EXPECT_FALSE(check.fractionOnSurfaceSeenBefore(observation.features, object, Pose2(), 1.0, 0.5, 0.03, kNoise));
   // A scan exactly `age` older is not older than `age`, whatever the clock reads; one scan later it is.
-  EXPECT_LT(check.seenBeforeFraction(observation.features, object, Pose2(), 1.3, 0.5, 0.03, kNoise), 0.0);
-  EXPECT_GT(check.seenBeforeFraction(observation.features, object, Pose2(), 1.325, 0.5, 0.03, kNoise), 0.9);
+  EXPECT_FALSE(check.fractionOnSurfaceSeenBefore(observation.features, object, Pose2(), 1.3, 0.5, 0.03, kNoise));
+  EXPECT_GT(known(check.fractionOnSurfaceSeenBefore(observation.features, object, Pose2(), 1.325, 0.5, 0.03, kNoise)), 0.9);
   // Many scans later the ring keeps what one window needs and still answers.
   for (int k = 0; k < 200; ++k) check.remember(1.0 + 0.025 * k, Pose2(), observation.features, 0.5);
-  EXPECT_GT(check.seenBeforeFraction(observation.features, object, Pose2(), 6.0, 0.5, 0.03, kNoise), 0.9);
+  EXPECT_GT(known(check.fractionOnSurfaceSeenBefore(observation.features, object, Pose2(), 6.0, 0.5, 0.03, kNoise)), 0.9);
   check.reset();
-  EXPECT_LT(check.seenBeforeFraction(observation.features, object, Pose2(), 6.0, 0.5, 0.03, kNoise), 0.0);
+  EXPECT_FALSE(check.fractionOnSurfaceSeenBefore(observation.features, object, Pose2(), 6.0, 0.5, 0.03, kNoise));
 }
 
 TEST(StaticSurfaceCheck, ABeamThatReturnedNothingSawThePlaceFree) {
@@ -148,7 +167,7 @@ TEST(StaticSurfaceCheck, ABeamThatReturnedNothingSawThePlaceFree) {
   const int person = objectAt(now.features, 0.0);
   ASSERT_GE(person, 0);
   const ScanObject& object = now.features.objects[person];
-  EXPECT_EQ(check.seenBeforeFraction(now.features, object, Pose2(), 0.5, 0.4, 0.03, kNoise), 0.0);
+  EXPECT_EQ(known(check.fractionOnSurfaceSeenBefore(now.features, object, Pose2(), 0.5, 0.4, 0.03, kNoise)), 0.0);
 
   // The same beams invalid (NaN) instead: nothing is known of the place.
   Observation invalid = before;
@@ -159,7 +178,7 @@ TEST(StaticSurfaceCheck, ABeamThatReturnedNothingSawThePlaceFree) {
   const ScanFeatures& invalid_features = perception.process(ScanView(invalid.ranges, SyntheticScanner().geometry));
   check.reset();
   check.remember(0.0, Pose2(), invalid_features, 1.0);
-  EXPECT_LT(check.seenBeforeFraction(now.features, object, Pose2(), 0.5, 0.4, 0.03, kNoise), 0.0);
+  EXPECT_FALSE(check.fractionOnSurfaceSeenBefore(now.features, object, Pose2(), 0.5, 0.4, 0.03, kNoise));
 }
 
 TEST(StaticSurfaceCheck, AnObjectThatCameWhereTheScanSawThroughIsInFreeSpace) {
@@ -170,16 +189,16 @@ TEST(StaticSurfaceCheck, AnObjectThatCameWhereTheScanSawThroughIsInFreeSpace) {
   const Observation &before = scene.before, &now = scene.now;
   const int leg = objectAt(now.features, 0.0);
   ASSERT_GE(leg, 0);
-  EXPECT_TRUE(check.enteredSpaceSeenEmpty(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 3));
+  EXPECT_TRUE(check.freeSpaceEntryCheckedPoints(now.features, now.features.objects[leg], Pose2(), 0.5, entryCriteria()));
   // Not against a scan older than the largest age: the odometry between them is too uncertain.
-  EXPECT_FALSE(check.enteredSpaceSeenEmpty(now.features, now.features.objects[leg], Pose2(), 0.5, 0.4, 0.45, 0.03, kNoise, 0.75, 3));
+  EXPECT_FALSE(check.freeSpaceEntryCheckedPoints(now.features, now.features.objects[leg], Pose2(), 0.5, entryCriteria(0.45, 3)));
   // The wall, and a leg that did not move, are where the scan saw them.
   const int wall_object = objectAt(now.features, 0.6);
   ASSERT_GE(wall_object, 0);
-  EXPECT_FALSE(check.enteredSpaceSeenEmpty(now.features, now.features.objects[wall_object], Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 3));
+  EXPECT_FALSE(check.freeSpaceEntryCheckedPoints(now.features, now.features.objects[wall_object], Pose2(), 0.5, entryCriteria()));
   const int old_place = objectAt(before.features, std::atan2(0.5, 2.0));
   ASSERT_GE(old_place, 0);
-  EXPECT_FALSE(check.enteredSpaceSeenEmpty(before.features, before.features.objects[old_place], Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 3));
+  EXPECT_FALSE(check.freeSpaceEntryCheckedPoints(before.features, before.features.objects[old_place], Pose2(), 0.5, entryCriteria()));
 }
 
 TEST(StaticSurfaceCheck, NeitherAHiddenPlaceNorANoReturnIsSeenFree) {
@@ -191,19 +210,20 @@ TEST(StaticSurfaceCheck, NeitherAHiddenPlaceNorANoReturnIsSeenFree) {
   const int leg = objectAt(now.features, 0.0);
   ASSERT_GE(leg, 0);
   const ScanObject& object = now.features.objects[leg];
-  EXPECT_FALSE(check.enteredSpaceSeenEmpty(now.features, object, Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 3));
+  EXPECT_FALSE(check.freeSpaceEntryCheckedPoints(now.features, object, Pose2(), 0.5, entryCriteria()));
   // Beams that returned nothing (a dark surface, a grazing angle) do not show the place empty.
   const ScanFeatures nothing = observe({}, Pose2(), 1).features;
-  EXPECT_FALSE(remembering(nothing, nothing).enteredSpaceSeenEmpty(now.features, object, Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 3));
+  EXPECT_FALSE(remembering(nothing, nothing).freeSpaceEntryCheckedPoints(now.features, object, Pose2(), 0.5, entryCriteria()));
   // Too few points checked: unknown.
   const StaticSurfaceCheck wall_seen =
       remembering(observe(wallAhead(), Pose2(), 3).features, observe(wallAhead(), Pose2(), 1).features);
-  EXPECT_TRUE(wall_seen.enteredSpaceSeenEmpty(now.features, object, Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 3));
-  EXPECT_FALSE(wall_seen.enteredSpaceSeenEmpty(now.features, object, Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, object.beams.size() + 1));
+  EXPECT_TRUE(wall_seen.freeSpaceEntryCheckedPoints(now.features, object, Pose2(), 0.5, entryCriteria()));
+  EXPECT_FALSE(wall_seen.freeSpaceEntryCheckedPoints(now.features, object, Pose2(), 0.5,
+                                                     entryCriteria(1.0, object.beams.size() + 1)));
   // Only one scan remembered: the one before it is missing.
   StaticSurfaceCheck one_scan;
   one_scan.remember(0.0, Pose2(), observe(wallAhead(), Pose2(), 1).features, 1.0);
-  EXPECT_FALSE(one_scan.enteredSpaceSeenEmpty(now.features, object, Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 3));
+  EXPECT_FALSE(one_scan.freeSpaceEntryCheckedPoints(now.features, object, Pose2(), 0.5, entryCriteria()));
 }
 
 TEST(StaticSurfaceCheck, ABeamWithoutReturnNeitherShowsNorHidesEmptySpace) {
@@ -221,8 +241,8 @@ TEST(StaticSurfaceCheck, ABeamWithoutReturnNeitherShowsNorHidesEmptySpace) {
   const ScanFeatures earlier_features = perception.process(ScanView(earlier.ranges, geometry));
   const ScanFeatures older_features = perception.process(ScanView(older.ranges, geometry));
   EXPECT_TRUE(remembering(earlier_features, older_features)
-                  .enteredSpaceSeenEmpty(scene.now.features, scene.now.features.objects[scene.post], Pose2(), 0.5, 0.4,
-                                         1.0, 0.03, kNoise, 0.75, 3));
+                  .freeSpaceEntryCheckedPoints(scene.now.features, scene.now.features.objects[scene.post], Pose2(),
+                                               0.5, entryCriteria()));
 }
 
 TEST(StaticSurfaceCheck, AThinPostMissedByOneScanDidNotEnterSpaceSeenEmpty) {
@@ -233,8 +253,8 @@ TEST(StaticSurfaceCheck, AThinPostMissedByOneScanDidNotEnterSpaceSeenEmpty) {
   const Observation& now = scene.now;
   const ScanObject& object = now.features.objects[scene.post];
   const ScanFeatures seen = observe(scene.world, Pose2(), 3).features, missed = observe(wallAhead(), Pose2(), 1).features;
-  EXPECT_FALSE(remembering(seen, missed).enteredSpaceSeenEmpty(now.features, object, Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 2));
-  EXPECT_TRUE(remembering(missed, missed).enteredSpaceSeenEmpty(now.features, object, Pose2(), 0.5, 0.4, 1.0, 0.03, kNoise, 0.75, 2));
+  EXPECT_FALSE(remembering(seen, missed).freeSpaceEntryCheckedPoints(now.features, object, Pose2(), 0.5, entryCriteria(1.0, 2)));
+  EXPECT_TRUE(remembering(missed, missed).freeSpaceEntryCheckedPoints(now.features, object, Pose2(), 0.5, entryCriteria(1.0, 2)));
 }
 
 TEST(NearestBeam, IsTheBeamOfTheArcTangent) {

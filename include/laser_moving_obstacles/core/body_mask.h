@@ -17,16 +17,9 @@ struct BodyMaskParams {
   double max_range = 1.0;
 };
 
-/// The robot's own body, learned per beam: returns that stay at one range in the scanner's frame
-/// while the scanner moves through the world. Everything else changes its range as the robot
-/// travels 1 m or turns a quarter turn; the body drives along, and tracked it would be MOVING.
-/// The mask is learned over windows of that much motion and renewed after each: a beam joins it
-/// when its returns keep one range in the window, and leaves it when in half of a window's scans
-/// it sees past its body range and the body no longer shows in it (a round pillar the robot
-/// circled for a while); a body part that only drops out (dark, grazing), or whose edge wobbles
-/// into and out of the beam, stays.
-/// A return no farther than a beam's body range is the robot: ScanPerception reads it as too
-/// close, like one nearer than min_range.
+/// The robot's own body, learned per beam over windows of sensor motion: returns that stay at one
+/// range in the scanner's frame while it moves (docs/decisions/0001). ScanPerception reads a
+/// return no farther than a beam's body range as too close, like one nearer than min_range.
 class BodyMask {
  public:
   explicit BodyMask(const BodyMaskParams& params = BodyMaskParams()) : params_(params) {}
@@ -34,9 +27,8 @@ class BodyMask {
   const BodyMaskParams& params() const { return params_; }
   void setParams(const BodyMaskParams& params);
 
-  /// One scan and the sensor's pose (any fixed frame) at it. A window ends once the sensor has
-  /// travelled kLearningDistance or turned kLearningAngle in it; a scan of another size than the
-  /// previous one starts over. Returns true on the scans that end a window and change the mask.
+  /// One scan and the sensor's pose (any fixed frame) at it; a scan of another size starts over.
+  /// True on the scans that end a window (kLearningDistance or kLearningAngle) and change the mask.
   bool observe(const ScanView& scan, const Pose2& sensor_pose, const RangeNoiseModel& noise);
 
   /// Whether a first window has ended.
@@ -59,16 +51,15 @@ class BodyMask {
  private:
   /// The window's mask; whether it differs from the previous one.
   bool finishWindow(const RangeNoiseModel& noise);
-  /// m, the body's range at a beam from its near returns (sorted in place), or 0: the upper end of
-  /// the densest band of 2 tolerances, when it holds the returns of half of the window's scans.
+  /// m, the body's range at a beam from its near returns (sorted in place), or 0: the top of the
+  /// densest band of 2 tolerances, when it holds the returns of half of the window's scans.
   float bodyRange(std::vector<float>& near_returns, const RangeNoiseModel& noise) const;
 
   BodyMaskParams params_;
   bool learned_ = false;
   bool started_ = false;
   Pose2 window_start_;
-  /// m and rad, farthest from and most turned from the window's first pose: a standing robot's
-  /// odometry jitter adds up in a path length, not in these.
+  /// m and rad, farthest from and most turned from the window's first pose (not a path length).
   double travelled_ = 0.0, turned_ = 0.0;
   std::size_t scans_ = 0;                  ///< of the window
   std::vector<std::vector<float>> near_returns_;  ///< per beam: the window's returns within max_range

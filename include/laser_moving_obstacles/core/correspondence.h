@@ -20,20 +20,14 @@ struct SignificantPointPair {
 enum class PointRoles : std::uint8_t {
   /// Either (Fig. 21 as printed).
   Any,
-  /// Only a point of the same role: an object's first end (lowest beam) with a first end, its last
-  /// end with a last end, an inner corner or eccentric point with either of those. A leg 5 cm
-  /// wide has its three points a few centimetres apart: a step of half that spacing pairs each
-  /// with its neighbour otherwise, and the displacement shrinks towards zero.
+  /// Only a point of the same role: first end with first end, last end with last end, an inner
+  /// corner or eccentric point with either (docs/decisions/0008).
   Same,
 };
 
-/// Pairs the significant points of two consecutive scans (paper, Fig. 21): a kd-tree over the
-/// previous scan's points moved into the current sensor frame by the odometry; for each current
-/// point its two nearest previous points (of those, only the ones of its role with PointRoles::Same:
-/// a point whose two nearest are of other roles stays unpaired, rather than reach farther); the candidate
-/// pairs sorted by distance and accepted greedily so that each point is used at most once. Buffers
-/// (and the tree) are reused, so a steady stream of scans allocates nothing but the tree's node
-/// pool.
+/// Pairs the significant points of two consecutive scans (Fig. 21): each current point with its
+/// two nearest previous points (moved by the odometry; PointRoles), accepted greedily by distance
+/// so that each point is used once. Reuses its buffers and kd-tree.
 class SignificantPointMatcher {
  public:
   SignificantPointMatcher();

@@ -14,8 +14,7 @@ struct ParamsFileResult {
   std::vector<std::string> unknown_keys;  ///< top-level keys that are not pipeline parameters
 };
 
-/// Keys of a parameter file that the ROS node reads itself (frames, TF, markers): known, but not
-/// pipeline parameters (kNodeSettingSpecs).
+/// Keys of a parameter file that the ROS node reads itself (kNodeSettingSpecs: frames, TF, markers).
 inline const std::set<std::string>& nodeSettingNames() {
   static const std::set<std::string> names = [] {
     std::set<std::string> settings;
@@ -25,10 +24,8 @@ inline const std::set<std::string>& nodeSettingNames() {
   return names;
 }
 
-/// Overrides `params` with the values of a YAML file of `name: value` lines (the format of
-/// config/default.yaml). Keys that forEachParameter() does not know are returned, not applied.
-/// While MRPT parses the file, stderr (file descriptor 2) goes to a temporary file, to read
-/// libfyaml's syntax errors: what other threads write there meanwhile is lost.
+/// Overrides `params` with a YAML file of `name: value` lines (as config/default.yaml); unknown keys
+/// are returned. While MRPT parses it, stderr goes to a temporary file (other threads' output is lost).
 ParamsFileResult loadDetectorParamsFile(const std::string& path, DetectorParams& params);
 
 }  // namespace laser_moving_obstacles

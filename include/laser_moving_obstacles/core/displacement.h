@@ -18,35 +18,26 @@ Eigen::Vector2d projectOntoLine(const Eigen::Vector2d& p, const Eigen::Vector2d&
 struct PairEnd {
   Eigen::Vector2d position;
   bool apparent = false;
-  /// The significant point next to it on its object, on the side where an apparent partner's
-  /// object is still visible; empty when the object has no other significant point.
+  /// The next significant point on its object, on the side where an apparent partner's object is
+  /// still visible; empty when there is none.
   std::optional<Eigen::Vector2d> adjacent;
 };
 
 /// m, displacement of a matched significant point from the previous scan (v1) to the current one
-/// (v2), both in the current sensor frame.
-/// Both real: eq. 11, v2 - v1.
-/// An apparent point slides along its object as the occluder or the sensor moves, so only its
-/// motion across that object's outline counts (eq. 12, Fig. 22): with o the perpendicular
-/// projection of the apparent point onto the line through its partner and the partner's adjacent
-/// significant point, v2 - o when v2 is apparent, o - v1 when only v1 is.
-/// The printed eqs. 13-14 have typographic errors: eq. 13 steps along (dy, dx), which is not
-/// perpendicular to the line's direction (dx, dy), and eq. 14 does not give the foot of the
-/// perpendicular; o is computed here as the orthogonal projection that Fig. 22 draws.
-/// Empty when an apparent point's partner has no adjacent significant point (no line).
+/// (v2), current sensor frame: eq. 11, v2 - v1, when both are real; else eq. 12 with o the
+/// orthogonal projection of the apparent point onto its partner's outline (eqs. 13-14, Fig. 22;
+/// docs/decisions/0009): v2 - o, or o - v1. Empty when the partner has no adjacent point (no line).
 std::optional<Eigen::Vector2d> pairDisplacement(const PairEnd& v1, const PairEnd& v2);
 
 /// The displacement of one current object between two scans (eq. 15), in the current sensor frame.
 struct ObjectDisplacement {
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();       ///< m, eq. 15 over all its pairs
   Eigen::Vector2d real_mean = Eigen::Vector2d::Zero();  ///< m, eq. 15 over its real-real pairs
-  /// m, component-wise median over the real-real pairs (over all pairs when none is real): a
-  /// robust eq. 15 that one significant point wandering along a curved outline cannot move.
+  /// m, component-wise median over the real-real pairs (all pairs when none is real): a robust eq. 15.
   Eigen::Vector2d robust = Eigen::Vector2d::Zero();
   std::uint32_t pairs = 0;       ///< pairs with a displacement
   std::uint32_t real_pairs = 0;  ///< of which both points are real
-  /// Of the pairs, those whose two points both support motion (MotionSupport): real, or apparent
-  /// behind an occluder that stood still while the sensor did. At least real_pairs.
+  /// Of the pairs, those whose two points both support motion (MotionSupport); at least real_pairs.
   std::uint32_t supported_pairs = 0;
 };
 
@@ -54,11 +45,8 @@ struct ObjectDisplacement {
 /// Reuses its buffers.
 class DisplacementEstimator {
  public:
-  /// `previous_points`: the previous scan's significant points (grouped by object, as in
-  /// ScanFeatures); `moved_previous`: the same in the current sensor frame; `current`: the current
-  /// scan's features; `pairs`: from SignificantPointMatcher; `previous_support`,
-  /// `current_support`: MotionSupport's flags of the two scans' points (when absent, or of another
-  /// size, only real points support motion). One result per current object.
+  /// One result per current object. `moved_previous`: `previous_points` in the current sensor frame;
+  /// `*_support`: MotionSupport's flags (absent or of another size: only real points support motion).
   const std::vector<ObjectDisplacement>& estimate(const std::vector<SignificantPoint>& previous_points,
                                                   const std::vector<Point2>& moved_previous,
                                                   const ScanFeatures& current,

@@ -2,11 +2,8 @@
 
 namespace laser_moving_obstacles {
 
-/// s. Stamps reach the core as seconds in doubles: on a robot's clock about 1.7e9 s, resolved to
-/// 2.4e-7 s, so a duration summed from their differences is off by microseconds, and one that
-/// should equal a threshold of the rules falls on either side of it, as the clock's value has it.
-/// Durations are compared with the thresholds to within this much (far below any scanner's
-/// period): eight 25 ms scans cover min_observation_time = 0.2 s whatever the clock reads.
+/// s, durations are compared with the rules' thresholds to within this much, so that a duration
+/// summed from stamps of any clock reaches them alike (docs/decisions/0011).
 constexpr double kDurationTolerance = 1e-4;
 
 /// Whether `duration` (s) reaches `threshold` (s).

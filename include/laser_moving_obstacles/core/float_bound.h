@@ -4,9 +4,8 @@
 
 namespace laser_moving_obstacles {
 
-/// The smallest float at least `bound`. A float is at least it exactly when, widened to double, it
-/// is at least `bound` (and below it exactly when below `bound`), so that a comparison of float
-/// lengths with a bound worked out in double can stay in float.
+/// The smallest float at least `bound`: comparing a float with it gives what comparing the float,
+/// widened to double, with `bound` gives.
 inline float floatAtLeast(double bound) {
   const float rounded = static_cast<float>(bound);
   return static_cast<double>(rounded) < bound ? std::nextafter(rounded, INFINITY) : rounded;

@@ -13,21 +13,17 @@ namespace laser_moving_obstacles {
 
 struct GroupTrackerParams {
   bool enabled = true;
-  /// m, objects larger than this (bounding box diagonal of their beams) are never grouped: a leg,
-  /// or two legs seen as one object, is smaller.
+  /// m, objects larger than this (bounding box diagonal of their beams) are never grouped.
   double member_max_extent = 0.45;
   /// m, small objects whose centroids are nearer than this belong to one group.
   double link_distance = 0.5;
-  /// m, a group whose members' centroids spread wider than this is not one person: its members
-  /// are left to their own tracks.
+  /// m, a group whose members' centroids spread wider than this is not one person.
   double max_span = 0.8;
-  /// m, a group continues the previous group whose predicted position is nearest, within this. A
-  /// group's mean position jumps by up to a stride when one leg hides behind the other and comes
-  /// back: two legs a stride apart, then one of them.
+  /// m, a group continues the previous group predicted nearest, within this: its mean position
+  /// jumps by up to a stride as one leg hides behind the other.
   double association_distance = 0.6;
-  /// s, a group seen no more is kept this long, moving on at its velocity, for a group that
-  /// appears where it is expected to continue it; and a MOVING group stays so this long on
-  /// members too young to tell whether they move.
+  /// s, a group seen no more is kept this long for one appearing where it is expected; and a MOVING
+  /// group stays so this long on members too young to tell.
   double memory = 0.3;
 };
 
@@ -37,8 +33,7 @@ struct ObjectGroup {
   std::vector<std::uint32_t> members;  ///< indices into the scan's TrackedObjects
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< m, fixed frame: mean of the members
   MotionEstimate motion;
-  /// Every member has stood still over half a gait cycle or more: a person standing, or pieces of
-  /// a wall.
+  /// Every member has stood still over half a gait cycle or more.
   bool all_still = false;
 };
 
@@ -49,30 +44,16 @@ struct PersonTrack {
   MotionEstimate motion;     ///< the group's
   std::uint32_t observations = 0;  ///< scans in which the group was seen
   double first_seen = 0.0;         ///< s
-  /// Indices into the scan's TrackedObjects of the members that are its parts (empty while it is
-  /// not in this scan). A member that stood still while the group moved (a chair leg the person
-  /// passes) is an object of its own.
+  /// Indices into the scan's TrackedObjects of its parts (empty while it is not in this scan); a
+  /// member that stood still while the group moved is not one.
   std::vector<std::uint32_t> parts;
-  /// Ids of the objects that have been its parts within the last gait cycle, ascending: a leg
-  /// hidden for a moment is still the person's (HiddenObstacles reports it).
+  /// Ids of the objects that have been its parts within the last gait cycle, ascending.
   std::vector<std::uint32_t> part_ids;
 };
 
-/// Small objects close together move as one: the two legs of a walking person. Tracked leg by
-/// leg, the leg that stands while the other swings is rightly static, a leg hidden behind the
-/// other ends its track and starts a new one when it reappears, so a person would be MOVING only
-/// part of the time. A group track follows the person through those changes: each scan in which
-/// every member's displacement was measured, its displacement is their mean (the midpoint of the
-/// legs), its
-/// motion is classified by the same rules as an object's (except that a group of two or more
-/// needs no real displacements: legs hide each other's ends), and while it is MOVING every member
-/// that has itself moved over the last gait cycle is MOVING too, with the group's velocity.
-///
-/// A group only becomes MOVING while one of its members is MOVING by its own track, or passes the
-/// MOVING test on its own displacements while a member has travelled faster than moving_speed
-/// over at least half of min_observation_time by its own track, so grouping never makes anything move
-/// that its own track does not show moving; an object that stood still over the whole gait cycle
-/// (a chair leg the person passes) is never carried along.
+/// Tracks small objects close together as one, a walking person's legs: the group moves by the
+/// mean of its members' displacements, is classified by the object rules (docs/decisions/0016),
+/// and while MOVING raises to MOVING the members that moved over the last gait cycle.
 class GroupTracker {
  public:
   explicit GroupTracker(const GroupTrackerParams& params = GroupTrackerParams()) : params_(params) {}
@@ -80,10 +61,8 @@ class GroupTracker {
   const GroupTrackerParams& params() const { return params_; }
   void setParams(const GroupTrackerParams& params) { params_ = params; }
 
-  /// One scan: groups the small objects of `objects` (the ObjectTracker's result for `features`,
-  /// in object order) and raises members of MOVING groups to MOVING. `motion` holds the
-  /// classification rules. Does nothing in the paper-faithful mode or when disabled.
-  /// Person ids are taken from `ids`, those of the tracker that made `objects`.
+  /// One scan: groups the small objects of `objects` (the ObjectTracker's result for `features`)
+  /// and raises members of MOVING groups; person ids from `ids`. Off in the paper-faithful mode.
   void update(double stamp, const ScanFeatures& features, const MotionClassificationParams& motion,
               std::vector<TrackedObject>& objects, TrackIds& ids);
 
@@ -121,6 +100,28 @@ class GroupTracker {
   /// Whether one of `group`'s members (indices into `objects`) was a member of `track`.
   static bool sharesMember(const GroupTrack& track, const ObjectGroup& group,
                            const std::vector<TrackedObject>& objects);
+  /// What a group's members tell in one scan.
+  struct MemberEvidence {
+    Eigen::Vector2d step = Eigen::Vector2d::Zero();  ///< m, the measured displacements summed
+    double duration = 0.0;       ///< s, their durations summed
+    std::size_t measured = 0;    ///< members whose displacement was measured in this scan
+    std::size_t real = 0;        ///< of those, real ones
+    std::size_t moved = 0;       ///< members that moved by their own tracks: legs
+    bool any_moving = false;     ///< a member is MOVING by its own track
+    bool supported = false;      ///< a member shows the motion by its own track
+    bool fast = false;           ///< a member moves fast while young (movesFastWhileYoung)
+    bool corroborated = false;   ///< a member's centroid corroborated its displacements
+  };
+  /// The evidence of `group`'s members, and their ids into member_ids_, ascending.
+  MemberEvidence gatherMembers(const ObjectGroup& group, double stamp, const MotionClassificationParams& motion,
+                               const std::vector<TrackedObject>& objects);
+  /// Adds the midpoint's displacement to the track's history where every member's was measured,
+  /// and re-references the history where members came or went.
+  void addMidpointStep(GroupTrack& track, const MemberEvidence& members, const Eigen::Vector2d& previous_position,
+                       double stamp);
+  /// The group's motion from its history, MOVING only where its members' own tracks show motion.
+  void classifyGroup(GroupTrack& track, const MemberEvidence& members, double stamp,
+                     const MotionClassificationParams& motion) const;
   /// Adds the scan to a continued or new track whose group now stands at group.position and
   /// stood at `previous_position` (unused for a new track), classifies it and raises its members.
   void advance(GroupTrack& track, const Eigen::Vector2d& previous_position, double stamp,

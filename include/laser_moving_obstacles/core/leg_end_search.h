@@ -9,14 +9,11 @@
 
 namespace laser_moving_obstacles {
 
-/// Where the legs of a polyline's vertices end (eq. 9): for vertex i, the nearest earlier and the
-/// nearest later vertex at least mLen from it. Found by walking a few vertices and, beyond that,
-/// in a tree of the vertices' bounding boxes, so that a dense scan, whose legs span thousands of
-/// vertices, costs O(n log n) and not O(n^2). The results are those of the plain walk, exactly.
+/// Where the legs of a polyline's vertices end (eq. 9): the nearest earlier and later vertex at
+/// least mLen away, by a short walk and then a tree of bounding boxes (O(n log n), same results).
 class LegEndSearch {
  public:
-  /// The polyline of `count` vertices, `points[vertices[k]]` the k-th, and the squared leg length
-  /// (m^2, compared in float with the squared norm of the vertices' difference).
+  /// The polyline of `count` vertices, `points[vertices[k]]` the k-th, and mLen squared (m^2, float).
   void reset(const Point2* points, const std::uint32_t* vertices, std::size_t count, float min_leg_squared);
 
   /// The largest k <= i whose vertex is at least mLen from vertex i, or 0 when there is none.
@@ -57,8 +54,7 @@ class LegEndSearch {
   void build();
   /// Whether every vertex under tree node `node` is nearer than mLen to `here`.
   bool allNear(std::size_t node, const Point2& here) const;
-  /// The vertex nearest to `start` in `direction` (-1 or +1), `start` included, that is at least
-  /// mLen from vertex i, or kNone.
+  /// The vertex from `start` on in `direction` (-1 or +1) at least mLen from vertex i, or kNone.
   std::size_t search(std::size_t start, std::size_t i, int direction);
   std::size_t descend(std::size_t node, std::size_t i, int direction) const;
 

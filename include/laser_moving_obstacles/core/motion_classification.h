@@ -19,9 +19,7 @@ enum class StateReason : std::uint8_t {
   Group = 4,           ///< MOVING with the group it belongs to, a walking person (GroupTracker)
   Parts = 5,           ///< a person: the state of its parts, its legs (assemblePeople)
   Hidden = 6,          ///< MOVING: unseen in this scan, predicted on its velocity (HiddenObstacles)
-  /// Not MOVING: seen in part (cut by the scan's edge, merged with another object, or still
-  /// coming into view), its displacements do not count yet.
-  SeenInPart = 7,
+  SeenInPart = 7,      ///< not MOVING: seen in part (scan's edge, merged), its displacements wait
 };
 
 /// A reason in words ("displacement", "free space entry", ...), for logs and markers.
@@ -29,8 +27,7 @@ const char* reasonName(StateReason reason);
 
 /// How an object is declared moving.
 enum class ClassificationMode : std::uint8_t {
-  /// Windows in seconds, thresholds in m/s: the same parameters at any scan rate. Motion must be
-  /// supported by real significant points, so the shadow an occluder casts is never MOVING.
+  /// Windows in seconds, thresholds in m/s: the same parameters at any scan rate.
   RateIndependent,
   /// Eq. 16 as printed: at least `paper_min_observations` observations and a displacement summed
   /// over the last `paper_window_scans` scans above `paper_displacement_threshold`.
@@ -45,38 +42,31 @@ struct MotionClassificationParams {
   int paper_window_scans = 10;                ///< at most 10 consecutive measurements
   double paper_displacement_threshold = 0.2;  ///< m, t
 
-  /// m/s, fastest object to follow: the pairing gate of significant points grows by this speed
-  /// times the scan interval, and (rate-independent mode) an object's displacement faster than
-  /// this, beyond the noise of two positions, is a change of its shape, not motion.
+  /// m/s, fastest object to follow: the pairing gate grows by this times the scan interval, and
+  /// (rate-independent mode) a faster displacement is a change of shape, not motion.
   double max_object_speed = 2.5;
 
   // Rate-independent mode.
   double window_duration = 0.5;        ///< s, displacements older than this are forgotten
-  /// s, an object tracked for less is UNKNOWN, and one whose displacements cover less is not
-  /// yet MOVING
+  /// s, an object tracked for less is UNKNOWN, one whose displacements cover less not yet MOVING
   double min_observation_time = 0.2;
   double moving_speed = 0.3;           ///< m/s, an object faster than this becomes MOVING
   double static_speed_ratio = 0.6;     ///< a MOVING object becomes STATIC below ratio * moving_speed
   double min_speed_significance = 3.0; ///< speed / its standard deviation needed to become MOVING
-  /// The same where the object's centroid corroborates the motion (MotionHistory::classify), or a
-  /// group's midpoint where a member's centroid does (GroupTracker).
+  /// The same where the object's centroid (or a group's midpoint) corroborates the motion.
   double corroborated_speed_significance = 2.0;
   /// m, widest object whose centroid can corroborate its motion: a leg, not a surface seen in part.
   double corroboration_max_extent = 0.45;
   /// Fraction of the window's displacements that must come from real-real pairs for MOVING.
   double min_real_fraction = 0.5;
-  /// m, standard deviation of an object's position from one scan (floor of the velocity
-  /// covariance; displacements are differences of positions).
+  /// m, standard deviation of an object's position from one scan (floor of the velocity covariance).
   double position_sigma = 0.02;
-  /// s, a walking person's gait cycle: the speed over this longer window tells a leg that stands
-  /// between two steps from an object that stands still (see GroupTracker).
+  /// s, a walking person's gait cycle: over it, a leg standing between steps has still moved.
   double gait_cycle_duration = 1.2;
-  /// s, a MOVING track whose object is seen no more is kept this long (0: not at all), for a new
-  /// object where it is expected to continue it: a leg hidden for a moment behind the other. So is
-  /// a track too young to be classified that already moves fast (movesFastWhileYoung).
+  /// s, a MOVING (or young, fast) track whose object is seen no more is kept this long for a new
+  /// object where it is expected (0: not at all; docs/decisions/0015).
   double lost_track_memory = 0.2;
-  /// m, how near to a kept track's predicted position (its last one moved on at its velocity) a
-  /// new object must appear to continue it.
+  /// m, how near to a kept track's predicted position a new object must appear to continue it.
   double lost_track_distance = 0.2;
 };
 
@@ -85,25 +75,19 @@ inline double holdingSpeed(const MotionClassificationParams& params) {
   return params.moving_speed * params.static_speed_ratio;
 }
 
-/// s, half of min_observation_time: how much of its displacements a young track must have covered
-/// before movesFastWhileYoung tells whether it moves fast.
+/// s, half of min_observation_time: the displacements movesFastWhileYoung needs.
 double fastYoungObservationTime(const MotionClassificationParams& params);
 
-/// Whether a track that has covered `duration` (s) of displacements at `speed` (m/s) moves fast:
-/// faster than moving_speed over fastYoungObservationTime or more. A far leg's track restarts
-/// every 0.1-0.25 s as the legs hide each other, often before it could become MOVING.
+/// Whether a track whose displacements cover `duration` (s) at `speed` (m/s) moves fast: faster than
+/// moving_speed over fastYoungObservationTime or more.
 bool movesFastWhileYoung(const MotionClassificationParams& params, double duration, double speed);
 
 /// Which MOVING decisions of a track need min_real_fraction of its displacements to be real (from
 /// points that support motion, MotionSupport).
 enum class RealSupport : std::uint8_t {
-  /// Becoming MOVING and staying so: an object, whose apparent ends slide with the shadows.
-  ToBecomeAndStay,
-  /// Becoming MOVING only: once shown moving, apparent displacements keep it so (a group of one).
-  ToBecome,
-  /// Neither: a group of several legs, which hide each other's ends as the person walks; its
-  /// members' own tracks must have shown the motion (GroupTracker).
-  Never,
+  Always,    ///< becoming and staying MOVING: an object, whose apparent ends slide with the shadows
+  ToBecome,  ///< becoming MOVING only: a group of one
+  Never,     ///< a group of several legs, whose members' own tracks show the motion (GroupTracker)
 };
 
 /// One displacement of a tracked object (or group) between two of its scans.
@@ -123,8 +107,7 @@ struct WindowMotion {
   std::size_t first = 0;  ///< where the window's oldest sample is stored in the history
   std::size_t count = 0;
   std::size_t real_samples = 0;
-  /// m/s, of the position from the window's start to now (each end a median of three positions
-  /// once the window holds six).
+  /// m/s, of the position from the window's start to now (ends medians of three from six samples).
   double centroid_speed = 0.0;
   /// s^2, the samples' stamps weighted by their durations, summed (their mean stamp times duration).
   double duration_weighted_stamps = 0.0;
@@ -133,8 +116,7 @@ struct WindowMotion {
   double largest_duration = 0.0;
 
   double speed() const { return duration > 0.0 ? sum.norm() / duration : 0.0; }
-  /// m/s, of the summed displacement with the largest displacement left out: none for an object
-  /// that moved by one jump (0 for a window of fewer than two samples).
+  /// m/s, of the summed displacement without the largest one (0 for fewer than two samples).
   double speedWithoutLargest() const {
     if (count < 2) return 0.0;
     const double rest = duration - largest_duration;
@@ -142,8 +124,7 @@ struct WindowMotion {
   }
 };
 
-/// A straight line in time through a window's positions (its samples' start positions, then the
-/// track's current one): the centroid's own velocity, independent of the matched points.
+/// A straight line in time through a window's positions: the centroid's own velocity.
 struct CentroidFit {
   bool valid = false;  ///< at least kMinCentroidFitPositions positions spread in time
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< m/s
@@ -157,14 +138,13 @@ struct MotionEstimate {
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();             ///< m/s, fixed frame
   Eigen::Matrix2d velocity_covariance = Eigen::Matrix2d::Zero();  ///< (m/s)^2
   double displacement = 0.0;  ///< m, norm of the displacement summed over the window
-  /// The centroid's own velocity corroborated the displacements (MotionHistory::classify), so
-  /// they needed only corroborated_speed_significance.
+  /// The centroid's own velocity corroborated the displacements (corroborated_speed_significance).
   bool centroid_corroborated = false;
   StateReason reason = StateReason::TooYoung;
 };
 
-/// The displacements of one track, oldest first, and the classification of its motion (eq. 16
-/// or the rate-independent rule) from them. Shared by object and group tracks.
+/// The displacements of one track, oldest first, and its classification from them (eq. 16 or the
+/// rate-independent rule). Shared by object and group tracks.
 class MotionHistory {
  public:
   void add(const DisplacementSample& sample) { samples_.push_back(sample); }
@@ -184,30 +164,23 @@ class MotionHistory {
   /// The samples newer than `since` (s); `position` the track's current position.
   WindowMotion window(double since, const Eigen::Vector2d& position) const;
 
-  /// Classifies the track now at `position` (fixed frame, m), first seen at `first_seen` (s),
-  /// observed `observations` times, whose state was `previous` (MOVING holds down to the lower
-  /// threshold). `real_support`: which decisions need real displacements.
-  /// `centroid_corroborates`: the track's centroid is a fair measure of its motion (a small
-  /// object), so that its own velocity, significant and along the displacements, lowers the
-  /// significance they need. Only the displacements newer than `intact_since` (s) can make a
-  /// track MOVING that is not yet (its object was seen in part, or as part of another, before);
-  /// the estimate is still that of the whole window.
+  /// Classifies the track now at `position` (fixed frame, m), first seen at `first_seen` (s), whose
+  /// state was `previous`. `centroid_corroborates`: a small object, whose centroid may corroborate
+  /// the displacements; only those newer than `intact_since` (s) can make it MOVING.
   MotionEstimate classify(const MotionClassificationParams& params, double stamp,
                           const Eigen::Vector2d& position, double first_seen,
                           std::uint32_t observations, ObstacleState previous,
-                          RealSupport real_support = RealSupport::ToBecomeAndStay,
+                          RealSupport real_support = RealSupport::Always,
                           bool centroid_corroborates = false,
                           double intact_since = -INFINITY) const;
-  /// The window's positions fitted by a line in time; `position` the track's at `stamp` (s).
-  /// Their scatter is taken as no less than half of `position_sigma` (m).
+  /// The window's positions fitted by a line in time, their scatter at least half `position_sigma` (m).
   CentroidFit fitCentroid(const WindowMotion& window, const Eigen::Vector2d& position, double stamp,
                           double position_sigma) const;
 
  private:
   /// The index of the oldest sample stamped after `since` (s), beyond the tolerance of durations.h.
   std::size_t firstAfter(double since) const;
-  /// The window of the samples from index `first` on (window()); the largest displacement is
-  /// found only `with_largest`.
+  /// The window of the samples from index `first` on; the largest displacement only `with_largest`.
   template <bool with_largest>
   WindowMotion windowFrom(std::size_t first, const Eigen::Vector2d& position) const;
   /// classify() over the samples newer than `since` (s).
@@ -220,21 +193,20 @@ class MotionHistory {
     double mean_time = 0.0;  ///< s, duration-weighted mean stamp of the window's samples
     Eigen::Vector2d acceleration = Eigen::Vector2d::Zero();  ///< m/s^2
   };
-  /// The window's mean stamp, and its acceleration where the track speeds up along its motion by
-  /// more than `min_significance` standard deviations of the fit, or (`slowing_is_motion`) changes
-  /// its speed either way by as much (zero elsewhere).
+  /// The window's mean stamp, and its acceleration where significant beyond `min_significance`
+  /// along the motion, or either way when `slowing_is_motion` (docs/decisions/0012).
   VelocityTrend velocityTrend(const WindowMotion& window, double min_significance, bool slowing_is_motion) const;
-  /// How the centroid's own velocity (fitCentroid; `position` the track's at `stamp`) agrees with
-  /// the window's summed displacement: not at all; faster than moving_speed, within 45 degrees of
-  /// it and significant beyond min_speed_significance (corroborating the displacements); or beyond
-  /// twice that (a centroid moving steadily).
+  /// m^2, covariance of the window's summed displacement from the samples' residuals about
+  /// `velocity` and `trend` (lag 0 and lag 1), at least that of two positions of `position_sigma`.
+  Eigen::Matrix2d sumCovariance(const WindowMotion& window, const Eigen::Vector2d& velocity,
+                                const VelocityTrend& trend, double position_sigma) const;
+  /// How the centroid's own velocity agrees with the summed displacement: Significant when faster
+  /// than moving_speed, within 45 deg and significant; Steady when twice as significant.
   enum class CentroidAgreement : std::uint8_t { None, Significant, Steady };
   CentroidAgreement centroidAgreement(const MotionClassificationParams& params, const WindowMotion& window,
                                       double stamp, const Eigen::Vector2d& position) const;
 
-  /// The samples from first_kept_ on are kept. The expired ones before it are erased all at once
-  /// when they are as many as the kept ones, so that expiring one sample per scan does not move
-  /// all the others every scan.
+  /// The samples from first_kept_ on are kept; expired ones are erased once as many as the kept.
   std::vector<DisplacementSample> samples_;
   std::size_t first_kept_ = 0;
 };

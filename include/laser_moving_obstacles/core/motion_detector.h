@@ -21,30 +21,26 @@ namespace laser_moving_obstacles {
 
 struct MotionDetectorParams {
   LaserOdometryParams odometry;
-  ObjectTrackerParams tracker;
+  MotionClassificationParams tracker;
   GroupTrackerParams groups;
   HiddenObstacleParams hidden;
-  /// m, significant points farther apart than this (plus tracker.max_object_speed times the scan
-  /// interval) are not paired.
+  /// m, significant points farther apart (plus tracker.max_object_speed x scan interval) are not paired.
   double match_distance = 0.15;
   /// m, the gate never exceeds this, however long the interval.
   double max_match_distance = 1.0;
   /// s, a longer gap between scans restarts tracking (the odometry goes on).
   double max_scan_interval = 5.0;
-  /// A MOVING object (default mode) is reported STATIC while at least this fraction of its
-  /// points lie where the scan of one tracker window earlier saw a surface (StaticSurfaceCheck).
+  /// A MOVING object (default mode) is STATIC while this much of it lies on a surface an earlier
+  /// scan saw (StaticSurfaceCheck, docs/decisions/0017).
   double static_surface_fraction = 0.5;
-  /// m, how far from the earlier surface a point may be and still be on it (plus 3 sigmas of
-  /// the difference of two ranges).
+  /// m, how far from the earlier surface a point may be and still be on it (plus 3 sigmas).
   double static_surface_tolerance = 0.03;
-  /// An object not MOVING is reported MOVING (default mode) when at least this fraction of its
-  /// points lie where the scan of free_space_entry_age earlier, and the one before it, saw
-  /// through to something farther (StaticSurfaceCheck::enteredSpaceSeenEmpty); above 1: never.
+  /// An object not MOVING is MOVING (default mode) when this much of it lies where two earlier scans
+  /// saw through (FreeSpaceEntryCriteria, docs/decisions/0018); above 1: never.
   double free_space_entry_fraction = 0.75;
   /// s, how much earlier that scan is; the object's track must be older.
   double free_space_entry_age = 0.1;
-  /// The scanner's range noise: the same as the perception's (set by the pipeline, not a
-  /// parameter of its own).
+  /// The scanner's range noise, the perception's (set by the pipeline, not a parameter of its own).
   RangeNoiseModel range_noise;
 };
 
@@ -69,11 +65,9 @@ struct DetectionResult {
   double stamp = 0.0;                     ///< s, of the scan
   OdometryEstimate odometry;              ///< pose of the scan's frame in the odometry frame
   std::vector<TrackedObject> objects;     ///< one per object of the scan, in object order
-  /// MOVING objects of earlier scans that this scan does not show, reported for up to
-  /// hidden.memory at their predicted positions (HiddenObstacles; default rule only).
+  /// MOVING objects of earlier scans that this scan does not show (HiddenObstacles; default rule).
   std::vector<TrackedObject> hidden_objects;
-  /// People: each is reported as one obstacle instead of the objects and hidden objects that are
-  /// its parts (default rule only).
+  /// People, each one obstacle instead of its parts (default rule only).
   std::vector<TrackedPerson> people;
   std::vector<std::uint32_t> moving_beams;  ///< beams on MOVING objects and people, ascending
   StageTimings timings;
@@ -81,15 +75,12 @@ struct DetectionResult {
   /// True when the scan had the previous scan's stamp: it was ignored, the rest is unchanged.
   bool skipped = false;
 
-  /// MOVING obstacles that the scan shows: objects that are no person's part, and people with a
-  /// part in the scan.
+  /// MOVING obstacles the scan shows: objects that are no person's part, people with a part in it.
   std::size_t visibleMovingObstacles() const;
 };
 
-/// The second half of the paper for one scan: laser odometry, correspondence of significant
-/// points (Fig. 21), displacements (eqs. 11-15) and tracking with classification (eq. 16).
-/// Takes the perception's ScanFeatures of a scan (its points feed the odometry) and returns
-/// everything the outputs need. ROS-free; the nodelet only converts messages.
+/// The second half of the paper for one scan's ScanFeatures: laser odometry, correspondence of
+/// significant points (Fig. 21), displacements (eqs. 11-15), tracking and classification (eq. 16).
 class MotionDetector {
  public:
   explicit MotionDetector(const MotionDetectorParams& params = MotionDetectorParams());
@@ -97,8 +88,8 @@ class MotionDetector {
   const MotionDetectorParams& params() const { return params_; }
   void setParams(const MotionDetectorParams& params);
 
-  /// One scan. `stamp` in s; `prior_motion`: the sensor's motion since the previous scan (in the
-  /// previous sensor frame) from wheel odometry, when known. Valid until the next call.
+  /// One scan at `stamp` (s); `prior_motion`: the wheels' motion since the previous scan (previous
+  /// sensor frame). Valid until the next call.
   const DetectionResult& process(const ScanFeatures& features, double stamp,
                                  const std::optional<Pose2>& prior_motion = std::nullopt);
 
@@ -108,8 +99,8 @@ class MotionDetector {
   void reset();
 
  private:
-  /// Reports STATIC the MOVING objects (those MOVING by their own displacements, or the members
-  /// raised by their group) that lie where earlier scans saw a surface.
+  /// Reports STATIC the MOVING objects (by their own displacements, or members raised by their
+  /// group: `group_members`) that lie where earlier scans saw a surface.
   void checkStaticSurfaces(const ScanFeatures& features, double stamp, bool group_members);
   /// Reports MOVING the objects not MOVING whose tracks entered space an earlier scan saw empty.
   void reportFreeSpaceEntries(const ScanFeatures& features, double stamp);
@@ -131,8 +122,7 @@ class MotionDetector {
   std::vector<SignificantPoint> previous_points_;
   // Ids of the tracks that entered space seen empty in this scan and in the one before.
   std::vector<std::uint32_t> free_space_entries_, previous_free_space_entries_;
-  /// Tracks reported MOVING by entering space seen empty, in this scan and the one before, with
-  /// the stamp of the entry.
+  /// Tracks reported MOVING by entering space seen empty, in this and the previous scan, and when.
   struct ReportedEntry {
     std::uint32_t id;
     double since;

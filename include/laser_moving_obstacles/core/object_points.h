@@ -7,9 +7,8 @@
 
 namespace laser_moving_obstacles {
 
-/// The points of an object's beams, k = 0 .. beams - 1 in scan order, where the beams are one run
-/// of neighbouring beams: their points lie side by side in the scan's, without the beams' indices
-/// to look up. Most objects are one run; only those merged across a gap are not.
+/// The points of an object whose beams are one run of neighbouring beams (most objects): side by
+/// side in the scan's points, k = 0 .. beams - 1.
 class ConsecutivePoints {
  public:
   ConsecutivePoints(const Point2* scan_points, std::uint32_t first_beam)
@@ -35,7 +34,7 @@ class IndexedPoints {
 };
 
 /// Calls `visit` with the object's points as ConsecutivePoints where its beams are one run, else
-/// as IndexedPoints, so that the loops over an object's beams are compiled for each.
+/// as IndexedPoints.
 template <class Visit>
 void visitObjectPoints(const ScanFeatures& features, const ScanObject& object, Visit&& visit) {
   const std::uint32_t* beams = features.segment_beams.data() + object.beams.begin;

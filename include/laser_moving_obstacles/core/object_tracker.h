@@ -14,9 +14,6 @@
 
 namespace laser_moving_obstacles {
 
-/// The tracker classifies each object's motion with the shared rules.
-using ObjectTrackerParams = MotionClassificationParams;
-
 /// An object of the current scan with its track.
 struct TrackedObject {
   std::uint32_t id = 0;                  ///< stable while the object is tracked
@@ -32,18 +29,15 @@ struct TrackedObject {
   std::uint32_t object = 0;              ///< index into the current ScanFeatures::objects
   /// Its latest displacement: measured in this scan when latest_sample.stamp is the scan's.
   DisplacementSample latest_sample;
-  /// m/s, speed over the last gait_cycle_duration (a window that may be shorter for a young
-  /// track): of its summed displacements or of its centroid, whichever is smaller.
+  /// m/s, speed over the last gait_cycle_duration: of its displacements or centroid, the smaller.
   double gait_speed = 0.0;
   /// s, covered by the displacements of gait_speed.
   double gait_duration = 0.0;
-  /// m/s, gait_speed with the largest displacement of its window left out, if smaller: an object
-  /// that moved by one jump (its outline changing as it comes into view) has none.
+  /// m/s, gait_speed without the largest displacement of its window, if smaller.
   double gait_steady_speed = 0.0;
   /// MOVING as a member of a MOVING group (GroupTracker), not by its own displacements.
   bool moving_with_group = false;
-  /// Not yet MOVING, its centroid's own velocity corroborated its displacements this scan
-  /// (MotionEstimate::centroid_corroborated): a small object moving steadily.
+  /// Not yet MOVING, its centroid's own velocity corroborated its displacements this scan.
   bool centroid_corroborated = false;
 
   /// m, fixed frame: where it is `seconds` after this estimate, moving on at its velocity.
@@ -51,30 +45,19 @@ struct TrackedObject {
 };
 
 /// Keeps object identities across scans through matched significant points and classifies each
-/// object as UNKNOWN, STATIC or MOVING from its displacements (eqs. 15-16).
-///
-/// A current object continues the track that most of its pairs point to. When a track's object
-/// splits, the part with most pairs keeps the id and the others start new ids that inherit the
-/// track's history (observations, first_seen, displacements), so a person whose legs separate is
-/// still known to move. When objects merge, the merged object keeps the id with most pairs.
-/// Objects without pairs start new tracks; tracks without a current object end. In the
-/// rate-independent mode a MOVING track that ends is kept for lost_track_memory, and so is one too
-/// young to be classified that moves fast all the while (movesFastWhileYoung of its steady
-/// speed): a new object within lost_track_distance of where it is expected continues it (a leg
-/// seen again after the other hid it), with the centroid's move over the gap as a displacement
-/// that is not real. A track younger still is kept for half of min_observation_time when it may be
-/// a swinging leg seen only in moments past the stance leg (mayBeLegSeenInMoments).
+/// object's motion (eqs. 15-16). An object continues the track most of its pairs point to; split
+/// parts start new ids with the track's history; tracks that end moving are kept for a moment
+/// (docs/decisions/0015).
 class ObjectTracker {
  public:
-  explicit ObjectTracker(const ObjectTrackerParams& params = ObjectTrackerParams());
+  explicit ObjectTracker(const MotionClassificationParams& params = MotionClassificationParams());
 
-  const ObjectTrackerParams& params() const { return params_; }
-  void setParams(const ObjectTrackerParams& params) { params_ = params; }
+  const MotionClassificationParams& params() const { return params_; }
+  void setParams(const MotionClassificationParams& params) { params_ = params; }
 
-  /// One scan. `stamp` in s (increasing), `sensor_pose` the pose of the scan's frame in the fixed
-  /// frame; `previous_points` the previous scan's significant points, `pairs` their matches with
-  /// `current`'s, `displacements` one per current object (current sensor frame). The result holds
-  /// one entry per current object, in object order, valid until the next call.
+  /// One scan at `stamp` (s, increasing) from `sensor_pose` (fixed frame): `pairs` of
+  /// `previous_points` with `current`'s, one displacement per current object. One result per
+  /// current object, valid until the next call.
   const std::vector<TrackedObject>& update(double stamp, const Pose2& sensor_pose,
                                            const ScanFeatures& current,
                                            const std::vector<SignificantPoint>& previous_points,
@@ -82,8 +65,7 @@ class ObjectTracker {
                                            const std::vector<ObjectDisplacement>& displacements);
 
   const std::vector<TrackedObject>& objects() const { return objects_; }
-  /// The displacements of the track of current object `object` (an index into objects()) newer
-  /// than `since` (s): how far its matched points moved, and in how many scans they were measured.
+  /// The displacements newer than `since` (s) of the track of current object `object` (of objects()).
   WindowMotion displacementsSince(std::uint32_t object, double since) const;
   /// Where its tracks' ids come from; other trackers of the same detector take theirs here too.
   TrackIds& ids() { return ids_; }
@@ -95,9 +77,8 @@ class ObjectTracker {
     TrackedObject object;
     double last_stamp = 0.0;
     MotionHistory history;
-    /// s, stamp of the first scan of those since which its object has been seen intact: not cut
-    /// by an edge of the scan (+inf while it is), nor merged with another object, whose history
-    /// was then that of a part.
+    /// s, since when its object has been seen intact: not cut by the scan's edge (+inf while it
+    /// is), nor merged (docs/decisions/0013).
     double intact_since = -INFINITY;
     /// s, how long it is kept once it has ended (keepLostTracks).
     double lost_memory = 0.0;
@@ -110,26 +91,36 @@ class ObjectTracker {
 
   void countVotes(const ScanFeatures& current, const std::vector<SignificantPoint>& previous_points,
                   const std::vector<SignificantPointPair>& pairs);
+  /// object_track_ and track_taken_ from votes_: each track continues in at most one object and
+  /// each object continues at most one track, most pairs first.
+  void assignContinuations(std::size_t object_count);
+  /// next_tracks_, one per current object: continued, split off (new id, the track's history),
+  /// recovered from the lost ones (`recover_lost`), or new.
+  void buildNextTracks(double stamp, const Pose2& sensor_pose, const ScanFeatures& current, bool recover_lost);
+  /// reshaped_objects_: the objects that split or merged (pairs with more than one partner), or
+  /// moved faster than max_object_speed (plus `position_noise`, m): their centroid jumps.
+  void markReshapedObjects(double stamp, const std::vector<ObjectDisplacement>& displacements,
+                           double position_noise);
+  /// Adds the object's `displacement` (current sensor frame) to its track's history.
+  void addDisplacement(Track& track, const ObjectDisplacement& displacement, double stamp,
+                       const Pose2& sensor_pose);
+  /// Moves `track` on to current object `object` from `previous_position`, and classifies it.
+  void advanceTrack(Track& track, std::uint32_t object, bool has_history, const Eigen::Vector2d& previous_position,
+                    double stamp, const Pose2& sensor_pose, const ScanFeatures& current, double position_noise);
   /// Index into lost_tracks_ of the unused kept track expected nearest to `position` (fixed frame)
   /// at `stamp`, within lost_track_distance; -1 when none.
   long lostTrackNear(const Eigen::Vector2d& position, double stamp) const;
   /// Continues a kept track in `track` with an object now at `position`.
   void recoverLostTrack(std::size_t lost, const Eigen::Vector2d& position, double stamp, Track& track);
-  /// Keeps the tracks that ended this scan and may continue (MOVING, or young and moving fast),
-  /// and forgets those kept too long or recovered.
+  /// Keeps the tracks that ended this scan and may continue; forgets those kept too long or recovered.
   void keepLostTracks(double stamp, const ScanFeatures& current);
-  /// Whether `track`, which ended this scan too young for movesFastWhileYoung, may be the swinging
-  /// leg of a person seen far away, whose stance leg hides it but for a scan or three at a time:
-  /// two or more displacements, all real, faster than moving_speed together and longer than the
-  /// noise of two positions, and ending next to a small object of `current` tracked for
-  /// min_observation_time (the stance leg). Two displacements of a noisy outline are often fast
-  /// and real too, hence every condition (docs/detection.md).
-  bool mayBeLegSeenInMoments(const Track& track, double stamp, const ScanFeatures& current) const;
-  /// `centroid_corroborates`: its object is small enough for the centroid to corroborate its
-  /// motion (MotionHistory::classify).
+  /// Whether `track`, which ended too young for movesFastWhileYoung, may be a far person's swinging
+  /// leg glimpsed beside the stance leg, a small object of `current` (docs/decisions/0015).
+  bool mayBeSwingingLegBesideStanceLeg(const Track& track, double stamp, const ScanFeatures& current) const;
+  /// `centroid_corroborates`: its object is small enough for its centroid to corroborate its motion.
   void classify(Track& track, double stamp, bool centroid_corroborates) const;
 
-  ObjectTrackerParams params_;
+  MotionClassificationParams params_;
   TrackIds ids_;
   std::vector<Track> tracks_;           ///< one per object of the previous scan, in its order
   std::vector<Track> next_tracks_;      ///< being built for the current scan

@@ -12,26 +12,20 @@
 
 namespace laser_moving_obstacles {
 
-/// A reference scan's point with the unit normal of the surface through it (from neighbours at
-/// least a span apart along the scan), or none where the scan gives no surface there.
+/// A reference scan's point with the unit normal of the surface through it, if any.
 struct SurfacePoint {
   Point2 point;
   Eigen::Vector2f normal = Eigen::Vector2f::Zero();
   bool has_normal = false;
 };
 
-/// The surface points of a scan's usable points, in scan order, into `surface` (its memory
-/// kept): `points[i]` is used where `used[i]`; normals from the points `span` m away on either
-/// side, along runs of points no farther than `gap` m apart (at most 20 beams each way).
+/// The surface points of `points[i]` where `used[i]`, into `surface`: normals from the points `span`
+/// m away on either side, along runs with gaps of at most `gap` m (20 beams each way at most).
 void surfacePoints(const Point2* points, std::size_t count, const std::vector<std::uint8_t>& used, double span,
                    double gap, std::vector<SurfacePoint>& surface);
 
 /// Point-to-line refinement of a scan's alignment to a reference scan (Censi's PL-ICP metric,
-/// Gauss-Newton with Tukey's biweight): each query point is moved onto the line through its nearest
-/// reference point, not onto that point. On sparse scans, whose points do not fall on the same
-/// places of a surface twice, this removes the bias of point-to-point ICP towards its start. The
-/// biweight's scale comes from the residuals themselves (their median), so that points on moving
-/// people or on surfaces the reference does not show weigh nothing. Keeps its buffer between calls.
+/// Gauss-Newton with Tukey's biweight at the residuals' median scale; docs/decisions/0004).
 class PointToLineRefinement {
  public:
   struct Params {
@@ -50,8 +44,8 @@ class PointToLineRefinement {
     int iterations = 0;
   };
 
-  /// `nearest(x, y)`: index into `reference` of the reference point nearest to (x, y) and its
-  /// squared distance. `query`: every `stride`-th of `count` points, in the query frame.
+  /// `nearest(x, y, squared_distance)`: index into `reference` of the point nearest to (x, y).
+  /// `query`: every `stride`-th of `count` points, in the query frame.
   template <class Nearest>
   Result refine(const Pose2& initial, const Point2* query, std::size_t count, std::size_t stride,
                 const std::vector<SurfacePoint>& reference, const Params& params, Nearest nearest);

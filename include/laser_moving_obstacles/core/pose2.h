@@ -12,8 +12,7 @@ inline double wrapAngle(double angle) {
   return angle - M_PI;
 }
 
-/// A rigid motion of the plane, SE(2): the pose of a frame B in a frame A (x, y in m, yaw in rad),
-/// which maps coordinates in B to coordinates in A.
+/// SE(2): the pose of a frame B in a frame A (m, rad), mapping coordinates in B to those in A.
 struct Pose2 {
   double x = 0.0;
   double y = 0.0;

@@ -2,9 +2,8 @@
 
 namespace laser_moving_obstacles {
 
-/// Standard deviation of a range measurement as a function of the range, piecewise linear between
-/// two published figures and constant beyond them. Defaults: Hokuyo UTM-30LX datasheet,
-/// repeatability sigma < 10 mm up to 10 m and < 30 mm up to 30 m.
+/// Standard deviation of a range, piecewise linear between two published figures. Defaults:
+/// Hokuyo UTM-30LX datasheet, sigma < 10 mm up to 10 m and < 30 mm up to 30 m.
 struct RangeNoiseModel {
   double sigma_near = 0.010;  ///< m, sigma at and below near_range
   double near_range = 10.0;   ///< m

@@ -33,17 +33,14 @@ constexpr std::uint32_t kNoBeam = 0xffffffffu;
 
 /// A point that characterises an object and can be matched between scans.
 struct SignificantPoint {
-  /// m, sensor frame: the beam's point, except for an inner corner, which is where the lines
-  /// fitted to its two legs cross
+  /// m, sensor frame: the beam's point, or for an inner corner where its legs' lines cross
   Point2 position;
   std::uint32_t beam = 0;       ///< index of the beam it lies on (nearest to it, for a corner)
   std::uint32_t object = 0;     ///< index into ScanFeatures::objects
   SignificantPointKind kind = SignificantPointKind::FirstOutline;
-  /// True for an outline point whose neighbourhood is all nearer to the sensor: the object goes on
-  /// behind an occluder (or beyond the field of view), so this is not where it really ends.
+  /// An outline point where the object goes on behind an occluder (or beyond the field of view).
   bool apparent = false;
-  /// For an apparent point hidden by a nearer valid beam: that beam, the occluder's edge.
-  /// kNoBeam otherwise (a real point, or one apparent for another reason).
+  /// For an apparent point hidden by a nearer valid beam, that beam (the occluder's edge); else kNoBeam.
   std::uint32_t occluder_beam = kNoBeam;
 };
 
@@ -53,13 +50,12 @@ struct ScanObject {
   IndexRange polyline;            ///< into ScanFeatures::polyline_beams: the simplified outline
   IndexRange significant_points;  ///< into ScanFeatures::significant_points
   std::uint32_t merged_gaps = 0;  ///< small gaps bridged by the reconnection of eq. 1
-  /// m, sensor frame: the mean of the object's beam points (SignificantPointFinder, which sums
-  /// them anyway); NaN until it is known.
+  /// m, sensor frame: the mean of the object's beam points (SignificantPointFinder); NaN until known.
   Eigen::Vector2d centroid = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
-/// m, what a beam saw, from the points and statuses of a scan's beams: its point's range; +inf
-/// where it returned nothing; NaN where it tells nothing (invalid, too close, or statuses unknown).
+/// m, what a beam saw: its point's range; +inf where it returned nothing; NaN where it tells
+/// nothing (invalid, too close, or statuses unknown).
 inline float rangeOfBeam(const std::vector<Point2>& points, const std::vector<BeamStatus>& beam_status,
                          std::size_t beam) {
   const Point2& p = points[beam];
@@ -68,8 +64,7 @@ inline float rangeOfBeam(const std::vector<Point2>& points, const std::vector<Be
   return no_return ? std::numeric_limits<float>::infinity() : std::numeric_limits<float>::quiet_NaN();
 }
 
-/// Everything the per-scan perception finds in one scan, in the sensor frame. The pools are
-/// reused from scan to scan, so a steady stream of scans allocates nothing.
+/// Everything the per-scan perception finds in one scan, in the sensor frame; pools reused.
 struct ScanFeatures {
   ScanGeometry geometry;                              ///< of the scan these features come from
   std::vector<Point2> points;                         ///< one per beam; NaN where the beam is invalid
@@ -88,17 +83,14 @@ struct ScanFeatures {
     objects.clear();
   }
   const Point2& point(std::uint32_t beam) const { return points[beam]; }
-  /// m, what a beam saw: its point's range; +inf where it returned nothing (free up to
-  /// geometry.range_max); NaN where it tells nothing (invalid, too close, or statuses unknown).
+  /// m, what a beam saw (rangeOfBeam).
   float beamRange(std::size_t beam) const { return rangeOfBeam(points, beam_status, beam); }
-  /// Whether an object takes the scan's first or last beam: it may go on beyond the field of view,
-  /// and a turning sensor shows more or less of it.
+  /// Whether an object takes the scan's first or last beam: it may go on beyond the field of view.
   bool cutByScanEdge(const ScanObject& object) const {
     if (object.beams.empty() || points.empty()) return false;
     return segment_beams[object.beams.begin] == 0 || segment_beams[object.beams.end - 1] + 1 == points.size();
   }
-  /// m, diagonal of the bounding box of an object's valid beam points (of its significant points
-  /// for hand-made features without beams).
+  /// m, diagonal of the bounding box of an object's valid beam points (or its significant points).
   double extent(const ScanObject& object) const {
     BoundingBox box = beamBox(object, std::numeric_limits<double>::infinity());
     if (!box.any) {
@@ -110,8 +102,7 @@ struct ScanFeatures {
     }
     return box.any ? box.diagonal() : 0.0;
   }
-  /// extent(object) <= limit, without walking the rest of a large object's beams once its box is
-  /// clearly wider (the box only grows).
+  /// extent(object) <= limit, leaving a large object's beams once its box is clearly wider.
   bool extentWithin(const ScanObject& object, double limit) const {
     // Beyond this the float norm of the diagonal exceeds `limit` whatever its rounding.
     const BoundingBox box = beamBox(object, limit * limit * (1.0 + 1e-5));
@@ -127,8 +118,7 @@ struct ScanFeatures {
     bool wider = false;  ///< left early: its squared diagonal passed the bound
     double diagonal() const { return static_cast<double>((high - low).norm()); }
   };
-  /// The box of an object's valid beam points, left as soon as its squared diagonal (m^2) passes
-  /// `wider_squared`.
+  /// The box of an object's valid beam points, left once its squared diagonal passes `wider_squared`.
   BoundingBox beamBox(const ScanObject& object, double wider_squared) const {
     BoundingBox box;
     for (std::uint32_t k = object.beams.begin; k < object.beams.end; ++k) {

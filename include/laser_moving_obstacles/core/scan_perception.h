@@ -13,8 +13,7 @@
 namespace laser_moving_obstacles {
 
 struct PerceptionParams {
-  /// m, nearer returns are the robot itself: read as too close (below range_min), so that they
-  /// form no object, give the odometry no point, and hide what lies behind them.
+  /// m, nearer returns are the robot itself, read as too close (below range_min).
   double min_range = 0.0;
   /// The robot's own body, learned from the first motion (BodyMask), read as too close too.
   BodyMaskParams body_mask;
@@ -25,8 +24,7 @@ struct PerceptionParams {
 };
 
 /// The paper's per-scan perception: points, segmentation, simplification, significant points.
-/// Keeps the beam directions of the last scan geometry and reuses its buffers, so that a stream
-/// of scans of one geometry costs no allocation and no trigonometry per beam.
+/// Reuses its buffers and the last geometry's beam directions.
 class ScanPerception {
  public:
   explicit ScanPerception(const PerceptionParams& params = PerceptionParams()) : params_(params) {}
@@ -34,18 +32,15 @@ class ScanPerception {
   const PerceptionParams& params() const { return params_; }
   void setParams(const PerceptionParams& params) { params_ = params; }
 
-  /// Processes one scan. The result stays valid until the next call. A scan that
-  /// describeScanProblem() rejects gives an empty result.
+  /// One scan; valid until the next call, empty for a scan describeScanProblem() rejects.
   const ScanFeatures& process(const ScanView& scan);
   const ScanFeatures& features() const { return features_; }
 
-  /// Per beam, m: returns at or nearer than this are the robot (BodyMask::bodyRanges()); applied to
-  /// scans of as many beams; empty for none.
+  /// m per beam: returns at or nearer are the robot (BodyMask::bodyRanges()); empty for none.
   void setBodyRanges(const std::vector<float>& ranges) { body_ranges_ = ranges; }
 
  private:
-  /// `scan` with its returns on the robot's body turned into too-close readings (-inf, REP-117),
-  /// in a buffer of the perception's; `scan` itself when there is no body to mask.
+  /// `scan` with its returns on the robot's body read as too close (-inf, REP-117).
   ScanView withoutBody(const ScanView& scan);
   void updateBeamDirections(const ScanView& scan);
   void computePoints(const ScanView& scan);

@@ -11,9 +11,8 @@ namespace laser_moving_obstacles {
 
 /// Parameters of the segmentation (paper: "Segmentation of data points", Figs. 1-5, eq. 1).
 struct SegmentationParams {
-  /// rad. Neighbouring points stay in one segment while their distance is below the adaptive
-  /// breakpoint threshold: the spacing of a surface seen at this grazing angle, plus
-  /// break_noise_sigmas range sigmas (Borges and Aldon's adaptive breakpoint detector).
+  /// rad, neighbouring points stay in one segment within the spacing of a surface seen at this
+  /// grazing angle plus break_noise_sigmas range sigmas (Borges and Aldon's breakpoint detector).
   double break_grazing_angle = 10.0 * M_PI / 180.0;
   double break_noise_sigmas = 3.0;
   /// Segments separated by at most this many beams are reconnected when eq. 1 holds.
@@ -25,8 +24,7 @@ struct SegmentationParams {
 };
 
 /// m, largest distance between the points of two beams `angle_between` rad apart on one surface
-/// at range r: the surface may be seen as obliquely as the grazing angle, and each range carries
-/// the sensor's noise. The trigonometry is done once per beam separation.
+/// at range r (seen at the grazing angle, with the range noise).
 class BreakpointThreshold {
  public:
   BreakpointThreshold(double angle_between, const SegmentationParams& params, const RangeNoiseModel& noise);
@@ -43,8 +41,8 @@ class BreakpointThreshold {
 /// Splits the valid beams of a scan into objects. Keeps its working buffers between scans.
 class ScanSegmenter {
  public:
-  /// Fills features.segment_beams and features.objects[].beams and clears the later stages.
-  /// features.points must hold one point per beam of `scan`.
+  /// Fills features.segment_beams and objects[].beams, clearing the later stages; features.points
+  /// holds one point per beam of `scan`.
   void segment(const ScanView& scan, const SegmentationParams& params,
                const RangeNoiseModel& noise, ScanFeatures& features);
 

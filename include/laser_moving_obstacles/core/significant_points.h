@@ -12,16 +12,14 @@ namespace laser_moving_obstacles {
 
 /// Parameters of the significant points (eqs. 6-10 and the eccentricity test).
 struct SignificantPointParams {
-  /// Beams beyond an outline point (eqs. 7-8: 5) searched for the nearest one that tells whether
-  /// the point is real or apparent (NaN beams tell nothing).
+  /// Beams beyond an outline point searched for the one that tells real from apparent (eqs. 7-8: 5).
   int outline_neighbourhood = 5;
   /// m, mLen of eq. 9: both legs of an inner corner must be at least this long.
   double min_leg_length = 0.10;
   /// rad, [delta_m, delta_M] of eq. 9: interior angles of an inner corner (Table 1: 40-140 deg).
   double min_corner_angle = 40.0 * M_PI / 180.0;
   double max_corner_angle = 140.0 * M_PI / 180.0;
-  /// An object without inner corner gets its farthest point from the chord between its outline
-  /// points when that distance exceeds this fraction of the chord (the paper: 1/5).
+  /// Eccentricity test: the farthest point from the chord, beyond this fraction of it (the paper: 1/5).
   double eccentricity_ratio = 0.2;
 };
 
@@ -31,9 +29,8 @@ struct OutlineNeighbour {
   std::uint32_t beam;  ///< the deciding beam (the outline point itself when Unknown)
 };
 
-/// The nearest beam beyond an outline point on `beam` that tells whether something hides the
-/// object's end: `direction` is -1 for the first outline point (neighbourhood before it) and +1
-/// for the last one (after it).
+/// The nearest beam beyond the outline point on `beam` that tells whether something hides the
+/// object's end (docs/decisions/0006); `direction` -1 for the first outline point, +1 for the last.
 OutlineNeighbour findOutlineNeighbour(const ScanView& scan, std::uint32_t beam, int direction,
                                      const SignificantPointParams& params);
 
@@ -41,11 +38,8 @@ OutlineNeighbour findOutlineNeighbour(const ScanView& scan, std::uint32_t beam, 
 /// Finds the significant points of every object. Keeps its working buffer between scans.
 class SignificantPointFinder {
  public:
-  /// Fills features.significant_points and features.objects[].significant_points from the
-  /// polylines: the two outline points, the inner corners, and an eccentric point where needed.
-  /// Within an object the points are in scan order.
-  /// An end whose surface goes on beyond a grazing-angle break (within the range noise) is
-  /// apparent too.
+  /// Fills features.significant_points and objects[].significant_points from the polylines, in scan
+  /// order: the outline points (eqs. 6-8), the inner corners (eqs. 9-10), or an eccentric point.
   void find(const ScanView& scan, const SignificantPointParams& params, const RangeNoiseModel& noise,
             ScanFeatures& features);
 
@@ -55,9 +49,23 @@ class SignificantPointFinder {
     double cos_angle;    // cosine of the interior angle: the larger, the sharper
     Point2 position;     // where the legs' lines cross
   };
+  /// What makes a vertex an inner corner (eqs. 9-10), worked out once per scan.
+  struct CornerTest {
+    float min_leg_squared = 0.f;  ///< m^2, mLen squared, compared in float
+    double cos_min_angle = 0.0, cos_max_angle = 0.0;
+    double min_leg_length = 0.0;  ///< m, mLen
+  };
+  /// vertex_sums_ of `object`, whose polyline is `vertices` (`count` of them), and its centroid.
+  void sumVertexRuns(const ScanFeatures& features, ScanObject& object, const std::uint32_t* vertices,
+                     std::size_t count);
+  /// candidates_: the vertices of the polyline whose legs make an inner corner.
+  void findCornerCandidates(const Point2* points, const std::uint32_t* vertices, std::size_t count,
+                            const CornerTest& test);
+  /// Adds the sharpest of candidates_ within mLen of each other, in scan order.
+  void addInnerCorners(std::uint32_t object_index, float min_leg_squared, ScanFeatures& features);
+
   std::vector<CornerCandidate> candidates_;
-  /// A polyline vertex of the object searched, for the line fits of the legs between vertices:
-  /// the running sums of x, y, xx, xy, yy over the object's beams before it and through it.
+  /// Running sums of x, y, xx, xy, yy over the object's beams before and through a polyline vertex.
   struct VertexSums {
     Eigen::Matrix<double, 5, 1> before;
     Eigen::Matrix<double, 5, 1> through;

@@ -13,9 +13,8 @@ struct SimplificationParams {
   int max_skipped = 5;
   /// m: beams over which the direction of a leg is averaged (eq. 5; Table 1: 1).
   int angle_beams = 1;
-  /// m. A leg shorter than this is extended beam by beam before its direction is measured, so
-  /// that range noise across closely spaced beams is not taken for a turn. 0 measures every leg
-  /// over exactly angle_beams beams, as the paper does.
+  /// m, a shorter leg is extended beam by beam before its direction is measured (0: angle_beams
+  /// beams exactly, as the paper; docs/decisions/0005).
   double min_leg_length = 0.08;
 };
 

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "laser_moving_obstacles/core/pose2.h"
@@ -15,65 +16,57 @@ constexpr double kFarFromEveryBeam = 1e12;
 /// What nearestBeam() returns then: it and its neighbours lie before the first beam.
 constexpr long kNoNearBeam = -2;
 
-/// The beam of `geometry` whose direction is nearest to that of `point` (its sensor frame, m):
-/// lround((atan2(y, x) - angle_min) / angle_increment), without working out the arc tangent to
-/// full precision but where the point lies within a hair of the bisector of two beams;
-/// kNoNearBeam for a point of NaN coordinates or more than kFarFromEveryBeam beams away.
+/// The beam of `geometry` nearest in direction to `point` (sensor frame, m), as
+/// lround((atan2(y, x) - angle_min) / angle_increment); kNoNearBeam for NaN or far off the scan.
 long nearestBeam(const ScanGeometry& geometry, const Eigen::Vector2d& point);
 
-/// Remembers the last scans, placed in the fixed frame, to tell whether an object of the current
-/// scan lies where a surface was already seen some time ago. An object whose significant points
-/// drift while its surface stays put (a wall whose visible end slides as the robot drives, a dark
-/// surface whose returns come and go) is static there; a person who walks has left the places
-/// where the older scan saw them. This is the free-space view of motion that the significant
-/// points alone cannot give.
+/// An object entered space seen empty when `fraction` of its checked points (`min_checked` to
+/// `max_checks`) lie where the newest scan more than `age` s older (at most `max_age`) and the one
+/// before it saw through to beyond `tolerance` plus 3 sigmas (docs/decisions/0018).
+struct FreeSpaceEntryCriteria {
+  double age = 0.0;        ///< s
+  double max_age = 0.0;    ///< s
+  double tolerance = 0.0;  ///< m
+  RangeNoiseModel noise;
+  double fraction = 1.0;   ///< 0..1
+  std::size_t min_checked = 1;
+  std::size_t max_checks = 32;
+};
+
+/// Remembers the last scans in the fixed frame, to tell whether an object of the current scan lies
+/// where an older scan saw a surface, or saw through (docs/decisions/0017 and 0018).
 class StaticSurfaceCheck {
  public:
   /// Forgets every scan.
   void reset();
 
-  /// Remembers a scan (its range per beam, +inf where a beam returned nothing, and its geometry)
-  /// with the sensor's pose in the fixed frame; scans older than `keep` seconds before `stamp`
-  /// are forgotten.
+  /// Remembers a scan with the sensor's pose (fixed frame), forgetting all but one of the scans
+  /// older than `keep` s before `stamp`.
   void remember(double stamp, const Pose2& sensor_pose, const ScanFeatures& features, double keep);
 
-  /// Fraction of the object's points (of the current scan, seen from `sensor_pose`) that the
-  /// newest remembered scan more than `age` seconds older than `stamp` (beyond the tolerance of
-  /// durations.h, so the same scan whatever the clock reads) saw at the same place,
-  /// within `tolerance` metres plus 3 sigmas of the difference of two ranges. At most
-  /// `max_checks` points are checked. A beam of the older scan that returned nothing saw the
-  /// place free, up to its range_max. Returns a negative value when no remembered scan is old
-  /// enough or the older scan saw none of those places (occluded, invalid beams, out of its view).
-  double seenBeforeFraction(const ScanFeatures& features, const ScanObject& object, const Pose2& sensor_pose,
-                            double stamp, double age, double tolerance, const RangeNoiseModel& noise,
-                            std::size_t max_checks = 32) const;
+  /// Fraction of the object's points (at most `max_checks`) that the newest scan more than `age` s
+  /// older saw at a surface within `tolerance` plus 3 sigmas (a beam without return saw the place
+  /// free); empty when no scan is old enough or it saw none of those places (hidden, invalid).
+  std::optional<double> fractionOnSurfaceSeenBefore(const ScanFeatures& features, const ScanObject& object,
+                                                    const Pose2& sensor_pose, double stamp, double age,
+                                                    double tolerance, const RangeNoiseModel& noise,
+                                                    std::size_t max_checks = 32) const;
 
-  /// Whether at least `fraction` (0..1) of the object's checked points (as for
-  /// seenBeforeFraction, with at least `min_checked` of them) lie where that older scan and the
-  /// one before it both saw empty: of each scan's beams passing within `tolerance` of the point,
-  /// every one that returned (and at least one) returned from farther than the point by more
-  /// than `tolerance` plus 3 sigmas of the difference of two ranges. Something there now entered
-  /// space that was seen empty. Two scans, because one may miss a thin object whole (every beam
-  /// beside it, or a mixed pixel). A beam that returned nothing tells nothing either way (a dark
-  /// surface, or one seen at a grazing angle, returns nothing until it is seen). False too when
-  /// no remembered scan is old enough or none is older than it, or when the older scan is older
-  /// than `max_age` seconds (the odometry between far-apart scans errs by more than the tolerance).
-  /// Returns how many points were checked when it did, else 0.
-  /// s, stamp of the newest remembered scan more than `age` seconds older than `stamp` (the one
-  /// enteredSpaceSeenEmpty compares with first); NaN when none is.
+  /// s, stamp of the newest remembered scan more than `age` s older than `stamp` (the one
+  /// freeSpaceEntryCheckedPoints compares with first); NaN when none is.
   double stampOlderThan(double stamp, double age) const;
 
-  std::size_t enteredSpaceSeenEmpty(const ScanFeatures& features, const ScanObject& object, const Pose2& sensor_pose,
-                                    double stamp, double age, double max_age, double tolerance,
-                                    const RangeNoiseModel& noise, double fraction, std::size_t min_checked,
-                                    std::size_t max_checks = 32) const;
+  /// The object's points checked in finding that it entered space seen empty, 0 when it did not.
+  std::size_t freeSpaceEntryCheckedPoints(const ScanFeatures& features, const ScanObject& object,
+                                          const Pose2& sensor_pose, double stamp,
+                                          const FreeSpaceEntryCriteria& criteria) const;
 
  private:
   struct RememberedScan {
     double stamp = 0.0;
     Pose2 sensor_pose;
     ScanGeometry geometry;
-    // Per beam, as in ScanFeatures (copied whole: a range is only worked out where it is checked).
+    // Per beam, as in ScanFeatures.
     std::vector<Point2> points;
     std::vector<BeamStatus> beam_status;
   };
@@ -84,23 +77,19 @@ class StaticSurfaceCheck {
   };
   /// The newest remembered scan more than `age` s older than `stamp`, or null.
   const RememberedScan* newestOlderThan(double stamp, double age) const;
-  /// A remembered scan to compare with, the scan remembered just before it (null if none), and
-  /// the sensor frame of each from the current one.
+  /// A remembered scan to compare with, the one before it (or null), and each from the current one.
   struct Comparison {
     const RememberedScan* older = nullptr;
     const RememberedScan* earlier = nullptr;
     Pose2 older_from_current, earlier_from_current;
   };
-  /// Counts the places of the object's points (at most `max_checks`) as the older scan saw them.
-  /// Free places are counted when `free_fraction_needed` >= 0 (then `comparison.earlier` must be
-  /// set): places both scans saw empty. The count stops as soon as their fraction can no longer
-  /// reach it.
+  /// Counts the places of the object's points (at most `max_checks`) as the older scan saw them;
+  /// with `free_fraction_needed` >= 0 those both scans saw empty too, until that is out of reach.
   static PlaceCounts countPlaces(const Comparison& comparison, const ScanFeatures& features, const ScanObject& object,
                                  double tolerance, const RangeNoiseModel& noise, std::size_t max_checks,
                                  double free_fraction_needed);
-  /// The comparison with `older` from `sensor_pose`, worked out once for all the objects of a scan
-  /// (the checks of one scan share the older scan and the sensor pose). Remembering a scan
-  /// forgets it, as the remembered scans move.
+  /// The comparison with `older` from `sensor_pose`, cached for the objects of one scan until the
+  /// next remember().
   const Comparison& comparisonWith(const RememberedScan& older, const Pose2& sensor_pose) const;
 
   struct ComparisonCache {

@@ -6,8 +6,7 @@
 
 namespace laser_moving_obstacles {
 
-/// The wheel odometry's systematic error, measured against the laser odometry's accepted motions:
-/// how much farther the wheels report than the scans show, and how fast their heading drifts.
+/// The wheel odometry's systematic error against the laser odometry's accepted motions.
 struct WheelDriftEstimate {
   bool known = false;          ///< enough travel measured (kMinTravel)
   double scale_error = 0.0;    ///< relative: wheel distance / laser distance - 1
@@ -18,9 +17,8 @@ struct WheelDriftEstimate {
 /// For diagnostics and logs, e.g. "wheels report 9.1 % too far, turn 1.40 deg/m too much left (last 20 m)".
 std::string describe(const WheelDriftEstimate& drift);
 
-/// Compares wheel and laser motions over segments of kSegment metres (per scan, the scans' own
-/// noise would dominate the lengths of short steps), forgetting exponentially with the distance
-/// travelled, so that the estimate follows a change of floor or load.
+/// Compares wheel and laser motions over segments of kSegment metres, forgetting exponentially
+/// with the distance travelled.
 class WheelDrift {
  public:
   static constexpr double kSegment = 0.5;    ///< m of laser motion per compared segment

@@ -92,6 +92,18 @@ class ScanPipeline {
  private:
   /// Forgets odometry and tracks, but the next scan starts where base_frame is now.
   void restartFromCurrentBasePose();
+  /// Notes (and acts on) a scan of another frame or size, or one that went back in time.
+  void noticeChanges(const sensor_msgs::LaserScan& scan, const std::string& frame);
+  /// Looks the sensor's mounting on base_frame up while it is not known, or the frame changed.
+  void updateMounting(const tf2::BufferCore& tf, const std::string& frame);
+  /// The sensor's pose in odom_frame by the wheels at `stamp`, when wanted, allowed and in TF.
+  std::optional<Pose2> wheelSensorPose(const tf2::BufferCore& tf, const ros::Time& stamp,
+                                       bool wheel_odometry_allowed);
+  /// Places the core's origin in the fixed frame, on the first scan of a start or restart.
+  void placeOrigin(const std::optional<Pose2>& wheel_sensor_pose);
+  /// The moving beams in the message's order, and what the next scan compares with.
+  void finishScan(const sensor_msgs::LaserScan& scan, const DetectionResult& result,
+                  const std::optional<Pose2>& wheel_sensor_pose);
   /// Learns the robot's body from this scan while it is not known, and masks it once it is.
   void learnBody(const ScanView& scan);
   void forgetBody();

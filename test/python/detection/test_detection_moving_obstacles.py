@@ -89,7 +89,7 @@ def driving_runs(tmp_path_factory):
 # Measured 0.425, 0.375, 0.45 and 0.35 s. At seed 8 the person sets off 7.6 m away after waiting
 # unseen by the window while the robot turns in place: the near leg stands for the first step,
 # tracked alone, and the far leg's swing shows for 3 scans at a time past it. Its two short tracks
-# are one track now (ObjectTracker::mayBeLegSeenInMoments): 0.45 s, where it was 0.625 s.
+# are one track now (ObjectTracker::mayBeSwingingLegBesideStanceLeg): 0.45 s, where it was 0.625 s.
 @pytest.mark.parametrize('seed', OTHER_SEEDS)
 def test_person_moving_within_half_a_second_seen_from_a_driving_robot_at_other_seeds(driving_runs, seed):
     from laser_moving_obstacles.evaluation.detection import onset_latencies
