@@ -122,7 +122,8 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
 
-  # The memory soak: the whole pipeline over simulated scans (scripts/benchmark --soak).
+  # The memory soak: the whole pipeline over simulated scans (scripts/benchmark --soak), a
+  # developer's benchmark like the others: not installed.
   add_executable(memory_soak src/tools/memory_soak.cpp)
   target_include_directories(memory_soak PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/test/support)
   target_link_libraries(memory_soak ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_core ${catkin_LIBRARIES})

@@ -5,7 +5,7 @@
 
 #include "laser_moving_obstacles/core/float_bound.h"
 #include "laser_moving_obstacles/core/object_points.h"
-#include "laser_moving_obstacles/core/simplification_error.h"
+#include "laser_moving_obstacles/core/line_distance.h"
 
 namespace laser_moving_obstacles {
 

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "laser_moving_obstacles/core/scan_perception.h"
-#include "laser_moving_obstacles/core/simplification_error.h"
+#include "laser_moving_obstacles/core/line_distance.h"
 #include "synthetic_scan.h"
 
 using namespace laser_moving_obstacles;
@@ -25,21 +25,21 @@ std::size_t longestDroppedRun(const ScanFeatures& features, const ScanObject& ob
 }
 
 struct CircleScene {
-  SyntheticScanner noisy, ideal;
-  std::vector<float> ranges, ideal_ranges;
+  SyntheticScanner noisy;
+  std::vector<float> ranges;
   explicit CircleScene(unsigned seed) {
     noisy.noise_sigma = 0.010;
     noisy.seed = seed;
     const std::vector<Shape> shapes = {Shape::circle({2.0, 0.0}, 0.5)};
     ranges = noisy.scan(shapes);
-    ideal_ranges = ideal.scan(shapes);
   }
 };
 
 }  // namespace
 
-TEST(Simplification, NoisyCircleIsCompressedWithinThePapersError) {
-  // Table 2, object 9: a circular object, simplified RMSE 15.6 mm.
+// Table 2, object 9: a circle keeps fewer than a third of its beams. Its simplified RMSE (eq. 17)
+// is asserted by test/python/experiments/test_simulated_run.py through process_bag.
+TEST(Simplification, NoisyCircleIsCompressedToAThird) {
   for (unsigned seed = 1; seed <= 20; ++seed) {
     CircleScene scene(seed);
     ScanPerception perception;
@@ -48,16 +48,6 @@ TEST(Simplification, NoisyCircleIsCompressedWithinThePapersError) {
     const ScanObject& circle = features.objects[0];
     EXPECT_GT(circle.beams.size(), 100u);
     EXPECT_LT(3 * circle.polyline.size(), circle.beams.size()) << "seed " << seed;
-
-    ScanPerception ideal_perception;
-    const std::vector<Point2> ideal_points =
-        ideal_perception.process(ScanView(scene.ideal_ranges, scene.ideal.geometry)).points;
-    SimplificationError error;
-    error.addObject(ideal_points, features.points, features.polyline_beams.data() + circle.polyline.begin,
-                    circle.polyline.size(), features.segment_beams.data() + circle.beams.begin,
-                    circle.beams.size());
-    EXPECT_EQ(error.count(), circle.beams.size());
-    EXPECT_LE(error.rmse(), 0.0156) << "seed " << seed;
   }
 }
 
@@ -115,20 +105,8 @@ TEST(Simplification, PaperModeWithoutLegLengthKeepsCornersOfANoiseFreeBox) {
   EXPECT_LT((kept.cast<double>() - corner).norm(), 0.01);
 }
 
-TEST(SimplificationError, DistanceToVerticalAndSlantedLines) {
+TEST(LineDistance, DistanceToVerticalAndSlantedLines) {
   EXPECT_NEAR(distanceToLine(Point2(3, 5), Point2(1, 0), Point2(1, 2)), 2.0, 1e-6);
   EXPECT_NEAR(distanceToLine(Point2(0, 1), Point2(0, 0), Point2(1, 1)), std::sqrt(0.5), 1e-6);
   EXPECT_NEAR(distanceToLine(Point2(4, 4), Point2(1, 1), Point2(1, 1)), std::sqrt(18.0), 1e-5);
-}
-
-TEST(SimplificationError, RmseOfKnownOffsets) {
-  // Polyline along y = 0 through beams 0 and 3; references 0.01 and 0.03 m off the line.
-  const std::vector<Point2> measured = {{0, 0}, {1, 0}, {2, 0}, {3, 0}};
-  const std::vector<Point2> reference = {{0, 0.01f}, {1, -0.01f}, {2, 0.03f}, {3, -0.03f}};
-  const std::uint32_t polyline[] = {0, 3};
-  const std::uint32_t beams[] = {0, 1, 2, 3};
-  SimplificationError error;
-  error.addObject(reference, measured, polyline, 2, beams, 4);
-  EXPECT_EQ(error.count(), 4u);
-  EXPECT_NEAR(error.rmse(), std::sqrt((2 * 0.0001 + 2 * 0.0009) / 4.0), 1e-6);
 }

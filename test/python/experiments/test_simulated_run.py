@@ -31,6 +31,8 @@ def test_table2_rows_on_the_table2_scene(process_bag, tmp_path):
         assert row['rmse_simplified_mm'] < 25.0, row
         assert row['compression'] > 1.5, row
     assert rows[9]['kind'] in ('circle', 'cylinder')
+    # Table 2, object 9: the paper's circle is simplified to an RMSE (eq. 17) of 15.6 mm
+    assert rows[9]['rmse_simplified_mm'] <= 15.6, rows[9]
 
 
 def test_demo_evaluation_table(process_bag, tmp_path):

@@ -4,7 +4,8 @@ package catkin-lint) is installed.
 Two findings are about the checkout, not the package, and are allowed: the folder's name (a
 clone may be called anything; in the workspace it is linked as laser_moving_obstacles), and the
 developer commands scripts/demo, scripts/test, scripts/benchmark... that run from the checkout
-and are not installed (scripts/tools, which are, must be)."""
+and are not installed (scripts/tools, which are, must be), and the memory soak that
+scripts/benchmark --soak runs, built with the tests like the other benchmarks."""
 import json
 import os
 import shutil
@@ -21,6 +22,8 @@ def allowed(finding):
     if finding['id'] == 'UNINSTALLED_SCRIPT':
         path = finding['text'].split("'")[1]
         return os.path.dirname(path) == 'scripts'
+    if finding['id'] == 'UNINSTALLED_TARGET':
+        return "'memory_soak'" in finding['text']
     return False
 
 
