@@ -1,6 +1,17 @@
-"""Fakes shared by the tests of live publishing (dataset player, live simulator): a wall clock
-that only advances when slept on, and publishers that record what they publish."""
+"""What the Python tests share: the package imported from the source tree when no workspace is
+sourced (so the tests that need no ROS run without one), and the fakes of the tests of live
+publishing (dataset player, live simulator): a wall clock that only advances when slept on, and
+publishers that record what they publish."""
+import os
+import sys
+
 import pytest
+
+_SOURCE = os.path.normpath(os.path.join(os.path.dirname(__file__), '..', '..', 'src'))
+try:
+    import laser_moving_obstacles  # noqa: F401
+except ImportError:
+    sys.path.insert(0, _SOURCE)
 
 
 class FakeWall:

@@ -14,14 +14,14 @@ import unittest
 
 import numpy
 import rospy
-import rostest
 import tf2_ros
-from geometry_msgs.msg import TransformStamped
 from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import LaserScan
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'support'))
-from detector_harness import MOUNTING_X, SCAN_PERIOD, DetectorOutputs, make_scan, room_ranges  # noqa: E402
+from detector_harness import (MOUNTING_X, SCAN_PERIOD, DetectorOutputs, make_scan, room_ranges,  # noqa: E402
+                              run_test_node)
+from laser_moving_obstacles.ros_output import planar_transform  # noqa: E402
 
 ANSWER_TIMEOUT = 3.0         # s of wall time to wait for the detector's answer to one scan
 ODOMETRY_TOLERANCE = 0.03    # m, laser_odom of a static robot between two good scans
@@ -240,13 +240,7 @@ class DetectorBadInput(unittest.TestCase):
         for _ in range(5):
             self.assert_no_jump(before, self.publish(make_scan(self.stamp(), self.robot_x, frame_id='laser_late')))
         broadcaster = tf2_ros.StaticTransformBroadcaster()
-        mounting = TransformStamped()
-        mounting.header.stamp = rospy.Time.now()
-        mounting.header.frame_id = 'base_link'
-        mounting.child_frame_id = 'laser_late'
-        mounting.transform.translation.x = MOUNTING_X
-        mounting.transform.rotation.w = 1.0
-        broadcaster.sendTransform(mounting)
+        broadcaster.sendTransform(planar_transform(rospy.Time.now(), 'base_link', 'laser_late', MOUNTING_X, 0.0, 0.0))
         deadline = rospy.get_time() + 5.0
         while self.outputs.log_count(Log.INFO, 'found TF base_link -> laser_late') == 0 and rospy.get_time() < deadline:
             self.assert_no_jump(before, self.publish(make_scan(self.stamp(), self.robot_x, frame_id='laser_late')))
@@ -259,10 +253,5 @@ class DetectorBadInput(unittest.TestCase):
         self.assert_no_errors()
 
 
-def main():
-    rospy.init_node('detector_bad_input')
-    rostest.rosrun('laser_moving_obstacles', 'detector_bad_input', DetectorBadInput, sys.argv)
-
-
 if __name__ == '__main__':
-    main()
+    run_test_node('detector_bad_input', DetectorBadInput)

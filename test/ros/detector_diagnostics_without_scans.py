@@ -15,11 +15,10 @@ import time
 import unittest
 
 import rospy
-import rostest
 from diagnostic_msgs.msg import DiagnosticStatus
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'support'))
-from detector_harness import DetectorDiagnostics, ScanStream, make_scan  # noqa: E402
+from detector_harness import DetectorDiagnostics, ScanStream, make_scan, run_test_node  # noqa: E402
 
 LISTEN = 4.0          # s of each phase
 MAX_SILENCE = 2.0     # s between two diagnostics (the updater's period is 1 s)
@@ -79,11 +78,5 @@ class DiagnosticsWithoutScans(unittest.TestCase):
         self.assertTrue(message.startswith('no scan for'), message)
 
 
-def main():
-    rospy.init_node('detector_diagnostics_without_scans')
-    rostest.rosrun('laser_moving_obstacles', 'detector_diagnostics_without_scans', DiagnosticsWithoutScans,
-                   sys.argv)
-
-
 if __name__ == '__main__':
-    main()
+    run_test_node('detector_diagnostics_without_scans', DiagnosticsWithoutScans)

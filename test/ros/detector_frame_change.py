@@ -20,12 +20,12 @@ import time
 import unittest
 
 import rospy
-import rostest
 from rosgraph_msgs.msg import Log
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'support'))
 from detector_harness import (FRONT_MOUNTING, REAR_MOUNTING, DetectorOutputs, LiveOutputChecks,  # noqa: E402
-                              ScanStream, TransformPublisher, make_scan, scanner_ranges, wait_for)
+                              ScanStream, TransformPublisher, make_scan, run_test_node, scanner_ranges,
+                              stamps_in_phase, wait_for_detector)
 
 ROBOT_SPEED = 0.15       # m/s along x
 ROBOT_START_X = -1.5     # m; 18 s later at x = 1.2, the rear scanner clear of the west wall
@@ -43,11 +43,7 @@ class DetectorFrameChange(unittest.TestCase, LiveOutputChecks):
         cls.scanner = SCANNERS[0]
         cls.mounting_of = {}   # stamp -> the mounting of the scanner that took the scan
         cls.stream = ScanStream(cls.scan_at, before_scan=[cls.publish_wheels])
-        if not cls.stream.wait_for_subscriber():
-            raise AssertionError('the detector never subscribed to scan')
-        if not wait_for(lambda: cls.wheels.publisher.get_num_connections() > 0):
-            raise AssertionError("the detector's TF listener never subscribed to /tf")
-        time.sleep(0.5)  # let our own subscriptions connect too
+        wait_for_detector(cls.stream, cls.wheels)
         cls.start = rospy.Time.now()
         cls.stretch_starts = []
         cls.stream.start()
@@ -75,9 +71,7 @@ class DetectorFrameChange(unittest.TestCase, LiveOutputChecks):
     def stamps_of(self, stretch):
         """The stamps of the scans published during a stretch on one frame (the first few scans of the
         next frame may fall in it: the frame is read when a scan is built)."""
-        begin = self.stretch_starts[stretch]
-        end = self.stretch_starts[stretch + 1] if stretch + 1 < len(SCANNERS) else None
-        return [stamp for stamp in self.stream.stamps() if stamp >= begin and (end is None or stamp < end)]
+        return stamps_in_phase(self.stream.stamps(), self.stretch_starts, stretch)
 
     def test_answers_every_stretch(self):
         for stretch, (frame, _) in enumerate(SCANNERS):
@@ -101,10 +95,5 @@ class DetectorFrameChange(unittest.TestCase, LiveOutputChecks):
         self.assertEqual(self.outputs.errors(), [])
 
 
-def main():
-    rospy.init_node('detector_frame_change')
-    rostest.rosrun('laser_moving_obstacles', 'detector_frame_change', DetectorFrameChange, sys.argv)
-
-
 if __name__ == '__main__':
-    main()
+    run_test_node('detector_frame_change', DetectorFrameChange)

@@ -38,13 +38,12 @@ import time
 import unittest
 
 import rospy
-import rostest
 from diagnostic_msgs.msg import DiagnosticStatus
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'support'))
 from detector_harness import (ROOM_WALLS, SCAN_PERIOD, DetectorDiagnostics, DetectorOutputs,  # noqa: E402
                               LiveOutputChecks, ScanStream, box_walls, make_scan, node_pid, resident_kb,
-                              scanner_ranges)
+                              run_test_node, scanner_ranges, wait_for_detector)
 
 LOAD_RATE = 10.0 / SCAN_PERIOD   # Hz, ten times the scanner's rate
 LOAD_DURATION = 45.0             # s of load (see the docstring for why not a minute)
@@ -107,9 +106,7 @@ class DetectorLoad(unittest.TestCase, LiveOutputChecks):
         cls.pid = node_pid(rospy.get_param('~process_node', '/laser_nodelet_manager'))
         cycle = scene_scans()
         cls.stream = ScanStream(lambda stamp, index: make_scan(stamp, ranges=list(cycle[index % CYCLE_SCANS])))
-        if not cls.stream.wait_for_subscriber():
-            raise AssertionError('the detector never subscribed to scan')
-        time.sleep(0.5)  # let our own subscriptions connect too
+        wait_for_detector(cls.stream)
         cls.memory = cls.load_and_sample_memory()
         cls.load_scans = len(cls.stream.published)
         cls.update_diagnostics()
@@ -205,10 +202,5 @@ class DetectorLoad(unittest.TestCase, LiveOutputChecks):
         self.assertEqual(self.outputs.errors(), [])
 
 
-def main():
-    rospy.init_node('detector_load')
-    rostest.rosrun('laser_moving_obstacles', 'detector_load', DetectorLoad, sys.argv)
-
-
 if __name__ == '__main__':
-    main()
+    run_test_node('detector_load', DetectorLoad)

@@ -17,14 +17,13 @@ import time
 import unittest
 
 import rospy
-import rostest
 from geometry_msgs.msg import PoseArray
 from sensor_msgs import point_cloud2
 from sensor_msgs.msg import PointCloud2
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'support'))
 from detector_harness import (ANGLE_INCREMENT, ANGLE_MIN, MOUNTING_X, ROOM_WALLS, DetectorOutputs,  # noqa: E402
-                              ScanStream, box_walls, make_scan, scanner_ranges)
+                              ScanStream, box_walls, make_scan, run_test_node, scanner_ranges)
 
 from laser_moving_obstacles.msg import MovingObstacle  # noqa: E402
 
@@ -145,10 +144,5 @@ class DetectorNavigationOutputs(unittest.TestCase):
         self.assertGreater(sum(1 for p in self.moving_people.by_stamp.values() if p.poses), 0)
 
 
-def main():
-    rospy.init_node('detector_navigation_outputs')
-    rostest.rosrun('laser_moving_obstacles', 'detector_navigation_outputs', DetectorNavigationOutputs, sys.argv)
-
-
 if __name__ == '__main__':
-    main()
+    run_test_node('detector_navigation_outputs', DetectorNavigationOutputs)

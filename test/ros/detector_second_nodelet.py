@@ -26,11 +26,10 @@ import unittest
 import rosgraph
 import roslib.packages
 import rospy
-import rostest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'support'))
 from detector_harness import (DetectorOutputs, LiveOutputChecks, ScanStream, make_scan, node_pid,  # noqa: E402
-                              wait_for)
+                              run_test_node, wait_for, wait_for_detector)
 
 ROBOT_SPEED = 0.15     # m/s along x
 ROBOT_START_X = -1.5   # m
@@ -61,9 +60,7 @@ class DetectorSecondNodelet(unittest.TestCase, LiveOutputChecks):
         cls.first = DetectorOutputs(FIRST)
         cls.second = DetectorOutputs(SECOND, namespace=SECOND_NAMESPACE)
         cls.stream = ScanStream(lambda stamp, _: make_scan(stamp, cls.true_x(stamp)))
-        if not cls.stream.wait_for_subscriber():
-            raise AssertionError('the detector never subscribed to scan')
-        time.sleep(0.5)  # let our own subscriptions connect too
+        wait_for_detector(cls.stream)
         cls.manager_pid = node_pid(MANAGER)
         cls.start = rospy.Time.now()
         cls.cycles = []
@@ -147,10 +144,5 @@ class DetectorSecondNodelet(unittest.TestCase, LiveOutputChecks):
         self.assertEqual(self.first.errors_of_node(MANAGER), [])
 
 
-def main():
-    rospy.init_node('detector_second_nodelet')
-    rostest.rosrun('laser_moving_obstacles', 'detector_second_nodelet', DetectorSecondNodelet, sys.argv)
-
-
 if __name__ == '__main__':
-    main()
+    run_test_node('detector_second_nodelet', DetectorSecondNodelet)

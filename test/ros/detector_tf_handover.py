@@ -20,12 +20,12 @@ import time
 import unittest
 
 import rospy
-import rostest
 from rosgraph_msgs.msg import Log
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'support'))
 from detector_harness import (DetectorDiagnostics, DetectorOutputs, LiveOutputChecks, ScanStream,  # noqa: E402
-                              TransformPublisher, TransformRecorder, make_scan, wait_for)
+                              TransformPublisher, TransformRecorder, make_scan, run_test_node, stamps_in_phase,
+                              wait_for_detector)
 
 ROBOT_SPEED = 0.15        # m/s along x
 ROBOT_START_X = -1.0      # m; 8 s later it is at x = 0.2
@@ -46,11 +46,7 @@ class DetectorTfHandover(unittest.TestCase, LiveOutputChecks):
         cls.wheels = TransformPublisher('odom', 'base_link')
         cls.stream = ScanStream(lambda stamp, _: make_scan(stamp, cls.true_x(stamp)),
                                 after_scan=[cls.publish_wheels])
-        if not cls.stream.wait_for_subscriber():
-            raise AssertionError('the detector never subscribed to scan')
-        if not wait_for(lambda: cls.wheels.publisher.get_num_connections() > 0):
-            raise AssertionError('the detector never subscribed to /tf')
-        time.sleep(0.5)  # let our own subscriptions connect too
+        wait_for_detector(cls.stream, cls.wheels)
         cls.start = rospy.Time.now()
         cls.phase_starts = []
         cls.stream.start()
@@ -72,9 +68,7 @@ class DetectorTfHandover(unittest.TestCase, LiveOutputChecks):
             threading.Timer(WHEELS_LATE, cls.wheels.publish, (stamp, cls.true_x(stamp))).start()
 
     def stamps_of(self, phase_index):
-        begin = self.phase_starts[phase_index]
-        end = self.phase_starts[phase_index + 1] if phase_index + 1 < len(PHASES) else None
-        return [stamp for stamp in self.stream.stamps() if stamp >= begin and (end is None or stamp < end)]
+        return stamps_in_phase(self.stream.stamps(), self.phase_starts, phase_index)
 
     def detector_transforms(self):
         return self.senders.stamps_from_others_than(rospy.get_name())
@@ -111,10 +105,5 @@ class DetectorTfHandover(unittest.TestCase, LiveOutputChecks):
         self.assertEqual(self.outputs.errors(), [])
 
 
-def main():
-    rospy.init_node('detector_tf_handover')
-    rostest.rosrun('laser_moving_obstacles', 'detector_tf_handover', DetectorTfHandover, sys.argv)
-
-
 if __name__ == '__main__':
-    main()
+    run_test_node('detector_tf_handover', DetectorTfHandover)

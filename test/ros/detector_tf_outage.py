@@ -24,12 +24,12 @@ import unittest
 
 import rosnode
 import rospy
-import rostest
 from rosgraph_msgs.msg import Log
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'support'))
 from detector_harness import (FRONT_MOUNTING, DetectorDiagnostics, DetectorOutputs, LiveOutputChecks,  # noqa: E402
-                              ScanStream, TransformPublisher, make_scan, node_pid, wait_for)
+                              ScanStream, TransformPublisher, make_scan, node_pid, run_test_node, stamps_in_phase,
+                              wait_for_detector)
 
 ROBOT_SPEED = 0.15        # m/s along x
 ROBOT_START_X = -1.5      # m; 20 s later it is at x = 1.5, clear of the pillar at x = 2
@@ -49,11 +49,7 @@ class DetectorTfOutage(unittest.TestCase, LiveOutputChecks):
         cls.wheels = TransformPublisher('odom', 'base_link')
         cls.stream = ScanStream(lambda stamp, _: make_scan(stamp, cls.true_x(stamp)),
                                 before_scan=[lambda stamp: cls.wheels.publish(stamp, cls.true_x(stamp))])
-        if not cls.stream.wait_for_subscriber():
-            raise AssertionError('the detector never subscribed to scan')
-        if not wait_for(lambda: cls.wheels.publisher.get_num_connections() > 0):
-            raise AssertionError("the detector's TF listener never subscribed to /tf")
-        time.sleep(0.5)  # let our own subscriptions connect too
+        wait_for_detector(cls.stream, cls.wheels)
         cls.mounting_pids = [node_pid(MOUNTING_NODE)]
         cls.start = rospy.Time.now()
         cls.phase_starts = cls.run_phases()
@@ -83,9 +79,7 @@ class DetectorTfOutage(unittest.TestCase, LiveOutputChecks):
 
     def stamps_of(self, phase_index):
         """The stamps of the scans published during a phase."""
-        begin = self.phase_starts[phase_index]
-        end = self.phase_starts[phase_index + 1] if phase_index + 1 < len(PHASES) else None
-        return [stamp for stamp in self.stream.stamps() if stamp >= begin and (end is None or stamp < end)]
+        return stamps_in_phase(self.stream.stamps(), self.phase_starts, phase_index)
 
     def test_answers_every_phase(self):
         for index, (name, _) in enumerate(PHASES):
@@ -111,10 +105,5 @@ class DetectorTfOutage(unittest.TestCase, LiveOutputChecks):
         self.assertEqual(self.outputs.errors(), [])
 
 
-def main():
-    rospy.init_node('detector_tf_outage')
-    rostest.rosrun('laser_moving_obstacles', 'detector_tf_outage', DetectorTfOutage, sys.argv)
-
-
 if __name__ == '__main__':
-    main()
+    run_test_node('detector_tf_outage', DetectorTfOutage)

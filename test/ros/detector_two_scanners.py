@@ -17,12 +17,11 @@ import time
 import unittest
 
 import rospy
-import rostest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'support'))
 from detector_harness import (FRONT_MOUNTING, REAR_MOUNTING, SCAN_PERIOD, DetectorDiagnostics,  # noqa: E402
                               DetectorOutputs, LiveOutputChecks, ScanStream, TransformRecorder, make_scan,
-                              planar_distance, scanner_ranges)
+                              planar_distance, run_test_node, scanner_ranges)
 
 ROBOT_SPEED = 0.15     # m/s along x
 ROBOT_START_X = -1.0   # m
@@ -96,10 +95,5 @@ class DetectorTwoScanners(unittest.TestCase, LiveOutputChecks):
         self.assertEqual(self.front.errors() + self.rear.errors(), [])
 
 
-def main():
-    rospy.init_node('detector_two_scanners')
-    rostest.rosrun('laser_moving_obstacles', 'detector_two_scanners', DetectorTwoScanners, sys.argv)
-
-
 if __name__ == '__main__':
-    main()
+    run_test_node('detector_two_scanners', DetectorTwoScanners)

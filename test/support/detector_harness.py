@@ -1,14 +1,15 @@
 """What the rostest nodes of test/ros share: scans of a synthetic room seen by a scanner on a robot
 that drives along x, a thread that publishes them live as a driver does, the detector's outputs
 recorded by stamp with their arrival times, a check that every float of a message is finite, the
-detector's process memory and diagnostics, and a TF publisher that can leave the graph and come
-back.
+detector's process memory and diagnostics, a TF publisher that can leave the graph and come
+back, and how a test node waits for the detector, splits its stream into phases and runs.
 
 The test nodes run through catkin's relays in devel/lib, which execute their source file: each
 puts its own folder's ../support on sys.path to import this module.
 """
 import collections
 import math
+import sys
 import threading
 import time
 import xmlrpc.client
@@ -16,9 +17,10 @@ import xmlrpc.client
 import numpy
 import rosgraph
 import rospy
+import rostest
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import TransformStamped
 from laser_moving_obstacles.msg import MovingObstacleArray
+from laser_moving_obstacles.ros_output import planar_transform
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import LaserScan
@@ -101,6 +103,29 @@ def wait_for(condition, timeout=20.0):
     while not condition() and time.monotonic() < deadline and not rospy.is_shutdown():
         time.sleep(0.05)
     return condition()
+
+
+def wait_for_detector(stream, wheels=None):
+    """Waits until the detector subscribed to the scans of `stream` (a ScanStream) and, given `wheels`
+    (a TransformPublisher), its TF listener to /tf; then half a second for the test's own subscriptions."""
+    if not stream.wait_for_subscriber():
+        raise AssertionError('the detector never subscribed to scan')
+    if wheels is not None and not wait_for(lambda: wheels.publisher.get_num_connections() > 0):
+        raise AssertionError("the detector's TF listener never subscribed to /tf")
+    time.sleep(0.5)
+
+
+def stamps_in_phase(stamps, phase_starts, index):
+    """Those of `stamps` in phase `index` of a test whose phases began at `phase_starts` (in order)."""
+    begin = phase_starts[index]
+    end = phase_starts[index + 1] if index + 1 < len(phase_starts) else None
+    return [stamp for stamp in stamps if stamp >= begin and (end is None or stamp < end)]
+
+
+def run_test_node(node_name, test_case):
+    """Runs `test_case` (a unittest.TestCase) as the rostest node `node_name` of this package."""
+    rospy.init_node(node_name)
+    rostest.rosrun('laser_moving_obstacles', node_name, test_case, sys.argv)
 
 
 def non_finite_fields(message, path='message'):
@@ -253,14 +278,7 @@ class TransformPublisher(object):
 
     def publish(self, stamp, x, y=0.0, yaw=0.0):
         """Publishes child_frame at (x, y, yaw) in parent_frame at `stamp`; nothing while it is away."""
-        transform = TransformStamped()
-        transform.header.stamp = stamp
-        transform.header.frame_id = self.parent_frame
-        transform.child_frame_id = self.child_frame
-        transform.transform.translation.x = x
-        transform.transform.translation.y = y
-        transform.transform.rotation.z = math.sin(yaw / 2.0)
-        transform.transform.rotation.w = math.cos(yaw / 2.0)
+        transform = planar_transform(stamp, self.parent_frame, self.child_frame, x, y, yaw)
         with self.lock:
             if self.publisher is not None:
                 self.publisher.publish(TFMessage([transform]))

@@ -3,6 +3,8 @@ import struct
 
 import rosbag
 
+from laser_moving_obstacles.ros_output import absolute_name
+
 from .errors import DatasetError
 
 
@@ -15,10 +17,6 @@ def parse_remappings(pairs):
         source, target = (absolute_name(name) for name in pair.split(':=', 1))
         remappings[source] = target
     return remappings
-
-
-def absolute_name(name):
-    return name if name.startswith('/') else '/' + name
 
 
 def open_bag(path):

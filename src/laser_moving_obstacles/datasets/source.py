@@ -3,6 +3,8 @@ import os
 from dataclasses import dataclass, field
 from typing import Callable, List
 
+from laser_moving_obstacles.ros_output import STATIC_TF_TOPIC
+
 from .bag_source import bag_messages
 from .carmen import read_carmen
 from .errors import DatasetError
@@ -23,7 +25,7 @@ class MessageSource:
     format: str
     messages: Callable
     skipped: List = field(default_factory=list)
-    latched_topics: tuple = ('/tf_static',)
+    latched_topics: tuple = (STATIC_TF_TOPIC,)
 
 
 def detect_format(path):

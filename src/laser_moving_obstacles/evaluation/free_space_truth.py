@@ -7,10 +7,10 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import ndimage
 
-from ..experiments.object_matching import sensor_to_world, world_to_sensor
 from .background_truth import most_frequent_return
 from .foreground_truth import foreground_truth
 from .person_clusters import ClusterParameters
+from .sensor_frame import sensor_to_world, world_to_sensor
 from .truth_tracks import TrackParameters
 
 

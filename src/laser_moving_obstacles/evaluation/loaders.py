@@ -6,6 +6,7 @@ import math
 import numpy as np
 
 from .objects import ScanObjects, pair_scans
+from .sensor_frame import world_to_sensor
 from .trajectory import Trajectory
 
 MOVING_STATE = 2
@@ -72,18 +73,14 @@ def read_object_csv(path):
 def sensor_frame_objects(array_message, truth=False):
     """A MovingObstacleArray as ScanObjects in the sensor frame (its ``sensor_pose``). For ground
     truth, ``observations`` is the number of beams hitting the object (0 = hidden)."""
-    pose = array_message.sensor_pose
-    yaw = yaw_of(pose.orientation)
-    cos_yaw, sin_yaw = math.cos(yaw), math.sin(yaw)
-    origin = np.array([pose.position.x, pose.position.y])
-    rotation_transposed = np.array([[cos_yaw, sin_yaw], [-sin_yaw, cos_yaw]])
+    sensor_pose = _sensor_pose(array_message)
     obstacles = array_message.obstacles
     positions = np.array([[o.position.x, o.position.y] for o in obstacles]).reshape(-1, 2)
     velocities = np.array([[o.velocity.x, o.velocity.y] for o in obstacles]).reshape(-1, 2)
     return ScanObjects(
         array_message.header.stamp.to_sec(), [o.id for o in obstacles],
-        (positions - origin) @ rotation_transposed.T, [o.state == MOVING_STATE for o in obstacles],
-        velocities=velocities @ rotation_transposed.T,
+        world_to_sensor(positions, sensor_pose), [o.state == MOVING_STATE for o in obstacles],
+        velocities=world_to_sensor(velocities, (0.0, 0.0, sensor_pose[2])),
         visible=[o.observations > 0 for o in obstacles] if truth else None,
         score=[o.displacement for o in obstacles],
         decided=[o.state != UNKNOWN_STATE for o in obstacles])
@@ -92,13 +89,15 @@ def sensor_frame_objects(array_message, truth=False):
 def outlines_in_sensor_frame(array_message):
     """(id, outline N x 2) of every obstacle in the sensor frame; of an obstacle seen in parts (a
     person), one per part, with the part's id: a person's outline joins its legs'."""
-    pose = array_message.sensor_pose
-    yaw = yaw_of(pose.orientation)
-    rotation_transposed = np.array([[math.cos(yaw), math.sin(yaw)], [-math.sin(yaw), math.cos(yaw)]])
-    origin = np.array([pose.position.x, pose.position.y])
+    sensor_pose = _sensor_pose(array_message)
     pieces = [piece for o in array_message.obstacles for piece in (getattr(o, 'parts', None) or [o])]
-    return [(piece.id, (np.array([[p.x, p.y] for p in piece.outline]).reshape(-1, 2) - origin) @ rotation_transposed.T)
-            for piece in pieces]
+    return [(piece.id, world_to_sensor([[p.x, p.y] for p in piece.outline], sensor_pose)) for piece in pieces]
+
+
+def _sensor_pose(array_message):
+    """(x, y, yaw) of a MovingObstacleArray's sensor_pose."""
+    pose = array_message.sensor_pose
+    return pose.position.x, pose.position.y, yaw_of(pose.orientation)
 
 
 def trajectory_from_messages(messages):

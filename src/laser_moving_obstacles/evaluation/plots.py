@@ -1,4 +1,5 @@
-"""Headless PNG plots of an evaluation (matplotlib, Agg backend)."""
+"""Headless PNG plots of an evaluation (matplotlib, Agg backend), and the pieces the other plots
+(ground truth, the results page) build on: saving, time panels, trajectories in the plane."""
 import matplotlib
 
 matplotlib.use('Agg')
@@ -6,25 +7,40 @@ import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first
 import numpy as np  # noqa: E402
 
 
-def _save(figure, path):
+def save_figure(figure, path, dpi=110):
+    """Writes the figure to the PNG at path and closes it; returns the path."""
     figure.tight_layout()
-    figure.savefig(str(path), dpi=110)
+    figure.savefig(str(path), dpi=dpi)
     plt.close(figure)
     return str(path)
+
+
+def label_time_panels(panels, ylabels):
+    """Stacked panels over a shared time axis: a y label each, a light grid, 'time (s)' under the last."""
+    for axes, ylabel in zip(panels, ylabels):
+        axes.set_ylabel(ylabel)
+        axes.grid(True, alpha=0.3)
+    panels[-1].set_xlabel('time (s)')
+
+
+def draw_trajectories(axes, reference, estimates, linewidth):
+    """The reference (thick, black) and the estimates ({label: Trajectory}) in the plane, to scale."""
+    axes.plot(reference.xy[:, 0], reference.xy[:, 1], 'k-', linewidth=2, label='ground truth')
+    for label, trajectory in estimates.items():
+        axes.plot(trajectory.xy[:, 0], trajectory.xy[:, 1], '-', linewidth=linewidth, label=label)
+    axes.set_xlabel('x (m)')
+    axes.set_ylabel('y (m)')
+    axes.set_aspect('equal', adjustable='datalim')
+    axes.grid(True, alpha=0.3)
 
 
 def plot_trajectories(path, reference, estimates):
     """Reference and aligned estimates ({label: Trajectory}) in the plane."""
     figure, axes = plt.subplots(figsize=(6.5, 6))
-    axes.plot(reference.xy[:, 0], reference.xy[:, 1], 'k-', linewidth=2, label='ground truth')
-    for label, trajectory in estimates.items():
-        axes.plot(trajectory.xy[:, 0], trajectory.xy[:, 1], '-', linewidth=1.2, label=label + ' (aligned)')
-    axes.set_xlabel('x (m)')
-    axes.set_ylabel('y (m)')
-    axes.set_aspect('equal', adjustable='datalim')
-    axes.grid(True, alpha=0.3)
+    draw_trajectories(axes, reference, {label + ' (aligned)': trajectory for label, trajectory in estimates.items()},
+                      linewidth=1.2)
     axes.legend()
-    return _save(figure, path)
+    return save_figure(figure, path)
 
 
 def plot_object_counts(path, detections):
@@ -33,13 +49,9 @@ def plot_object_counts(path, detections):
     times = [objects.stamp - start for objects in detections]
     figure, (top, bottom) = plt.subplots(2, 1, figsize=(8, 5), sharex=True)
     top.plot(times, [len(objects) for objects in detections], 'b-')
-    top.set_ylabel('objects')
     bottom.plot(times, [int(objects.moving.sum()) for objects in detections], 'r-')
-    bottom.set_ylabel('moving objects')
-    bottom.set_xlabel('time (s)')
-    for axes in (top, bottom):
-        axes.grid(True, alpha=0.3)
-    return _save(figure, path)
+    label_time_panels((top, bottom), ('objects', 'moving objects'))
+    return save_figure(figure, path)
 
 
 def plot_displacements(path, tracks, max_objects=40):
@@ -51,12 +63,8 @@ def plot_displacements(path, tracks, max_objects=40):
         offsets = positions - positions[0]
         x_axes.plot(times, offsets[:, 0], linewidth=0.9)
         y_axes.plot(times, offsets[:, 1], linewidth=0.9)
-    x_axes.set_ylabel('displacement x (m)')
-    y_axes.set_ylabel('displacement y (m)')
-    y_axes.set_xlabel('time (s)')
-    for axes in (x_axes, y_axes):
-        axes.grid(True, alpha=0.3)
-    return _save(figure, path)
+    label_time_panels((x_axes, y_axes), ('displacement x (m)', 'displacement y (m)'))
+    return save_figure(figure, path)
 
 
 def plot_precision_recall(path, curve, operating_point=None):
@@ -85,4 +93,4 @@ def plot_precision_recall(path, curve, operating_point=None):
     axes.grid(True, alpha=0.3)
     if axes.get_legend_handles_labels()[0]:
         axes.legend(loc='lower left', fontsize=8)
-    return _save(figure, path)
+    return save_figure(figure, path)

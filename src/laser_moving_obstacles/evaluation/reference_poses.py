@@ -2,8 +2,8 @@
 bag (geometry_msgs/PoseStamped or nav_msgs/Odometry) and the scanner's mounting on /tf_static."""
 import numpy as np
 
-from ..experiments.object_matching import sensor_to_world
 from .loaders import bag_topics, read_bag_topics, trajectory_from_messages, yaw_of
+from .sensor_frame import sensor_to_world
 from .trajectory import associate, Trajectory
 
 STATIC_TF_TOPIC = '/tf_static'

@@ -26,7 +26,8 @@ def write_json(path, metrics):
         stream.write('\n')
 
 
-def _number(value, digits=3):
+def number(value, digits=3):
+    """Text of a figure for a table: 'n/a' for None."""
     if value is None:
         return 'n/a'
     if isinstance(value, int):
@@ -41,12 +42,12 @@ def _odometry_lines(odometry):
     for label, result in odometry.items():
         ate, relative = result['absolute'], result.get('relative') or {}
         lines.append('| %s | %d | %s | %s | %s | %s | %s |' % (
-            label, ate['poses'], _number(ate['rmse_m']), _number(ate['max_m']),
-            _number(ate['heading_rmse_deg'], 2), _number(relative.get('translation_percent'), 2),
-            _number(relative.get('rotation_deg_per_m'), 2)))
+            label, ate['poses'], number(ate['rmse_m']), number(ate['max_m']),
+            number(ate['heading_rmse_deg'], 2), number(relative.get('translation_percent'), 2),
+            number(relative.get('rotation_deg_per_m'), 2)))
     segment = next((r['relative']['segment_length_m'] for r in odometry.values() if r.get('relative')), None)
     lines += ['', 'ATE after SE(2) alignment of the whole trajectory; drift over segments of %s m '
-              'travelled.' % _number(segment, 1), '']
+              'travelled.' % number(segment, 1), '']
     return lines
 
 
@@ -57,22 +58,22 @@ def _detection_lines(detection):
     for result in detection['precision_recall']:
         lines.append('| %.2f | %d | %d | %d | %s | %s | %s | %d | %s |' % (
             result['gate_m'], result['true_positives'], result['false_positives'], result['false_negatives'],
-            _number(result['precision']), _number(result['recall']), _number(result['f1']),
-            result['on_moving_objects'], _number(result['report_precision'])))
+            number(result['precision']), number(result['recall']), number(result['f1']),
+            result['on_moving_objects'], number(result['report_precision'])))
     mot, latency = detection['clear_mot'], detection['latency']
     static, velocity = detection['static_scenes'], detection['velocity']
     coverage = detection['coverage']
     lines += ['', '| statistic | value |', '|---|---|',
-              '| MOTA (gate %.2f m) | %s |' % (mot['gate_m'], _number(mot['mota'])),
-              '| MOTP (m) | %s |' % _number(mot['motp_m']),
+              '| MOTA (gate %.2f m) | %s |' % (mot['gate_m'], number(mot['mota'])),
+              '| MOTP (m) | %s |' % number(mot['motp_m']),
               '| id switches | %d |' % mot['id_switches'],
               '| motion onsets detected | %d of %d |' % (latency['detected_onsets'], latency['onsets']),
-              '| latency, mean (scans / s) | %s / %s |' % (_number(latency['mean_scans'], 1), _number(latency['mean_s'])),
-              '| latency, max (scans / s) | %s / %s |' % (_number(latency['max_scans']), _number(latency['max_s'])),
-              '| coverage, %.1f s after onset | %s (%d scans) |' % (coverage['settle_s'], _number(coverage['coverage']), coverage['scans']),
+              '| latency, mean (scans / s) | %s / %s |' % (number(latency['mean_scans'], 1), number(latency['mean_s'])),
+              '| latency, max (scans / s) | %s / %s |' % (number(latency['max_scans']), number(latency['max_s'])),
+              '| coverage, %.1f s after onset | %s (%d scans) |' % (coverage['settle_s'], number(coverage['coverage']), coverage['scans']),
               '| false MOVING per 1000 scans without motion, %.1f s after any | %s (%d scans) |'
-              % (static['settle_s'], _number(static['per_1000_scans'], 1), static['static_scans']),
-              '| velocity RMSE (m/s) | %s (%d matches) |' % (_number(velocity['rmse_m_per_s']), velocity['matches']),
+              % (static['settle_s'], number(static['per_1000_scans'], 1), static['static_scans']),
+              '| velocity RMSE (m/s) | %s (%d matches) |' % (number(velocity['rmse_m_per_s']), velocity['matches']),
               '']
     return lines
 
@@ -86,7 +87,7 @@ def _simplification_lines(simplification):
             row['id'], row['rmse_noise_mm'], row['rmse_filtered_mm'], row['rmse_simplified_mm'],
             row['beams'], row['vertices'], row['compression']))
     lines += ['', 'Overall compression 1:%s; filtered: median over %d beams.'
-              % (_number(simplification['compression'], 1), simplification['median_window']), '']
+              % (number(simplification['compression'], 1), simplification['median_window']), '']
     return lines
 
 

@@ -2,7 +2,8 @@
 the foreground over beams and time, and the truth tracks in the plane and over time."""
 import numpy as np
 
-from .plots import _save, plt
+from .plots import plt, save_figure
+from .sensor_frame import sensor_to_world
 
 MOVING_COLOUR, STILL_COLOUR = 'tab:red', 'tab:blue'
 
@@ -34,7 +35,7 @@ def plot_background(path, series, background, truth, scans=4):
         axis.set_aspect('equal', adjustable='datalim')
         axis.grid(True, alpha=0.3)
     axes[0][0].legend(fontsize=7, loc='lower left')
-    return _save(figure, path)
+    return save_figure(figure, path)
 
 
 def _background_points(series, background):
@@ -60,7 +61,7 @@ def plot_foreground(path, series, truth):
     figure.colorbar(image, ax=axis, label='range (m)')
     axis.set_xlabel('scan')
     axis.set_ylabel('beam')
-    return _save(figure, path)
+    return save_figure(figure, path)
 
 
 def plot_tracks_plane(path, truth):
@@ -82,7 +83,7 @@ def plot_tracks_plane(path, truth):
     axis.set_ylabel('y (m)')
     axis.set_aspect('equal', adjustable='datalim')
     axis.grid(True, alpha=0.3)
-    return _save(figure, path)
+    return save_figure(figure, path)
 
 
 def plot_tracks_time(path, truth):
@@ -100,13 +101,12 @@ def plot_tracks_time(path, truth):
         axis.set_ylabel(label)
         axis.grid(True, alpha=0.3)
     axes[-1].set_xlabel('time (s)')
-    return _save(figure, path)
+    return save_figure(figure, path)
 
 
 def plot_free_space_map(path, grid, series, poses, truth):
     """The map of a moving robot's recording: share of hits per cell (dark: seen through, yellow:
     structure), the sensor path (blue), the foreground returns (red) and the truth tracks (lines)."""
-    from ..experiments.object_matching import sensor_to_world
     observed = grid.hits + grid.passes
     share = np.where(observed > 0, grid.hits / np.maximum(observed, 1), np.nan)
     extent = [grid.origin[0], grid.origin[0] + grid.hits.shape[1] * grid.resolution,
@@ -126,4 +126,4 @@ def plot_free_space_map(path, grid, series, poses, truth):
     axis.set_xlabel('x (m)')
     axis.set_ylabel('y (m)')
     axis.set_aspect('equal')
-    return _save(figure, path)
+    return save_figure(figure, path)

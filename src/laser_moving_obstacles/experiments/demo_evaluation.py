@@ -3,9 +3,10 @@ through process_bag, evaluated against its ground truth; a short table and the r
 import os
 import sys
 
+from laser_moving_obstacles.evaluation.report import number
 from laser_moving_obstacles.tool_errors import ArgumentParser
 
-from .detection_summary import detection_summary, number
+from .detection_summary import detection_summary
 from .odometry_comparison import WHEEL_ODOMETRY_LABEL, read_truth_and_wheel_odometry, trajectory_errors
 from .pipeline_runs import evaluate_run, process, simulate
 from laser_moving_obstacles.package_files import default_params_file

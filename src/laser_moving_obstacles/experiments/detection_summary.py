@@ -20,12 +20,3 @@ def detection_summary(metrics):
             'false_moving_per_1000_static_scans': static['per_1000_scans'],
             'static_scans': static['static_scans'],
             'velocity_rmse_m_per_s': detection['velocity']['rmse_m_per_s']}
-
-
-def number(value, digits=3):
-    """Text of a figure for a table: 'n/a' for None."""
-    if value is None:
-        return 'n/a'
-    if isinstance(value, int):
-        return str(value)
-    return '%.*f' % (digits, value)

@@ -1,21 +1,13 @@
 """PNG figures of the results page: the paper's Figs. 25-33 equivalents, Table 2 against the
 paper, and the trajectories (matplotlib, Agg backend)."""
-import matplotlib
+import numpy as np
 
-matplotlib.use('Agg')
-import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
-import numpy as np  # noqa: E402
+from laser_moving_obstacles.evaluation.plots import draw_trajectories, label_time_panels, plt, save_figure
 
-from .run_series import step_displacements  # noqa: E402
+from .run_series import step_displacements
 
 MODE_STYLES = {'wheel_prior': 'b-', 'laser_only': 'r-'}
-
-
-def _save(figure, path):
-    figure.tight_layout()
-    figure.savefig(str(path), dpi=100)
-    plt.close(figure)
-    return str(path)
+DPI = 100  # resolution of the results page's PNGs (the evaluation report's are 110 dpi)
 
 
 def plot_counts_per_experiment(path, experiments, series, attribute, ylabel):
@@ -29,11 +21,9 @@ def plot_counts_per_experiment(path, experiments, series, attribute, ylabel):
                 panel.plot(run.times, getattr(run, attribute), MODE_STYLES.get(mode, 'k-'), linewidth=0.9,
                            label=mode.replace('_', ' '))
         panel.set_title('%s (paper %s)' % (experiment.title, experiment.paper_figures), fontsize=9)
-        panel.set_ylabel(ylabel)
-        panel.grid(True, alpha=0.3)
+    label_time_panels(panels, [ylabel] * len(panels))
     panels[0].legend(fontsize=8, loc='upper right')
-    panels[-1].set_xlabel('time (s)')
-    return _save(figure, path)
+    return save_figure(figure, path, DPI)
 
 
 def plot_step_displacements(path, tracks, title):
@@ -43,12 +33,8 @@ def plot_step_displacements(path, tracks, title):
         x_axes.plot(times, steps[:, 0], '.', markersize=1.5)
         y_axes.plot(times, steps[:, 1], '.', markersize=1.5)
     x_axes.set_title(title, fontsize=9)
-    x_axes.set_ylabel('step x (m)')
-    y_axes.set_ylabel('step y (m)')
-    y_axes.set_xlabel('time (s)')
-    for axes in (x_axes, y_axes):
-        axes.grid(True, alpha=0.3)
-    return _save(figure, path)
+    label_time_panels((x_axes, y_axes), ('step x (m)', 'step y (m)'))
+    return save_figure(figure, path, DPI)
 
 
 def plot_table2(path, comparison):
@@ -65,19 +51,13 @@ def plot_table2(path, comparison):
         panel.set_title('RMSE %s (mm)' % name, fontsize=9)
         panel.grid(True, axis='y', alpha=0.3)
     panels[0].legend(fontsize=8)
-    return _save(figure, path)
+    return save_figure(figure, path, DPI)
 
 
 def plot_trajectories(path, reference, aligned, title):
     """Ground truth and aligned estimates ({label: Trajectory}) in the plane."""
     figure, axes = plt.subplots(figsize=(6, 5))
-    axes.plot(reference.xy[:, 0], reference.xy[:, 1], 'k-', linewidth=2, label='ground truth')
-    for label, trajectory in aligned.items():
-        axes.plot(trajectory.xy[:, 0], trajectory.xy[:, 1], '-', linewidth=1.1, label=label)
+    draw_trajectories(axes, reference, aligned, linewidth=1.1)
     axes.set_title(title, fontsize=9)
-    axes.set_xlabel('x (m)')
-    axes.set_ylabel('y (m)')
-    axes.set_aspect('equal', adjustable='datalim')
-    axes.grid(True, alpha=0.3)
     axes.legend(fontsize=8)
-    return _save(figure, path)
+    return save_figure(figure, path, DPI)

@@ -1,7 +1,8 @@
 """docs/results.md: the tables and figures of the reproduction, and the command that regenerates it."""
 import datetime
 
-from .detection_summary import number
+from laser_moving_obstacles.evaluation.report import number
+
 from .table2 import PAPER_CIRCLE_COMPRESSION
 from .table2_explanation import explain_object, verdict
 

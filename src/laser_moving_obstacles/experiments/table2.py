@@ -5,9 +5,10 @@ object numbers 1-10."""
 import numpy as np
 
 from laser_moving_obstacles.evaluation.loaders import outlines_in_sensor_frame, read_bag_topics, yaw_of
+from laser_moving_obstacles.evaluation.sensor_frame import sensor_to_world
 from laser_moving_obstacles.evaluation.simplification import SimplificationTable
 
-from .object_matching import DEFAULT_MATCH_DISTANCE, sensor_to_world, true_object_of
+from .object_matching import DEFAULT_MATCH_DISTANCE, true_object_of
 
 # The paper's Table 2 (Dekan et al. 2018): object -> RMSE noise, filtered, simplified (mm).
 PAPER_TABLE2_MM = {

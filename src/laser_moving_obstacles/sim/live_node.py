@@ -1,10 +1,11 @@
 """Live mode: publishes the simulation on ROS topics with /clock, paced to a multiple of real time."""
 import time
 
-import numpy as np
 import rospy
 from rosgraph_msgs.msg import Clock
 from tf2_msgs.msg import TFMessage
+
+from laser_moving_obstacles.ros_output import STATIC_TF_TOPIC
 
 from .ros_messages import TOPIC_TYPES, MessageFactory, ros_time
 from .simulation import Simulator
@@ -27,7 +28,7 @@ class LiveSimulator:
         self.factory = MessageFactory(world.scanner, frames, time_origin)
         make_publisher = publisher_factory or self._rospy_publisher
         self.clock_publisher = make_publisher('/clock', Clock, False)
-        self.static_publisher = make_publisher('/tf_static', TFMessage, True)
+        self.static_publisher = make_publisher(STATIC_TF_TOPIC, TFMessage, True)
         self.publishers = {topic: make_publisher(topic, data_class, False)
                            for topic, data_class in TOPIC_TYPES.items()}
         self.sleep = sleep
@@ -44,7 +45,6 @@ class LiveSimulator:
         next_scan = 0
         sim_time = 0.0
         wall_start = self.monotonic()
-        mount = np.array([self.world.mount.x, self.world.mount.y, self.world.mount.yaw])
         while not self.is_shutdown():
             if self.duration is not None and sim_time > self.duration:
                 break
@@ -56,7 +56,7 @@ class LiveSimulator:
             while (next_scan + 1) * scan_time <= sim_time + 1e-9:
                 frame = self.simulator.step(next_scan * scan_time)
                 if next_scan == 0:
-                    self.static_publisher.publish(self.factory.static_transforms(frame, mount))
+                    self.static_publisher.publish(self.factory.static_transforms(frame, self.world.mount))
                 for topic, message in self.factory.messages(frame):
                     self.publishers[topic].publish(message)
                 next_scan += 1

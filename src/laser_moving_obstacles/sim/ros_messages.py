@@ -1,14 +1,15 @@
 """ROS messages of a simulated scan: LaserScan (noisy and ideal), wheel odometry (TF and
 nav_msgs/Odometry), ground-truth pose and ground-truth obstacles."""
 from dataclasses import dataclass
-import math
 
 import rospy
-from geometry_msgs.msg import Point, Pose, Quaternion, TransformStamped, Vector3
+from geometry_msgs.msg import Point, Vector3
 from laser_moving_obstacles.msg import MovingObstacle, MovingObstacleArray
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import LaserScan
 from tf2_msgs.msg import TFMessage
+
+from laser_moving_obstacles.ros_output import planar_pose, planar_transform
 
 from .stamps import split_time
 
@@ -37,34 +38,6 @@ def ros_time(seconds):
     return rospy.Time(*split_time(seconds))
 
 
-def quaternion(yaw):
-    """geometry_msgs/Quaternion of a rotation about z."""
-    return Quaternion(0.0, 0.0, math.sin(0.5 * yaw), math.cos(0.5 * yaw))
-
-
-def pose_message(pose):
-    """geometry_msgs/Pose of a planar pose (x, y, yaw)."""
-    return Pose(Point(float(pose[0]), float(pose[1]), 0.0), quaternion(float(pose[2])))
-
-
-def transform(stamp, parent, child, pose):
-    """geometry_msgs/TransformStamped of the planar pose of child in parent."""
-    message = TransformStamped()
-    message.header.stamp = stamp
-    message.header.frame_id = parent
-    message.child_frame_id = child
-    message.transform.translation = Vector3(float(pose[0]), float(pose[1]), 0.0)
-    message.transform.rotation = quaternion(float(pose[2]))
-    return message
-
-
-def _set_pose(pose_field, pose):
-    pose_field.position.x = float(pose[0])
-    pose_field.position.y = float(pose[1])
-    pose_field.orientation.z = math.sin(0.5 * float(pose[2]))
-    pose_field.orientation.w = math.cos(0.5 * float(pose[2]))
-
-
 def _odometry(parent, child):
     message = Odometry()
     message.header.frame_id = parent
@@ -75,7 +48,7 @@ def _odometry(parent, child):
 def _update_odometry(message, stamp, pose, velocity):
     """Sets stamp, planar pose and velocity (forward m/s, turn rad/s in the child frame)."""
     message.header.stamp = stamp
-    _set_pose(message.pose.pose, pose)
+    message.pose.pose = planar_pose(*pose)
     message.twist.twist.linear.x = float(velocity[0])
     message.twist.twist.angular.z = float(velocity[1])
     return message
@@ -95,7 +68,7 @@ class MessageFactory:
         self._ideal_scan = self._empty_scan()
         self._odom = _odometry(f.odom, f.base)
         self._true_pose = _odometry(f.world, f.base)
-        self._tf = TFMessage([transform(rospy.Time(), f.odom, f.base, (0.0, 0.0, 0.0))])
+        self._tf = TFMessage()
 
     def stamp(self, frame):
         return ros_time(self.time_origin + frame.stamp)
@@ -114,15 +87,16 @@ class MessageFactory:
         return message
 
     def static_transforms(self, frame, mount):
-        """tf2_msgs/TFMessage with base -> laser at the nominal mounting (x, y, yaw)."""
-        return TFMessage([transform(self.stamp(frame), self.frames.base, self.frames.laser, mount)])
+        """tf2_msgs/TFMessage with base -> laser at the nominal mounting (a SensorMount)."""
+        return TFMessage([planar_transform(self.stamp(frame), self.frames.base, self.frames.laser,
+                                           mount.x, mount.y, mount.yaw)])
 
     def ground_truth_obstacles(self, stamp, frame):
         truth = frame.objects
         message = MovingObstacleArray()
         message.header.stamp = stamp
         message.header.frame_id = self.frames.world
-        message.sensor_pose = pose_message(frame.sensor_pose)
+        message.sensor_pose = planar_pose(*frame.sensor_pose)
         obstacles = []
         for k in range(len(truth.ids)):
             obstacle = MovingObstacle()
@@ -145,11 +119,7 @@ class MessageFactory:
         """[(topic, message)] of one frame, in publishing order (ground_truth/obstacles left out
         if not with_ground_truth_obstacles)."""
         stamp = self.stamp(frame)
-        odom_to_base = self._tf.transforms[0]
-        odom_to_base.header.stamp = stamp
-        odom_to_base.transform.translation.x = float(frame.odom_pose[0])
-        odom_to_base.transform.translation.y = float(frame.odom_pose[1])
-        odom_to_base.transform.rotation = quaternion(float(frame.odom_pose[2]))
+        self._tf.transforms = [planar_transform(stamp, self.frames.odom, self.frames.base, *frame.odom_pose)]
         messages = [
             ('/tf', self._tf),
             (ODOM_TOPIC, _update_odometry(self._odom, stamp, frame.odom_pose, frame.odom_velocity)),

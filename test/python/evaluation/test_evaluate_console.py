@@ -23,7 +23,7 @@ def test_the_console_shows_three_decimals():
 
 def test_the_curve_has_a_legend_and_the_operating_point(tmp_path, monkeypatch):
     figures = []
-    monkeypatch.setattr(plots, '_save', lambda figure, path: figures.append(figure) or str(path))
+    monkeypatch.setattr(plots, 'save_figure', lambda figure, path, dpi=None: figures.append(figure) or str(path))
     curve = [{'recall': 0.95 - 0.1 * k, 'precision': 0.4 + 0.1 * k, 'threshold_m': 0.02 * (k + 1)} for k in range(6)]
     plots.plot_precision_recall(tmp_path / 'pr.png', curve, {'precision': 0.956, 'recall': 0.796})
     axes = figures[0].axes[0]

@@ -10,7 +10,7 @@ import pytest
 from laser_moving_obstacles.evaluation.free_space_truth import moving_robot_truth
 from laser_moving_obstacles.evaluation.laser_scans import read_scans
 from laser_moving_obstacles.evaluation.reference_poses import scan_poses
-from laser_moving_obstacles.experiments.object_matching import sensor_to_world
+from laser_moving_obstacles.evaluation.sensor_frame import sensor_to_world
 from synthetic_scans import LEG_RADIUS, scan_ranges, series, walking_person
 
 REPO = pathlib.Path(__file__).resolve().parents[3]

@@ -8,9 +8,10 @@ import pytest
 
 from laser_moving_obstacles.evaluation.detection import evaluate_detection
 from laser_moving_obstacles.evaluation.objects import ScanObjects
-from laser_moving_obstacles.experiments.detection_summary import detection_summary, number
-from laser_moving_obstacles.experiments.object_matching import (distance_to_circles, distance_to_segments,
-                                                                sensor_to_world, true_object_of, world_to_sensor)
+from laser_moving_obstacles.evaluation.report import number
+from laser_moving_obstacles.evaluation.sensor_frame import sensor_to_world, world_to_sensor
+from laser_moving_obstacles.experiments.detection_summary import detection_summary
+from laser_moving_obstacles.experiments.object_matching import distance_to_circles, distance_to_segments, true_object_of
 from laser_moving_obstacles.experiments.pipeline_runs import ProcessBagError, find_process_bag, parse_speed_line
 from laser_moving_obstacles.experiments.run_series import step_displacements
 from laser_moving_obstacles.experiments.table2 import PAPER_TABLE2_MM, circle_chord_rmse, compare_with_paper
