@@ -102,7 +102,7 @@ bool GroupTracker::sharesMember(const GroupTrack& track, const ObjectGroup& grou
 void GroupTracker::associate(double stamp, const std::vector<TrackedObject>& objects) {
   // Each previous group (or one lost within the memory), moved on by its velocity, continues in
   // the nearest current group; not in one whose members all stood still, unless it shared one or
-  // stood still itself (docs/detection.md, "A still group does not take over a walking person's track").
+  // stood still itself (docs/decisions/0025).
   candidates_.clear();
   const double gate_squared = params_.association_distance * params_.association_distance;
   for (std::uint32_t g = 0; g < groups_.size(); ++g) {
