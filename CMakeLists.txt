@@ -34,7 +34,8 @@ find_package(nanoflann QUIET)
 
 catkin_python_setup()
 
-add_message_files(FILES MovingObstacle.msg MovingObstacleArray.msg MovingObstaclePart.msg)
+add_message_files(FILES GroundTruthObject.msg GroundTruthObjectArray.msg MovingObstacle.msg MovingObstacleArray.msg
+  MovingObstaclePart.msg)
 generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 generate_dynamic_reconfigure_options(cfg/Detector.cfg)
 

@@ -1,22 +1,12 @@
 """What the simulator and the dataset tools write for ROS, built one way for both: planar poses as
 quaternions, poses and transforms, absolute topic names, and bags (static TF as a latched
 connection, so ``rosbag play`` latches it too)."""
-import collections
 import math
 
 import rosbag
 from geometry_msgs.msg import Point, Pose, Quaternion, TransformStamped, Vector3
 
 STATIC_TF_TOPIC = '/tf_static'
-
-# A message already serialized, in the form rosbag writes with raw=True.
-SerializedMessage = collections.namedtuple('SerializedMessage', 'datatype data md5sum position message_class')
-
-
-def serialized_message(message_class, data):
-    """A SerializedMessage of ``data``, the bytes of a ``message_class`` message."""
-    return SerializedMessage(message_class._type, data, message_class._md5sum, None, message_class)
-
 
 def absolute_name(name):
     """A topic name with its leading slash."""
@@ -53,16 +43,12 @@ def latched_header(topic, message):
 
 def write_messages(path, messages, latched_topics=(STATIC_TF_TOPIC,), compression=rosbag.Compression.NONE):
     """Writes (topic, message, stamp) of ``messages`` to a new bag at ``path``, each message written
-    before the next is asked for (a producer may reuse them); a SerializedMessage goes in as its
-    bytes, never latched. Topics in ``latched_topics`` are latched connections. Returns the number
-    of messages per topic."""
+    before the next is asked for (a producer may reuse them). Topics in ``latched_topics`` are
+    latched connections. Returns the number of messages per topic."""
     counts = {}
     with rosbag.Bag(str(path), 'w', compression=compression) as bag:
         for topic, message, stamp in messages:
-            if isinstance(message, SerializedMessage):
-                bag.write(topic, message, stamp, raw=True)
-            else:
-                header = latched_header(topic, message) if topic in latched_topics else None
-                bag.write(topic, message, stamp, connection_header=header)
+            header = latched_header(topic, message) if topic in latched_topics else None
+            bag.write(topic, message, stamp, connection_header=header)
             counts[topic] = counts.get(topic, 0) + 1
     return counts

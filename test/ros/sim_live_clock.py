@@ -10,7 +10,7 @@ import unittest
 import rospy
 import rostest
 import tf2_ros
-from laser_moving_obstacles.msg import MovingObstacleArray
+from laser_moving_obstacles.msg import GroundTruthObjectArray
 from laser_moving_obstacles.sim.world_file import load_world
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
@@ -44,7 +44,7 @@ class LiveSimulatorTest(unittest.TestCase):
         cls.world = load_world(rospy.get_param('~world'))
         cls.clock = Recorder('/clock', Clock)
         cls.scan = Recorder('scan', LaserScan)
-        cls.truth = Recorder('ground_truth/obstacles', MovingObstacleArray)
+        cls.truth = Recorder('ground_truth/obstacles', GroundTruthObjectArray)
         cls.odom = Recorder('odom', Odometry)
         cls.tf_buffer = tf2_ros.Buffer()
         cls.tf_listener = tf2_ros.TransformListener(cls.tf_buffer)
@@ -80,7 +80,7 @@ class LiveSimulatorTest(unittest.TestCase):
         matched = sum(1 for _, m in truth if m.header.stamp in scan_stamps)
         self.assertGreater(matched, 0.9 * len(truth))
         self.assertGreater(sum(1 for _, m in odom if m.header.stamp in scan_stamps), 0.9 * len(odom))
-        ids = {o.id for o in truth[-1][1].obstacles}
+        ids = {o.id for o in truth[-1][1].objects}
         self.assertLessEqual({o.id for o in self.world.static_objects}, ids)
 
     def test_tf_chain_from_odom_to_laser(self):

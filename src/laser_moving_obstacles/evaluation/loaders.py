@@ -71,19 +71,33 @@ def read_object_csv(path):
 
 
 def sensor_frame_objects(array_message, truth=False):
-    """A MovingObstacleArray as ScanObjects in the sensor frame (its ``sensor_pose``). For ground
-    truth, ``observations`` is the number of beams hitting the object (0 = hidden)."""
-    sensor_pose = _sensor_pose(array_message)
+    """A detector's MovingObstacleArray, or the simulator's GroundTruthObjectArray, as ScanObjects
+    in the sensor frame (its ``sensor_pose``). Bags of older simulators carry the ground truth as a
+    MovingObstacleArray (``truth``): there ``observations`` is the number of beams hitting it."""
+    if hasattr(array_message, 'objects'):
+        return _ground_truth_objects(array_message)
     obstacles = array_message.obstacles
-    positions = np.array([[o.position.x, o.position.y] for o in obstacles]).reshape(-1, 2)
-    velocities = np.array([[o.velocity.x, o.velocity.y] for o in obstacles]).reshape(-1, 2)
+    return _scan_objects(array_message, obstacles, [o.state == MOVING_STATE for o in obstacles],
+                         visible=[o.observations > 0 for o in obstacles] if truth else None,
+                         decided=[o.state != UNKNOWN_STATE for o in obstacles])
+
+
+def _ground_truth_objects(array_message):
+    objects = array_message.objects
+    return _scan_objects(array_message, objects, [o.moving for o in objects],
+                         visible=[o.beams > 0 for o in objects], decided=None)
+
+
+def _scan_objects(array_message, objects, moving, visible, decided):
+    """ScanObjects of the positions, velocities and displacements of objects (of the array), in
+    the array's sensor frame."""
+    sensor_pose = _sensor_pose(array_message)
+    positions = np.array([[o.position.x, o.position.y] for o in objects]).reshape(-1, 2)
+    velocities = np.array([[o.velocity.x, o.velocity.y] for o in objects]).reshape(-1, 2)
     return ScanObjects(
-        array_message.header.stamp.to_sec(), [o.id for o in obstacles],
-        world_to_sensor(positions, sensor_pose), [o.state == MOVING_STATE for o in obstacles],
-        velocities=world_to_sensor(velocities, (0.0, 0.0, sensor_pose[2])),
-        visible=[o.observations > 0 for o in obstacles] if truth else None,
-        score=[o.displacement for o in obstacles],
-        decided=[o.state != UNKNOWN_STATE for o in obstacles])
+        array_message.header.stamp.to_sec(), [o.id for o in objects], world_to_sensor(positions, sensor_pose),
+        moving, velocities=world_to_sensor(velocities, (0.0, 0.0, sensor_pose[2])), visible=visible,
+        score=[o.displacement for o in objects], decided=decided)
 
 
 def outlines_in_sensor_frame(array_message):

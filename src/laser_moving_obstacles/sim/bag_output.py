@@ -1,10 +1,9 @@
 """Offline generation: runs a Simulator and writes its topics to a bag as fast as it can."""
 import time
 
-from laser_moving_obstacles.ros_output import STATIC_TF_TOPIC, absolute_name, serialized_message, write_messages
+from laser_moving_obstacles.ros_output import STATIC_TF_TOPIC, absolute_name, write_messages
 
-from .ground_truth_serialization import GroundTruthSerializer
-from .ros_messages import GROUND_TRUTH_OBSTACLES_TOPIC, FrameNames, MessageFactory
+from .ros_messages import FrameNames, MessageFactory
 from .simulation import Simulator
 
 
@@ -22,17 +21,12 @@ def write_bag(world, path, duration, seed=0, frames=None, time_origin=1.0, batch
 
 
 def _simulated_messages(world, simulator, times, frames, time_origin, batch_size):
-    """(topic, message, stamp) of the scans at ``times``, in the order they are written; the
-    ground-truth obstacles come serialized (faster than building their messages)."""
-    factory = MessageFactory(world.scanner, frames, time_origin)
-    truth_serializer = GroundTruthSerializer(world.static_objects, frames.world, time_origin)
-    truth_topic = absolute_name(GROUND_TRUTH_OBSTACLES_TOPIC)
+    """(topic, message, stamp) of the scans at ``times``, in the order they are written."""
+    factory = MessageFactory(world.scanner, frames, time_origin, len(world.static_objects))
     for first in range(0, len(times), batch_size):
         for frame in simulator.step_batch(times[first:first + batch_size]):
             stamp = factory.stamp(frame)
             if first == 0 and frame.stamp == times[0]:
                 yield STATIC_TF_TOPIC, factory.static_transforms(frame, world.mount), stamp
-            for topic, message in factory.messages(frame, with_ground_truth_obstacles=False):
+            for topic, message in factory.messages(frame):
                 yield absolute_name(topic), message, stamp
-            truth = serialized_message(truth_serializer.message_type, truth_serializer.serialize(frame))
-            yield truth_topic, truth, stamp

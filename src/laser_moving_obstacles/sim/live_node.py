@@ -25,7 +25,7 @@ class LiveSimulator:
         self.clock_step = clock_step
         self.duration = duration
         self.simulator = Simulator(world, seed)
-        self.factory = MessageFactory(world.scanner, frames, time_origin)
+        self.factory = MessageFactory(world.scanner, frames, time_origin, len(world.static_objects))
         make_publisher = publisher_factory or self._rospy_publisher
         self.clock_publisher = make_publisher('/clock', Clock, False)
         self.static_publisher = make_publisher(STATIC_TF_TOPIC, TFMessage, True)

@@ -2,16 +2,15 @@
 nav_msgs/Odometry), ground-truth pose and ground-truth obstacles."""
 from dataclasses import dataclass
 
-import rospy
-from geometry_msgs.msg import Point, Vector3
-from laser_moving_obstacles.msg import MovingObstacle, MovingObstacleArray
+from laser_moving_obstacles.msg import GroundTruthObjectArray
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import LaserScan
 from tf2_msgs.msg import TFMessage
 
 from laser_moving_obstacles.ros_output import planar_pose, planar_transform
 
-from .stamps import split_time
+from .ground_truth_messages import GroundTruthMessages
+from .stamps import ros_time
 
 # topic names (relative, remappable)
 SCAN_TOPIC = 'scan'
@@ -20,7 +19,7 @@ ODOM_TOPIC = 'odom'
 GROUND_TRUTH_POSE_TOPIC = 'ground_truth/pose'
 GROUND_TRUTH_OBSTACLES_TOPIC = 'ground_truth/obstacles'
 TOPIC_TYPES = {'/tf': TFMessage, ODOM_TOPIC: Odometry, GROUND_TRUTH_POSE_TOPIC: Odometry,
-               GROUND_TRUTH_OBSTACLES_TOPIC: MovingObstacleArray, SCAN_TOPIC: LaserScan,
+               GROUND_TRUTH_OBSTACLES_TOPIC: GroundTruthObjectArray, SCAN_TOPIC: LaserScan,
                IDEAL_SCAN_TOPIC: LaserScan}
 
 
@@ -31,11 +30,6 @@ class FrameNames:
     odom: str = 'odom'
     base: str = 'base_link'
     laser: str = 'laser'
-
-
-def ros_time(seconds):
-    """rospy.Time of seconds, rounded to the nanosecond."""
-    return rospy.Time(*split_time(seconds))
 
 
 def _odometry(parent, child):
@@ -56,10 +50,11 @@ def _update_odometry(message, stamp, pose, velocity):
 
 class MessageFactory:
     """Builds the messages of each SimFrame; stamps are time_origin + scenario time. The scan,
-    odometry and TF messages are reused from call to call: publish or serialise them before
-    asking for the next frame's."""
+    odometry, TF and ground-truth messages are reused from call to call: publish or serialise them
+    before asking for the next frame's. The first `static_count` objects of every frame are the
+    world's static objects (their ground truth is built once)."""
 
-    def __init__(self, scanner, frames=None, time_origin=1.0):
+    def __init__(self, scanner, frames=None, time_origin=1.0, static_count=0):
         self.scanner = scanner
         self.frames = frames or FrameNames()
         self.time_origin = time_origin
@@ -69,6 +64,7 @@ class MessageFactory:
         self._odom = _odometry(f.odom, f.base)
         self._true_pose = _odometry(f.world, f.base)
         self._tf = TFMessage()
+        self._ground_truth = GroundTruthMessages(f.world, time_origin, static_count)
 
     def stamp(self, frame):
         return ros_time(self.time_origin + frame.stamp)
@@ -92,32 +88,11 @@ class MessageFactory:
                                            mount.x, mount.y, mount.yaw)])
 
     def ground_truth_obstacles(self, stamp, frame):
-        truth = frame.objects
-        message = MovingObstacleArray()
-        message.header.stamp = stamp
-        message.header.frame_id = self.frames.world
-        message.sensor_pose = planar_pose(*frame.sensor_pose)
-        obstacles = []
-        for k in range(len(truth.ids)):
-            obstacle = MovingObstacle()
-            obstacle.id = int(truth.ids[k])
-            obstacle.state = MovingObstacle.MOVING if truth.moving[k] else MovingObstacle.STATIC
-            obstacle.reason = MovingObstacle.REASON_DISPLACEMENT  # the state of its own motion
-            obstacle.confidence = 1.0
-            obstacle.position = Point(float(truth.positions[k, 0]), float(truth.positions[k, 1]), 0.0)
-            obstacle.velocity = Vector3(float(truth.velocities[k, 0]), float(truth.velocities[k, 1]), 0.0)
-            obstacle.velocity_covariance = [0.0] * 4
-            obstacle.outline = [Point(float(x), float(y), 0.0) for x, y in truth.outlines[k]]
-            obstacle.observations = int(truth.beams[k])
-            obstacle.displacement = float(truth.displacements[k])
-            obstacle.first_seen = ros_time(self.time_origin + float(truth.first_seen[k]))
-            obstacles.append(obstacle)
-        message.obstacles = obstacles
-        return message
+        """The frame's GroundTruthObjectArray (reused: see GroundTruthMessages)."""
+        return self._ground_truth.message(stamp, frame)
 
-    def messages(self, frame, with_ground_truth_obstacles=True):
-        """[(topic, message)] of one frame, in publishing order (ground_truth/obstacles left out
-        if not with_ground_truth_obstacles)."""
+    def messages(self, frame):
+        """[(topic, message)] of one frame, in publishing order."""
         stamp = self.stamp(frame)
         self._tf.transforms = [planar_transform(stamp, self.frames.odom, self.frames.base, *frame.odom_pose)]
         messages = [
@@ -125,8 +100,7 @@ class MessageFactory:
             (ODOM_TOPIC, _update_odometry(self._odom, stamp, frame.odom_pose, frame.odom_velocity)),
             (GROUND_TRUTH_POSE_TOPIC, _update_odometry(self._true_pose, stamp, frame.robot_pose,
                                                        frame.robot_velocity))]
-        if with_ground_truth_obstacles:
-            messages.append((GROUND_TRUTH_OBSTACLES_TOPIC, self.ground_truth_obstacles(stamp, frame)))
+        messages.append((GROUND_TRUTH_OBSTACLES_TOPIC, self.ground_truth_obstacles(stamp, frame)))
         for topic, message, ranges in ((SCAN_TOPIC, self._scan, frame.ranges),
                                        (IDEAL_SCAN_TOPIC, self._ideal_scan, frame.ideal_ranges)):
             message.header.stamp = stamp

@@ -2,6 +2,8 @@
 turns 1.175 s into 1.174999999 s)."""
 import math
 
+import rospy
+
 
 def split_time(seconds):
     """(secs, nsecs) of a time in seconds."""
@@ -10,3 +12,8 @@ def split_time(seconds):
     if nsecs >= 1000000000:
         secs, nsecs = secs + 1, nsecs - 1000000000
     return secs, nsecs
+
+
+def ros_time(seconds):
+    """rospy.Time of seconds, rounded to the nanosecond."""
+    return rospy.Time(*split_time(seconds))

@@ -11,7 +11,6 @@ rosbag = pytest.importorskip('rosbag', reason='rosbag not importable: source dev
 pytest.importorskip('laser_moving_obstacles.msg', reason='messages not generated: source devel/setup.bash')
 
 from laser_moving_obstacles.sim.bag_output import write_bag  # noqa: E402
-from laser_moving_obstacles.sim.ground_truth_serialization import GroundTruthSerializer  # noqa: E402
 from laser_moving_obstacles.sim.ros_messages import MessageFactory  # noqa: E402
 from laser_moving_obstacles.sim.simulation import Simulator  # noqa: E402
 from laser_moving_obstacles.sim.world_file import load_world  # noqa: E402
@@ -90,15 +89,18 @@ def test_scan_ideal_is_the_scan_without_noise(world, tmp_path):
     assert np.std(difference[np.abs(difference) < 0.1]) > 0.005    # there is noise
 
 
-def test_ground_truth_serialisation_equals_the_generated_message(world):
+def test_ground_truth_built_once_for_static_objects_equals_the_one_built_afresh(world):
     simulator = Simulator(world, seed=3)
-    factory = MessageFactory(world.scanner, time_origin=1.0)
-    serializer = GroundTruthSerializer(world.static_objects, 'world', 1.0)
+    reusing = MessageFactory(world.scanner, time_origin=1.0, static_count=len(world.static_objects))
+    afresh = MessageFactory(world.scanner, time_origin=1.0)
     for t in simulator.scan_times(6.0)[::20]:
         frame = simulator.step(t)
-        buffer = BytesIO()
-        factory.ground_truth_obstacles(factory.stamp(frame), frame).serialize(buffer)
-        assert serializer.serialize(frame) == buffer.getvalue()
+        serialized = []
+        for factory in (reusing, afresh):
+            buffer = BytesIO()
+            factory.ground_truth_obstacles(factory.stamp(frame), frame).serialize(buffer)
+            serialized.append(buffer.getvalue())
+        assert serialized[0] == serialized[1]
 
 
 def test_ground_truth_obstacles_in_the_bag(world, tmp_path):
@@ -111,18 +113,19 @@ def test_ground_truth_obstacles_in_the_bag(world, tmp_path):
     static_ids = {o.id for o in world.static_objects}
     states = []
     for array, pose in zip(arrays, poses):
-        by_id = {o.id: o for o in array.obstacles}
+        by_id = {o.id: o for o in array.objects}
         assert static_ids <= set(by_id)
-        assert all(by_id[i].state == by_id[i].STATIC for i in static_ids)
-        states.append(by_id[person_id].state)
+        assert not any(by_id[i].moving for i in static_ids)
+        assert by_id[person_id].kind == world.moving_objects[0].kind
+        states.append(by_id[person_id].moving)
         # sensor_pose: the true base pose composed with the mounting (0.15 m ahead), jitter aside
         yaw = 2 * math.atan2(pose.pose.pose.orientation.z, pose.pose.pose.orientation.w)
         expected = (pose.pose.pose.position.x + 0.15 * math.cos(yaw), pose.pose.pose.position.y + 0.15 * math.sin(yaw))
         assert math.hypot(array.sensor_pose.position.x - expected[0],
                           array.sensor_pose.position.y - expected[1]) < 0.02
     # the person stands until 3 s, then walks
-    assert states[0] == arrays[0].obstacles[0].STATIC and states[-1] == arrays[0].obstacles[0].MOVING
-    assert sum(o.observations for o in arrays[-1].obstacles) > 500
+    assert not states[0] and states[-1]
+    assert sum(o.beams for o in arrays[-1].objects) > 500
 
 
 def test_command_line_writes_every_shipped_world(tmp_path, capsys):
