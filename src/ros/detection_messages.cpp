@@ -32,21 +32,25 @@ geometry_msgs::Quaternion yawQuaternion(double yaw) {
   return q;
 }
 
+/// Sets a message's position (a Point or a Vector3, z left at 0) and orientation to a planar pose.
+template <typename Position>
+void setPlanarPose(const Pose2& pose, Position& position, geometry_msgs::Quaternion& orientation) {
+  position.x = pose.x;
+  position.y = pose.y;
+  orientation = yawQuaternion(pose.yaw);
+}
+
 }  // namespace
 
 geometry_msgs::Pose toPoseMessage(const Pose2& pose) {
   geometry_msgs::Pose message;
-  message.position.x = pose.x;
-  message.position.y = pose.y;
-  message.orientation = yawQuaternion(pose.yaw);
+  setPlanarPose(pose, message.position, message.orientation);
   return message;
 }
 
 geometry_msgs::Transform toTransformMessage(const Pose2& pose) {
   geometry_msgs::Transform message;
-  message.translation.x = pose.x;
-  message.translation.y = pose.y;
-  message.rotation = yawQuaternion(pose.yaw);
+  setPlanarPose(pose, message.translation, message.rotation);
   return message;
 }
 

@@ -9,11 +9,7 @@
 namespace laser_moving_obstacles {
 namespace {
 
-using testing_support::makeFeatures;
-using testing_support::realObject;
-using testing_support::translated;
-using testing_support::WorldObject;
-using testing_support::WorldPoint;
+using namespace testing_support;
 
 constexpr double kTolerance = 1e-6;  // m; the features hold float coordinates
 
@@ -88,31 +84,42 @@ TEST(Displacement, ApparentPointWithoutALineGivesNothing) {
   EXPECT_FALSE(pairDisplacement(end(0.0, 0.0, true), end(0.1, 0.0)).has_value());
 }
 
+/// Two hand-made scans, the objects `before` seen from `sensor_before` and `after` seen from
+/// sensor_before * `motion`, and the matching and displacement estimation between them.
 struct Scene {
+  Scene(const std::vector<WorldObject>& before, const std::vector<WorldObject>& after,
+        const Pose2& sensor_before = Pose2(), const Pose2& sensor_motion = Pose2())
+      : previous(makeFeatures(before, sensor_before)),
+        current(makeFeatures(after, sensor_before * sensor_motion)),
+        motion(sensor_motion) {}
+
+  /// The previous scan's significant points paired with the current scan's (gate 0.5 m).
+  const std::vector<SignificantPointPair>& match() {
+    return matcher.match(previous.significant_points, motion, current.significant_points, 0.5, PointRoles::Same);
+  }
+  /// The displacement of each current object by `pairs` (of the last match()), given MotionSupport's flags.
+  const std::vector<ObjectDisplacement>& estimate(const std::vector<SignificantPointPair>& pairs,
+                                                  const std::vector<std::uint8_t>* previous_support = nullptr,
+                                                  const std::vector<std::uint8_t>* current_support = nullptr) {
+    return estimator.estimate(previous.significant_points, matcher.movedPrevious(), current, pairs,
+                              previous_support, current_support);
+  }
+  /// The displacement of each current object, the scans matched again.
+  const std::vector<ObjectDisplacement>& estimate() { return estimate(match()); }
+
   ScanFeatures previous, current;
   Pose2 motion;
+  SignificantPointMatcher matcher;
+  DisplacementEstimator estimator;
 };
-
-const std::vector<ObjectDisplacement>& estimate(const Scene& scene, SignificantPointMatcher& matcher,
-                                                DisplacementEstimator& estimator, double gate = 0.5) {
-  const auto& pairs = matcher.match(scene.previous.significant_points, scene.motion,
-                                    scene.current.significant_points, gate, PointRoles::Same);
-  return estimator.estimate(scene.previous.significant_points, matcher.movedPrevious(), scene.current,
-                            pairs);
-}
 
 TEST(ObjectDisplacementTest, MovedAndUnmovedObjectsWhileTheRobotMoves) {  // eq. 15
   const WorldObject box = realObject({{2.0, 1.0}, {2.5, 1.0}, {2.5, 1.6}});
   const WorldObject pillar = realObject({{-1.0, 3.0}, {-0.6, 3.1}});
   const Pose2 before(1.0, -2.0, 0.3), motion(0.12, 0.03, -0.05);
   const Eigen::Vector2d box_motion(0.15, -0.08);  // fixed frame
-  Scene scene;
-  scene.previous = makeFeatures({box, pillar}, before);
-  scene.current = makeFeatures({translated(box, box_motion), pillar}, before * motion);
-  scene.motion = motion;
-  SignificantPointMatcher matcher;
-  DisplacementEstimator estimator;
-  const auto& displacements = estimate(scene, matcher, estimator);
+  Scene scene({box, pillar}, {translated(box, box_motion), pillar}, before, motion);
+  const auto& displacements = scene.estimate();
   ASSERT_EQ(displacements.size(), 2u);
   const Eigen::Vector2d expected = (before * motion).inverse().rotate(box_motion);  // current frame
   EXPECT_EQ(displacements[0].pairs, 3u);
@@ -129,12 +136,8 @@ TEST(ObjectDisplacementTest, RobustDisplacementIgnoresAPointWanderingAlongTheOut
   // A round pillar: its two outline points stay, the point between them slides 8 cm along the arc.
   const WorldObject before = realObject({{2.0, 0.0}, {1.9, 0.2}, {2.0, 0.4}});
   const WorldObject after = realObject({{2.0, 0.0}, {1.93, 0.28}, {2.0, 0.4}});
-  Scene scene;
-  scene.previous = makeFeatures({before});
-  scene.current = makeFeatures({after});
-  SignificantPointMatcher matcher;
-  DisplacementEstimator estimator;
-  const auto& d = estimate(scene, matcher, estimator);
+  Scene scene({before}, {after});
+  const auto& d = scene.estimate();
   EXPECT_NEAR(d[0].mean.x(), 0.03 / 3.0, kTolerance);  // eq. 15 feels it
   EXPECT_NEAR(d[0].mean.y(), 0.08 / 3.0, kTolerance);
   EXPECT_NEAR(d[0].robust.norm(), 0.0, kTolerance);   // the median does not
@@ -146,12 +149,8 @@ TEST(ObjectDisplacementTest, OcclusionShadowOnAWallIsNotADisplacement) {
   // beams, to the corner), not the line to the far end of the other leg.
   const WorldObject before = {{{1.0, 2.0}, true}, {{3.0, 2.0}, false}, {{3.0, 4.0}, false}};
   const WorldObject after = {{{1.4, 2.0}, true}, {{3.0, 2.0}, false}, {{3.0, 4.0}, false}};
-  Scene scene;
-  scene.previous = makeFeatures({before});
-  scene.current = makeFeatures({after});
-  SignificantPointMatcher matcher;
-  DisplacementEstimator estimator;
-  const auto& displacements = estimate(scene, matcher, estimator);
+  Scene scene({before}, {after});
+  const auto& displacements = scene.estimate();
   ASSERT_EQ(displacements.size(), 1u);
   EXPECT_EQ(displacements[0].pairs, 3u);
   EXPECT_EQ(displacements[0].real_pairs, 2u);
@@ -162,7 +161,7 @@ TEST(ObjectDisplacementTest, OcclusionShadowOnAWallIsNotADisplacement) {
   const WorldObject mirror_after = {{{3.0, 4.0}, false}, {{3.0, 2.0}, false}, {{1.3, 2.0}, true}};
   scene.previous = makeFeatures({mirror_before});
   scene.current = makeFeatures({mirror_after});
-  EXPECT_NEAR(estimate(scene, matcher, estimator)[0].mean.norm(), 0.0, kTolerance);
+  EXPECT_NEAR(scene.estimate()[0].mean.norm(), 0.0, kTolerance);
 }
 
 TEST(ObjectDisplacementTest, RealPointsOfAMovingObjectKeepTheirFullDisplacement) {
@@ -170,12 +169,8 @@ TEST(ObjectDisplacementTest, RealPointsOfAMovingObjectKeepTheirFullDisplacement)
   // only by its component across its leg; real_mean is eq. 15 over the real pairs alone.
   const WorldObject before = {{{1.0, 2.0}, true}, {{3.0, 2.0}, false}, {{3.0, 4.0}, false}};
   const Eigen::Vector2d step(0.1, 0.1);
-  Scene scene;
-  scene.previous = makeFeatures({before});
-  scene.current = makeFeatures({translated(before, step)});
-  SignificantPointMatcher matcher;
-  DisplacementEstimator estimator;
-  const auto& d = estimate(scene, matcher, estimator);
+  Scene scene({before}, {translated(before, step)});
+  const auto& d = scene.estimate();
   EXPECT_NEAR(d[0].real_mean.x(), 0.1, kTolerance);
   EXPECT_NEAR(d[0].real_mean.y(), 0.1, kTolerance);
   EXPECT_NEAR(d[0].mean.x(), (0.1 + 0.1 + 0.0) / 3.0, kTolerance);  // apparent pair: (0, 0.1)
@@ -187,23 +182,15 @@ TEST(ObjectDisplacementTest, RealPointsOfAMovingObjectKeepTheirFullDisplacement)
 
 TEST(ObjectDisplacementTest, ApparentPairsCountAsSupportedOnlyWhereMotionSupportSaysSo) {
   const WorldObject before = {{{1.0, 2.0}, true}, {{3.0, 2.0}, false}, {{3.0, 4.0}, false}};
-  Scene scene;
-  scene.previous = makeFeatures({before});
-  scene.current = makeFeatures({translated(before, Eigen::Vector2d(0.1, 0.1))});
-  SignificantPointMatcher matcher;
-  DisplacementEstimator estimator;
-  const auto& pairs = matcher.match(scene.previous.significant_points, scene.motion,
-                                    scene.current.significant_points, 0.5, PointRoles::Same);
+  Scene scene({before}, {translated(before, Eigen::Vector2d(0.1, 0.1))});
+  const auto& pairs = scene.match();
   const std::vector<std::uint8_t> all(3, 1), real_only = {0, 1, 1}, wrong_size(2, 1);
   // The apparent end supports motion in both scans: all three pairs count.
-  EXPECT_EQ(estimator.estimate(scene.previous.significant_points, matcher.movedPrevious(), scene.current, pairs,
-                               &all, &all)[0].supported_pairs, 3u);
+  EXPECT_EQ(scene.estimate(pairs, &all, &all)[0].supported_pairs, 3u);
   // In one scan only: that pair does not.
-  EXPECT_EQ(estimator.estimate(scene.previous.significant_points, matcher.movedPrevious(), scene.current, pairs,
-                               &all, &real_only)[0].supported_pairs, 2u);
+  EXPECT_EQ(scene.estimate(pairs, &all, &real_only)[0].supported_pairs, 2u);
   // Flags of another scan's size are ignored: the real pairs.
-  const auto& d = estimator.estimate(scene.previous.significant_points, matcher.movedPrevious(), scene.current,
-                                     pairs, &wrong_size, &all);
+  const auto& d = scene.estimate(pairs, &wrong_size, &all);
   EXPECT_EQ(d[0].supported_pairs, 2u);
   // Support changes no displacement.
   EXPECT_NEAR(d[0].robust.x(), 0.1, kTolerance);

@@ -11,11 +11,7 @@
 namespace laser_moving_obstacles {
 namespace {
 
-using testing_support::makeFeatures;
-using testing_support::realObject;
-using testing_support::translated;
-using testing_support::WorldObject;
-using testing_support::WorldPoint;
+using namespace testing_support;
 
 /// Matching, displacement and tracking over hand-made scans, the odometry known.
 class TrackingRun {

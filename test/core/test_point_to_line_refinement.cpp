@@ -10,10 +10,7 @@
 namespace laser_moving_obstacles {
 namespace {
 
-using testing_support::furnishedRoom;
-using testing_support::longCorridor;
-using testing_support::scanPointsFrom;
-using testing_support::SyntheticScanner;
+using namespace testing_support;
 
 constexpr double kDegree = M_PI / 180.0;
 

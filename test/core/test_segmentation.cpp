@@ -27,10 +27,13 @@ std::set<std::size_t> objectsCovering(const ScanFeatures& features, std::uint32_
   return objects;
 }
 
+/// A scan of a wall (its first and last beams, and gap_start, the beam straight ahead) and the
+/// perception that makes features of it.
 struct WallScene {
   SyntheticScanner scanner;
   std::vector<float> ranges;
   std::uint32_t first, last, gap_start;
+  ScanPerception perception;
   WallScene(double noise, unsigned seed) {
     scanner.noise_sigma = noise;
     scanner.seed = seed;
@@ -41,6 +44,8 @@ struct WallScene {
     gap_start = scanner.beamAt(0.0);
   }
   ScanView view() const { return ScanView(ranges, scanner.geometry); }
+  /// The features of the scan as `ranges` now are.
+  const ScanFeatures& perceive() { return perception.process(view()); }
 };
 
 }  // namespace
@@ -49,8 +54,7 @@ TEST(Segmentation, WallBrokenByTwoInvalidBeamsIsOneSegment) {
   WallScene scene(0.0, 1);
   scene.ranges[scene.gap_start] = kNaN;
   scene.ranges[scene.gap_start + 1] = std::numeric_limits<float>::infinity();
-  ScanPerception perception;
-  const ScanFeatures& features = perception.process(scene.view());
+  const ScanFeatures& features = scene.perceive();
   ASSERT_EQ(features.objects.size(), 1u);
   EXPECT_EQ(features.objects[0].merged_gaps, 1u);
   EXPECT_EQ(objectsCovering(features, scene.first, scene.last).size(), 1u);
@@ -62,8 +66,7 @@ TEST(Segmentation, WallBrokenByTwoInvalidBeamsIsOneSegment) {
 TEST(Segmentation, WallBrokenByFiveBeamGapIsTwoSegments) {
   WallScene scene(0.0, 1);
   for (int i = 0; i < 5; ++i) scene.ranges[scene.gap_start + i] = kNaN;
-  ScanPerception perception;
-  const ScanFeatures& features = perception.process(scene.view());
+  const ScanFeatures& features = scene.perceive();
   EXPECT_EQ(features.objects.size(), 2u);
   EXPECT_EQ(objectsCovering(features, scene.first, scene.last).size(), 2u);
 }
@@ -73,8 +76,7 @@ TEST(Segmentation, WallBehindASmallNearObjectStaysOneSegmentWithTheObjectApart) 
     WallScene scene(0.010, seed);
     // Three beams hit a thin post 1 m ahead of the wall.
     for (int i = 0; i < 3; ++i) scene.ranges[scene.gap_start + i] = 1.0f + 0.001f * i;
-    ScanPerception perception;
-    const ScanFeatures& features = perception.process(scene.view());
+    const ScanFeatures& features = scene.perceive();
     ASSERT_EQ(features.objects.size(), 2u) << "seed " << seed;
     const auto wall = objectsCovering(features, scene.first, scene.gap_start - 1);
     ASSERT_EQ(wall.size(), 1u);
@@ -139,8 +141,7 @@ TEST(Segmentation, BreakpointThresholdGrowsWithRangeAndAngle) {
 // answer must be extent()'s, for a large object (left early) as for one at the limit.
 TEST(ScanFeaturesExtent, ExtentWithinAgreesWithTheExtentAtEveryLimit) {
   WallScene wall(0.01, 3);
-  ScanPerception perception;
-  const ScanFeatures& features = perception.process(wall.view());
+  const ScanFeatures& features = wall.perceive();
   const std::set<std::size_t> covering = objectsCovering(features, wall.first, wall.last);
   ASSERT_EQ(covering.size(), 1u);
   const ScanObject& object = features.objects[*covering.begin()];
@@ -188,8 +189,7 @@ TEST(Segmentation, SameObjectsWithAndWithoutStoredStatuses) {
   WallScene scene(0.01, 5);
   scene.ranges[scene.gap_start] = kNaN;
   scene.ranges[scene.first + 10] = std::numeric_limits<float>::infinity();
-  ScanPerception perception;
-  const ScanFeatures& stored = perception.process(scene.view());
+  const ScanFeatures& stored = scene.perceive();
   ScanFeatures without = stored;
   without.beam_status.clear();
   ScanSegmenter segmenter;

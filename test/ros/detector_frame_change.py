@@ -19,48 +19,39 @@ import sys
 import time
 import unittest
 
-import rospy
 from rosgraph_msgs.msg import Log
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'support'))
-from detector_harness import (FRONT_MOUNTING, REAR_MOUNTING, DetectorOutputs, LiveOutputChecks,  # noqa: E402
-                              ScanStream, TransformPublisher, make_scan, run_test_node, scanner_ranges,
-                              stamps_in_phase, wait_for_detector)
+from detector_harness import (FRONT_MOUNTING, REAR_MOUNTING, LiveDrive, ScanStream, make_scan,  # noqa: E402
+                              run_test_node, scanner_ranges, wait_for_detector)
 
-ROBOT_SPEED = 0.15       # m/s along x
-ROBOT_START_X = -1.5     # m; 18 s later at x = 1.2, the rear scanner clear of the west wall
 WHEEL_SCALE = 1.20       # the wheel odometry's travel over the robot's
 STRETCH = 3.0            # s on one frame before the next change
 SCANNERS = (('laser', FRONT_MOUNTING), ('laser_rear', REAR_MOUNTING)) * 3   # in turn: five changes
 
 
-class DetectorFrameChange(unittest.TestCase, LiveOutputChecks):
+class DetectorFrameChange(unittest.TestCase, LiveDrive):
+
+    ROBOT_SPEED = 0.15       # m/s along x
+    ROBOT_START_X = -1.5     # m; 18 s later at x = 1.2, the rear scanner clear of the west wall
 
     @classmethod
     def setUpClass(cls):
-        cls.outputs = DetectorOutputs(rospy.get_param('~detector_name', '/moving_obstacle_detector'))
-        cls.wheels = TransformPublisher('odom', 'base_link')
+        cls.watch_detector()
         cls.scanner = SCANNERS[0]
         cls.mounting_of = {}   # stamp -> the mounting of the scanner that took the scan
         cls.stream = ScanStream(cls.scan_at, before_scan=[cls.publish_wheels])
         wait_for_detector(cls.stream, cls.wheels)
-        cls.start = rospy.Time.now()
-        cls.stretch_starts = []
-        cls.stream.start()
-        for scanner in SCANNERS:
-            cls.stretch_starts.append(rospy.Time.now())
-            cls.scanner = scanner
-            time.sleep(STRETCH)
-        cls.stream.stop()
+        cls.drive_through([(scanner, STRETCH) for scanner in SCANNERS])   # a phase a stretch
         time.sleep(0.5)  # the answers to the last scans
 
     @classmethod
-    def true_x(cls, stamp):
-        return ROBOT_START_X + ROBOT_SPEED * (stamp - cls.start).to_sec()
+    def begin_phase(cls, scanner):
+        cls.scanner = scanner
 
     @classmethod
     def publish_wheels(cls, stamp):
-        cls.wheels.publish(stamp, ROBOT_START_X + WHEEL_SCALE * (cls.true_x(stamp) - ROBOT_START_X))
+        cls.wheels.publish(stamp, cls.ROBOT_START_X + WHEEL_SCALE * (cls.true_x(stamp) - cls.ROBOT_START_X))
 
     @classmethod
     def scan_at(cls, stamp, _):
@@ -68,12 +59,9 @@ class DetectorFrameChange(unittest.TestCase, LiveOutputChecks):
         cls.mounting_of[stamp] = mounting
         return make_scan(stamp, frame_id=frame, ranges=scanner_ranges(cls.true_x(stamp), mounting))
 
-    def stamps_of(self, stretch):
-        """The stamps of the scans published during a stretch on one frame (the first few scans of the
-        next frame may fall in it: the frame is read when a scan is built)."""
-        return stamps_in_phase(self.stream.stamps(), self.stretch_starts, stretch)
-
     def test_answers_every_stretch(self):
+        # The scans published during a stretch on one frame (the first few scans of the next frame may
+        # fall in it: the frame is read when a scan is built).
         for stretch, (frame, _) in enumerate(SCANNERS):
             self.assert_answered(self.outputs, self.stamps_of(stretch), 'stretch %d on %s' % (stretch, frame))
 
@@ -81,9 +69,7 @@ class DetectorFrameChange(unittest.TestCase, LiveOutputChecks):
         self.assert_outputs_finite(self.outputs)
 
     def test_laser_odom_continuous_and_on_the_robot(self):
-        odometry = self.outputs.odometry_by_stamp()
-        self.assert_odometry_continuous(odometry, ROBOT_SPEED)
-        self.assert_odometry_follows(odometry, self.true_x)
+        self.assert_odometry_on_the_robot(self.outputs.odometry_by_stamp())
 
     def test_sensor_pose_is_the_scans_mounting(self):
         self.assert_sensor_mounted(self.outputs, self.stream.stamps(), self.mounting_of.get)

@@ -23,52 +23,39 @@ import rospy
 from rosgraph_msgs.msg import Log
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'support'))
-from detector_harness import (DetectorDiagnostics, DetectorOutputs, LiveOutputChecks, ScanStream,  # noqa: E402
-                              TransformPublisher, TransformRecorder, make_scan, run_test_node, stamps_in_phase,
+from detector_harness import (LiveDrive, ScanStream, TransformRecorder, make_scan, run_test_node,  # noqa: E402
                               wait_for_detector)
 
-ROBOT_SPEED = 0.15        # m/s along x
-ROBOT_START_X = -1.0      # m; 8 s later it is at x = 0.2
 PHASES = (('no wheel odometry', 3.0), ('wheel odometry started', 5.0))
 HANDOVER_TIME = 1.0       # s after the wheel odometry starts, the detector no longer publishes TF
 WHEELS_LATE = 0.03        # s from a scan to its wheel odometry (the detector waits up to tf_wait, 0.1 s)
 
 
-class DetectorTfHandover(unittest.TestCase, LiveOutputChecks):
+class DetectorTfHandover(unittest.TestCase, LiveDrive):
+
+    ROBOT_SPEED = 0.15        # m/s along x
+    ROBOT_START_X = -1.0      # m; 8 s later it is at x = 0.2
 
     @classmethod
     def setUpClass(cls):
-        detector_name = rospy.get_param('~detector_name', '/moving_obstacle_detector')
-        cls.outputs = DetectorOutputs(detector_name)
-        cls.diagnostics = DetectorDiagnostics(detector_name)
         cls.senders = TransformRecorder()
         cls.wheels_on = False
-        cls.wheels = TransformPublisher('odom', 'base_link')
+        cls.watch_detector(diagnostics=True)
         cls.stream = ScanStream(lambda stamp, _: make_scan(stamp, cls.true_x(stamp)),
                                 after_scan=[cls.publish_wheels])
         wait_for_detector(cls.stream, cls.wheels)
-        cls.start = rospy.Time.now()
-        cls.phase_starts = []
-        cls.stream.start()
-        for name, seconds in PHASES:
-            cls.phase_starts.append(rospy.Time.now())
-            cls.wheels_on = name == 'wheel odometry started'
-            time.sleep(seconds)
-        cls.stream.stop()
+        cls.drive_through(PHASES)
         time.sleep(1.5)  # the answers to the last scans, and a diagnostics update
 
     @classmethod
-    def true_x(cls, stamp):
-        return ROBOT_START_X + ROBOT_SPEED * (stamp - cls.start).to_sec()
+    def begin_phase(cls, name):
+        cls.wheels_on = name == 'wheel odometry started'
 
     @classmethod
     def publish_wheels(cls, stamp):
         """The wheel odometry of the scan at `stamp`, WHEELS_LATE after the scan."""
         if cls.wheels_on:
             threading.Timer(WHEELS_LATE, cls.wheels.publish, (stamp, cls.true_x(stamp))).start()
-
-    def stamps_of(self, phase_index):
-        return stamps_in_phase(self.stream.stamps(), self.phase_starts, phase_index)
 
     def detector_transforms(self):
         return self.senders.stamps_from_others_than(rospy.get_name())
@@ -97,8 +84,7 @@ class DetectorTfHandover(unittest.TestCase, LiveOutputChecks):
     def test_laser_odom_on_the_wheels_after_the_handover(self):
         settled = self.phase_starts[1] + rospy.Duration(HANDOVER_TIME)
         odometry = [message for message in self.outputs.odometry_by_stamp() if message.header.stamp > settled]
-        self.assert_odometry_continuous(odometry, ROBOT_SPEED)
-        self.assert_odometry_follows(odometry, self.true_x, tolerance=0.05)
+        self.assert_odometry_on_the_robot(odometry, tolerance=0.05)
 
     def test_outputs_finite_and_no_error(self):
         self.assert_outputs_finite(self.outputs)

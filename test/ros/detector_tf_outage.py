@@ -23,63 +23,42 @@ import time
 import unittest
 
 import rosnode
-import rospy
 from rosgraph_msgs.msg import Log
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), '..', 'support'))
-from detector_harness import (FRONT_MOUNTING, DetectorDiagnostics, DetectorOutputs, LiveOutputChecks,  # noqa: E402
-                              ScanStream, TransformPublisher, make_scan, node_pid, run_test_node, stamps_in_phase,
-                              wait_for_detector)
+from detector_harness import (FRONT_MOUNTING, LiveDrive, ScanStream, make_scan, node_pid,  # noqa: E402
+                              run_test_node, wait_for_detector)
 
-ROBOT_SPEED = 0.15        # m/s along x
-ROBOT_START_X = -1.5      # m; 20 s later it is at x = 1.5, clear of the pillar at x = 2
 MOUNTING_NODE = '/laser_mounting'
 # (phase, seconds); the next phase starts when the time is up.
 PHASES = (('both publishers', 4.0), ('wheel odometry away', 6.0), ('wheel odometry back', 4.0),
           ('mounting publisher restarting', 6.0))
 
 
-class DetectorTfOutage(unittest.TestCase, LiveOutputChecks):
+class DetectorTfOutage(unittest.TestCase, LiveDrive):
+
+    ROBOT_SPEED = 0.15        # m/s along x
+    ROBOT_START_X = -1.5      # m; 20 s later it is at x = 1.5, clear of the pillar at x = 2
 
     @classmethod
     def setUpClass(cls):
-        detector_name = rospy.get_param('~detector_name', '/moving_obstacle_detector')
-        cls.outputs = DetectorOutputs(detector_name)
-        cls.diagnostics = DetectorDiagnostics(detector_name)
-        cls.wheels = TransformPublisher('odom', 'base_link')
+        cls.watch_detector(diagnostics=True)
         cls.stream = ScanStream(lambda stamp, _: make_scan(stamp, cls.true_x(stamp)),
                                 before_scan=[lambda stamp: cls.wheels.publish(stamp, cls.true_x(stamp))])
         wait_for_detector(cls.stream, cls.wheels)
         cls.mounting_pids = [node_pid(MOUNTING_NODE)]
-        cls.start = rospy.Time.now()
-        cls.phase_starts = cls.run_phases()
+        cls.drive_through(PHASES)
         time.sleep(0.5)  # the answers to the last scans
         cls.mounting_pids.append(node_pid(MOUNTING_NODE))
 
     @classmethod
-    def true_x(cls, stamp):
-        return ROBOT_START_X + ROBOT_SPEED * (stamp - cls.start).to_sec()
-
-    @classmethod
-    def run_phases(cls):
-        """Streams through PHASES; returns the stamp at which each began."""
-        starts = []
-        cls.stream.start()
-        for name, seconds in PHASES:
-            starts.append(rospy.Time.now())
-            if name == 'wheel odometry away':
-                cls.wheels.leave()
-            elif name == 'wheel odometry back':
-                cls.wheels.come_back()
-            elif name == 'mounting publisher restarting':
-                rosnode.kill_nodes([MOUNTING_NODE])
-            time.sleep(seconds)
-        cls.stream.stop()
-        return starts
-
-    def stamps_of(self, phase_index):
-        """The stamps of the scans published during a phase."""
-        return stamps_in_phase(self.stream.stamps(), self.phase_starts, phase_index)
+    def begin_phase(cls, name):
+        if name == 'wheel odometry away':
+            cls.wheels.leave()
+        elif name == 'wheel odometry back':
+            cls.wheels.come_back()
+        elif name == 'mounting publisher restarting':
+            rosnode.kill_nodes([MOUNTING_NODE])
 
     def test_answers_every_phase(self):
         for index, (name, _) in enumerate(PHASES):
@@ -89,9 +68,7 @@ class DetectorTfOutage(unittest.TestCase, LiveOutputChecks):
         self.assert_outputs_finite(self.outputs)
 
     def test_laser_odom_continuous_and_on_the_robot(self):
-        odometry = self.outputs.odometry_by_stamp()
-        self.assert_odometry_continuous(odometry, ROBOT_SPEED)
-        self.assert_odometry_follows(odometry, self.true_x)
+        self.assert_odometry_on_the_robot(self.outputs.odometry_by_stamp())
 
     def test_scanner_stays_mounted(self):
         self.assert_sensor_mounted(self.outputs, self.stream.stamps(), lambda _: FRONT_MOUNTING)

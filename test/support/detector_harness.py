@@ -2,7 +2,8 @@
 that drives along x, a thread that publishes them live as a driver does, the detector's outputs
 recorded by stamp with their arrival times, a check that every float of a message is finite, the
 detector's process memory and diagnostics, a TF publisher that can leave the graph and come
-back, and how a test node waits for the detector, splits its stream into phases and runs.
+back, and how a test node waits for the detector, drives its robot through phases of the stream and
+runs.
 
 The test nodes run through catkin's relays in devel/lib, which execute their source file: each
 puts its own folder's ../support on sys.path to import this module.
@@ -407,6 +408,55 @@ class LiveOutputChecks(object):
             self.assertAlmostEqual(sensor.position.y - base.y, 0.0, delta=0.01, msg=what)
             heading_error = yaw_of(sensor.orientation) - mounting.yaw
             self.assertAlmostEqual(math.remainder(heading_error, 2.0 * math.pi), 0.0, delta=0.02, msg=what)
+
+
+class LiveDrive(LiveOutputChecks):
+    """A unittest.TestCase mixin for a test node whose robot drives along x at ROBOT_SPEED (m/s) from
+    ROBOT_START_X (m), both set by the test, while `stream` (a ScanStream) publishes its scans live:
+    `outputs` (and `diagnostics`) of the detector named by ~detector_name, `wheels` its wheel odometry
+    (odom -> base_link), `start` when the robot set off and `phase_starts` when each phase began."""
+
+    @classmethod
+    def watch_detector(cls, diagnostics=False):
+        """Subscribes to the detector's outputs (and, given `diagnostics`, its diagnostics) and makes
+        `wheels`, the wheel odometry's TF publisher."""
+        detector_name = rospy.get_param('~detector_name', '/moving_obstacle_detector')
+        cls.outputs = DetectorOutputs(detector_name)
+        if diagnostics:
+            cls.diagnostics = DetectorDiagnostics(detector_name)
+        cls.wheels = TransformPublisher('odom', 'base_link')
+
+    @classmethod
+    def true_x(cls, stamp):
+        """m, where the robot is along x at `stamp`."""
+        return cls.ROBOT_START_X + cls.ROBOT_SPEED * (stamp - cls.start).to_sec()
+
+    @classmethod
+    def drive_through(cls, phases):
+        """Sets off and streams the scans through `phases` ((phase, seconds), ...), calling
+        begin_phase(phase) as each begins; stops the stream when the last is over."""
+        cls.start = rospy.Time.now()
+        cls.phase_starts = []
+        cls.stream.start()
+        for phase, seconds in phases:
+            cls.phase_starts.append(rospy.Time.now())
+            cls.begin_phase(phase)
+            time.sleep(seconds)
+        cls.stream.stop()
+
+    @classmethod
+    def begin_phase(cls, phase):
+        """What the test changes as `phase` begins: here nothing."""
+
+    def stamps_of(self, phase_index):
+        """The stamps of the scans published during a phase."""
+        return stamps_in_phase(self.stream.stamps(), self.phase_starts, phase_index)
+
+    def assert_odometry_on_the_robot(self, odometry, tolerance=0.1):
+        """assert_odometry_continuous at ROBOT_SPEED and assert_odometry_follows the robot within
+        `tolerance` (m), for `odometry` (laser_odom in stamp order)."""
+        self.assert_odometry_continuous(odometry, self.ROBOT_SPEED)
+        self.assert_odometry_follows(odometry, self.true_x, tolerance=tolerance)
 
 
 def yaw_of(quaternion):
