@@ -5,7 +5,8 @@ import time
 
 
 class Progress:
-    def __init__(self, tool, total=None, quiet=False, every=5.0, stream=None, monotonic=time.monotonic):
+    def __init__(self, tool, total=None, quiet=False, every=5.0, stream=None, monotonic=time.monotonic,
+                 delay_first=False):
         self.tool = tool
         self.total = total
         self.quiet = quiet
@@ -13,7 +14,7 @@ class Progress:
         self.stream = stream or sys.stderr
         self.monotonic = monotonic
         self.begin = monotonic()
-        self.last_line = None
+        self.last_line = self.begin if delay_first else None  # delay_first: silent for `every` s
         self.done = 0
 
     def _elapsed(self):

@@ -5,6 +5,7 @@ import sys
 from laser_moving_obstacles.tool_errors import ArgumentParser, report_failure
 
 from laser_moving_obstacles.datasets.errors import DatasetError
+from laser_moving_obstacles.progress import Progress
 
 from .evaluate_run import EvaluationOptions, evaluate
 
@@ -30,6 +31,7 @@ def build_parser():
                         help='m travelled per relative-error segment')
     parser.add_argument('--median-window', type=int, default=3, help='beams, "filtered" column')
     parser.add_argument('--no-plots', action='store_true')
+    parser.add_argument('--quiet', action='store_true', help='no progress lines on stderr')
     return parser
 
 
@@ -69,7 +71,8 @@ def main(argv=None):
         median_window=arguments.median_window, plots=not arguments.no_plots)
     command = 'evaluate ' + ' '.join((sys.argv if argv is None else argv)[1:])
     try:
-        metrics = evaluate(arguments.run, arguments.ground_truth, arguments.out, options, command)
+        progress = Progress('evaluate', quiet=arguments.quiet, delay_first=True)
+        metrics = evaluate(arguments.run, arguments.ground_truth, arguments.out, options, command, progress)
     except (OSError, ValueError, DatasetError) as error:
         return report_failure('evaluate', error, sys.stderr)
     for line in summary_lines(metrics):

@@ -6,6 +6,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import plots
+from laser_moving_obstacles.progress import Progress
 from .detection import DEFAULT_GATES, DEFAULT_MOT_GATE, evaluate_detection
 from .loaders import (bag_topics, outlines_in_sensor_frame, read_bag_topics, read_object_csv,
                       read_tum, sensor_frame_objects, trajectory_from_messages)
@@ -117,9 +118,59 @@ def input_odometry(ground_truth_path, truth, options, run_topics):
             for topic in missing if messages.get(topic)}
 
 
-def evaluate(run_path, ground_truth_path, out_dir, options=None, command=''):
-    """Runs every metric the inputs allow; returns the metrics dict (also written to out_dir)."""
+def _odometry_metrics(metrics, plot_files, estimates, truth, options, out_dir):
+    """ATE and relative error of each estimated trajectory against the reference, into metrics."""
+    metrics['odometry'], aligned = {}, {}
+    for label, estimate in estimates.items():
+        absolute = absolute_trajectory_error(estimate, truth['trajectory'], options.max_time_difference)
+        aligned[label] = absolute.pop('aligned')
+        reference = absolute.pop('reference')
+        try:
+            relative = relative_error(estimate, truth['trajectory'], options.segment_length,
+                                      options.max_time_difference)
+        except ValueError as error:
+            relative = None
+            metrics['notes'].append('%s: no relative error: %s' % (label, error))
+        metrics['odometry'][label] = {'absolute': absolute, 'relative': relative}
+    if options.plots:
+        plot_files['trajectory'] = os.path.basename(plots.plot_trajectories(
+            os.path.join(out_dir, 'trajectory.png'), reference, aligned))
+
+
+def _detection_metrics(metrics, plot_files, arrays, truth, options, out_dir, progress):
+    """Detection statistics (and the simplification table, with ideal scans) of the run's arrays."""
+    detections = [sensor_frame_objects(array) for array in arrays]
+    if options.plots:
+        plot_files['objects'] = os.path.basename(plots.plot_object_counts(
+            os.path.join(out_dir, 'objects_over_time.png'), detections))
+        plot_files['displacement'] = os.path.basename(plots.plot_displacements(
+            os.path.join(out_dir, 'displacement.png'), object_tracks(arrays)))
+    if truth['objects'] is not None:
+        progress.report('matching %d scans of detections with the ground truth' % len(detections))
+        truth_objects = truth['objects']
+        if not truth_objects:
+            truth_objects = [ScanObjects(detected.stamp) for detected in detections]
+            metrics['notes'].append('the ground truth has no object at all: every scan of the run is '
+                                    'one where nothing moves')
+        pairs = pair_scans(detections, truth_objects, options.max_time_difference)
+        metrics['detection'] = evaluate_detection(pairs, options.gates, options.mot_gate, options.thresholds)
+        if truth.get('all_visible'):
+            metrics['notes'].append('ground truth gives no beam counts: every true object counted as visible')
+        if options.plots and 'precision_recall_curve' in metrics['detection']:
+            plot_files['precision_recall'] = os.path.basename(plots.plot_precision_recall(
+                os.path.join(out_dir, 'precision_recall.png'), metrics['detection']['precision_recall_curve'],
+                metrics['detection']['precision_recall'][0]))
+    if truth['scan_ideal'] is not None:
+        progress.report('simplification error of %d scans' % len(arrays))
+        metrics['simplification'] = simplification_table(arrays, truth, options)
+
+
+def evaluate(run_path, ground_truth_path, out_dir, options=None, command='', progress=None):
+    """Runs every metric the inputs allow; returns the metrics dict (also written to out_dir).
+    Reports each stage to `progress` (a Progress; none by default)."""
     options = options or EvaluationOptions()
+    progress = progress or Progress('evaluate', quiet=True)
+    progress.report('reading the ground truth %s' % ground_truth_path)
     truth = load_ground_truth(ground_truth_path, options)
     available = bag_topics(run_path)
     wanted = [t for t in (options.obstacles_topic,) + tuple(options.odometry_topics) if t in available]
@@ -129,6 +180,7 @@ def evaluate(run_path, ground_truth_path, out_dir, options=None, command=''):
     if truth['trajectory'] is None and truth['objects'] is None:
         raise ValueError('%s: holds no ground truth (reference poses or objects)' % ground_truth_path)
     os.makedirs(str(out_dir), exist_ok=True)
+    progress.report('reading the run %s' % run_path)
     run = read_bag_topics(run_path, wanted)
     parameters = {key: value for key, value in vars(options).items() if key != 'plots'}
     metrics = {'inputs': {'run': str(run_path), 'ground_truth': str(ground_truth_path),
@@ -141,48 +193,14 @@ def evaluate(run_path, ground_truth_path, out_dir, options=None, command=''):
                  for topic in options.odometry_topics if run.get(topic)}
     estimates.update(input_odometry(ground_truth_path, truth, options, set(run)))
     if truth['trajectory'] is not None and estimates:
-        metrics['odometry'], aligned = {}, {}
-        for label, estimate in estimates.items():
-            absolute = absolute_trajectory_error(estimate, truth['trajectory'], options.max_time_difference)
-            aligned[label] = absolute.pop('aligned')
-            reference = absolute.pop('reference')
-            try:
-                relative = relative_error(estimate, truth['trajectory'], options.segment_length,
-                                          options.max_time_difference)
-            except ValueError as error:
-                relative = None
-                metrics['notes'].append('%s: no relative error: %s' % (label, error))
-            metrics['odometry'][label] = {'absolute': absolute, 'relative': relative}
-        if options.plots:
-            plot_files['trajectory'] = os.path.basename(plots.plot_trajectories(
-                os.path.join(out_dir, 'trajectory.png'), reference, aligned))
+        progress.report('odometry error of %s' % ', '.join(sorted(estimates)))
+        _odometry_metrics(metrics, plot_files, estimates, truth, options, out_dir)
     elif not estimates:
         metrics['notes'].append('the run has none of the odometry topics %s' % ', '.join(options.odometry_topics))
 
     arrays = run.get(options.obstacles_topic) or []
     if arrays:
-        detections = [sensor_frame_objects(array) for array in arrays]
-        if options.plots:
-            plot_files['objects'] = os.path.basename(plots.plot_object_counts(
-                os.path.join(out_dir, 'objects_over_time.png'), detections))
-            plot_files['displacement'] = os.path.basename(plots.plot_displacements(
-                os.path.join(out_dir, 'displacement.png'), object_tracks(arrays)))
-        if truth['objects'] is not None:
-            truth_objects = truth['objects']
-            if not truth_objects:
-                truth_objects = [ScanObjects(detected.stamp) for detected in detections]
-                metrics['notes'].append('the ground truth has no object at all: every scan of the run is '
-                                        'one where nothing moves')
-            pairs = pair_scans(detections, truth_objects, options.max_time_difference)
-            metrics['detection'] = evaluate_detection(pairs, options.gates, options.mot_gate, options.thresholds)
-            if truth.get('all_visible'):
-                metrics['notes'].append('ground truth gives no beam counts: every true object counted as visible')
-            if options.plots and 'precision_recall_curve' in metrics['detection']:
-                plot_files['precision_recall'] = os.path.basename(plots.plot_precision_recall(
-                    os.path.join(out_dir, 'precision_recall.png'), metrics['detection']['precision_recall_curve'],
-                    metrics['detection']['precision_recall'][0]))
-        if truth['scan_ideal'] is not None:
-            metrics['simplification'] = simplification_table(arrays, truth, options)
+        _detection_metrics(metrics, plot_files, arrays, truth, options, out_dir, progress)
     else:
         metrics['notes'].append('the run has no %s topic: no detection statistics' % options.obstacles_topic)
 

@@ -29,3 +29,12 @@ def test_quiet_writes_nothing():
     progress.step('b')
     progress.report('c', force=True)
     assert stream.getvalue() == ''
+
+
+def test_a_delayed_first_line_keeps_a_short_job_silent():
+    clock, stream = Clock(), io.StringIO()
+    progress = Progress('evaluate', every=5.0, stream=stream, monotonic=clock, delay_first=True)
+    for seconds, stage in ((0.0, 'reading'), (3.0, 'matching'), (6.0, 'plots')):
+        clock.now = seconds
+        progress.report(stage)
+    assert stream.getvalue().splitlines() == ['evaluate: plots (0:06 elapsed)']
