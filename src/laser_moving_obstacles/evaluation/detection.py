@@ -192,6 +192,36 @@ def onset_latencies(pairs, gate=DEFAULT_GATES[0]):
     }
 
 
+def stop_latencies(pairs, gate=DEFAULT_GATES[0], limit=0.3):
+    """For every stop of a true object (a scan in which it is seen still after it was seen moving),
+    the seconds until no MOVING detection lies within `gate` of it any more: how long a walker who
+    stopped stays MOVING. A stop followed by a new motion before that is not counted (censored);
+    `after_limit` counts the stops still MOVING `limit` s after them."""
+    was_moving, stopped_at, events = {}, {}, []
+    for detected, truth in pairs:
+        moving_detections = detected.positions[detected.moving]
+        for t, true_id in enumerate(truth.ids):
+            true_id = int(true_id)
+            if not truth.visible[t]:
+                continue
+            if truth.moving[t]:
+                stopped_at.pop(true_id, None)  # set off again before the reports ended: censored
+                was_moving[true_id] = True
+                continue
+            if was_moving.pop(true_id, False):
+                stopped_at[true_id] = truth.stamp
+            if true_id not in stopped_at:
+                continue
+            near = len(moving_detections) and np.min(
+                np.hypot(*(moving_detections - truth.positions[t]).T)) <= gate
+            if not near:
+                events.append(float(truth.stamp - stopped_at.pop(true_id)))
+    return {'gate_m': gate, 'limit_s': limit, 'stops': len(events),
+            'median_s': float(np.median(events)) if events else None,
+            'max_s': float(max(events)) if events else None,
+            'after_limit': sum(latency > limit for latency in events), 'latencies_s': events}
+
+
 def moving_coverage(pairs, gate=DEFAULT_GATES[0], settle=0.5):
     """How well a motion stays reported once the detector had `settle` s to see it: over the scans
     in which a true object moves, is visible, and its motion started (``MotionStarts``) at least
@@ -250,6 +280,7 @@ def evaluate_detection(pairs, gates=DEFAULT_GATES, mot_gate=DEFAULT_MOT_GATE, th
         'precision_recall': [precision_recall(pairs, gate) for gate in gates],
         'clear_mot': clear_mot(pairs, mot_gate),
         'latency': onset_latencies(pairs, gates[0]),
+        'stop_latency': stop_latencies(pairs, gates[0]),
         'coverage': moving_coverage(pairs, gates[0]),
         'static_scenes': false_moving_in_static_scenes(pairs),
         'velocity': velocity_rmse(pairs, gates[0]),

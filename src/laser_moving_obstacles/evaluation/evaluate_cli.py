@@ -59,6 +59,11 @@ def summary_lines(metrics):
         lines.append('false MOVING per 1000 scans without motion: %s (%d MOVING reports in %d scans)' % (
             '%.1f' % static['per_1000_scans'] if static['per_1000_scans'] is not None else 'n/a',
             static['false_moving'], static['static_scans']))
+        stops = detection.get('stop_latency')
+        if stops and stops['stops']:
+            lines.append('MOVING after a stop: median %.3f s, at most %.3f s (%d stops, %d still MOVING %.1f s '
+                         'after)' % (stops['median_s'], stops['max_s'], stops['stops'], stops['after_limit'],
+                                     stops['limit_s']))
     return lines
 
 

@@ -16,7 +16,8 @@ import numpy as np
 from laser_moving_obstacles.tool_errors import ArgumentParser
 
 from laser_moving_obstacles.evaluation.detection import (false_moving_in_static_scenes, moving_coverage,
-                                                         moving_reports_on_static_things, onset_latencies)
+                                                         moving_reports_on_static_things, onset_latencies,
+                                                         stop_latencies)
 from laser_moving_obstacles.evaluation.loaders import run_and_truth_pairs
 
 from laser_moving_obstacles.package_files import default_params_file
@@ -28,6 +29,7 @@ from .pipeline_runs import process, simulate
 GATE = 0.5                 # m, a MOVING detection to the true person
 SETTLE = 0.5               # s, allowed to see a start or a stop
 STRUCTURE_CLEARANCE = 0.75  # m, a MOVING report farther than this from the person is structure
+STOP_LIMIT = 0.3            # s, a walker who stops is not MOVING this long after (the target)
 MAX_TIME_DIFFERENCE = 0.02  # s, a run's scan to its ground truth
 
 # (label, world, duration in s): the paper's experiments 3 and 4, and 1 and 2.
@@ -55,6 +57,7 @@ def moving_obstacle_run(job):
     return {'robot': label, 'seed': seed, 'onsets': [event.get('latency_s') for event in latency['events']],
             'worst_latency_s': latency['max_s'] if latency['detected_onsets'] == latency['onsets'] else None,
             'coverage': moving_coverage(pairs, GATE, SETTLE)['coverage'],
+            'stops': stop_latencies(pairs, GATE, STOP_LIMIT)['latencies_s'],
             'furniture_scans': int((structure > 0).sum()), 'standing_person_scans': int((standing > 0).sum())}
 
 
@@ -105,9 +108,10 @@ def _seconds(value):
 
 
 def _walk_figures(walk):
-    return 'worst latency %s s (onsets %s)  coverage %.3f  furniture %d  standing person %d' % (
+    stops = '  MOVING after stops %s s' % ' '.join('%.3f' % s for s in walk['stops']) if walk.get('stops') else ''
+    return 'worst latency %s s (onsets %s)  coverage %.3f  furniture %d  standing person %d%s' % (
         _seconds(walk['worst_latency_s']), ' '.join(_seconds(onset) for onset in walk['onsets']), walk['coverage'],
-        walk['furniture_scans'], walk['standing_person_scans'])
+        walk['furniture_scans'], walk['standing_person_scans'], stops)
 
 
 def format_report(results):
@@ -125,10 +129,10 @@ def format_report(results):
             continue
         found = figures['best'] is not None
         lines.append('%s robot, %d walks: worst latency %s-%s s%s, mean coverage %.3f, furniture MOVING in %d '
-                     'scans' % (label, figures['walks'], _seconds(figures['best']) if found else '-',
-                                _seconds(figures['worst']) if found else '-',
-                                ', %d with a start missed' % figures['missed'] if figures['missed'] else '',
-                                figures['coverage'], figures['furniture']))
+                     'scans; %s' % (label, figures['walks'], _seconds(figures['best']) if found else '-',
+                                    _seconds(figures['worst']) if found else '-',
+                                    ', %d with a start missed' % figures['missed'] if figures['missed'] else '',
+                                    figures['coverage'], figures['furniture'], _stops_text(figures)))
     return '\n'.join(lines)
 
 
@@ -147,15 +151,26 @@ def _summary(results, label):
             'above_0.5': sum(latency > GATE for latency in found),
             'coverage': float(np.mean([walk['coverage'] for walk in walks])),
             'furniture': sum(walk['furniture_scans'] for walk in walks),
-            'standing_person': sum(walk['standing_person_scans'] for walk in walks)}
+            'standing_person': sum(walk['standing_person_scans'] for walk in walks),
+            'stops': [stop for walk in walks for stop in walk.get('stops', [])]}
+
+
+def _stops_text(figures):
+    """How long the walkers stayed MOVING after they stopped, over a robot's walks."""
+    stops = figures['stops']
+    if not stops:
+        return 'no stop seen'
+    return 'MOVING after a stop: median %.3f s, at most %.3f s, %d of %d stops longer than %.1f s' % (
+        float(np.median(stops)), max(stops), sum(stop > STOP_LIMIT for stop in stops), len(stops), STOP_LIMIT)
 
 
 def _summary_line(figures):
     if figures is None:
         return 'no walks'
-    return ('worst latency %s s%s, %d above %.1f s, mean coverage %.3f, furniture %d, standing person %d' % (
+    return ('worst latency %s s%s, %d above %.1f s, mean coverage %.3f, furniture %d, standing person %d; %s' % (
         _seconds(figures['worst']), ', %d missed' % figures['missed'] if figures['missed'] else '',
-        figures['above_0.5'], GATE, figures['coverage'], figures['furniture'], figures['standing_person']))
+        figures['above_0.5'], GATE, figures['coverage'], figures['furniture'], figures['standing_person'],
+        _stops_text(figures)))
 
 
 def format_comparison(before, after):

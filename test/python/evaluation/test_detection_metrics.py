@@ -5,7 +5,7 @@ import pytest
 from laser_moving_obstacles.evaluation.detection import (
     MotionStarts, clear_mot, evaluate_detection, false_moving_in_static_scenes, moving_coverage,
     onset_latencies, precision_recall,
-    precision_recall_curve, velocity_rmse)
+    precision_recall_curve, stop_latencies, velocity_rmse)
 from laser_moving_obstacles.evaluation.matching import gated_assignment
 from laser_moving_obstacles.evaluation.objects import ScanObjects, pair_scans
 
@@ -126,6 +126,27 @@ def test_a_motion_that_starts_while_hidden_starts_when_it_is_seen():
     assert starts.since(1) == pytest.approx(10.4)
     assert onset_latencies(walk(0.1, moving, visible, [False] * 8 + [True] * 2))['events'][0]['latency_s'] \
         == pytest.approx(0.4)
+
+
+def test_how_long_a_walker_who_stopped_stays_moving_is_measured_from_the_stop():
+    #            scan: 0     1     2     3      4      5      6      7      8      9
+    moving = [True, True, True, False, False, False, False, False, False, False]
+    reported = [True, True, True, True, True, True, True, False, False, True]
+    result = stop_latencies(walk(0.1, moving, [True] * 10, reported), limit=0.3)
+    # Stopped at scan 3, MOVING up to scan 6, no more at 7: 0.4 s; a later report is not a stop.
+    assert result['stops'] == 1 and result['latencies_s'] == [pytest.approx(0.4)]
+    assert result['after_limit'] == 1
+    assert stop_latencies(walk(0.1, moving, [True] * 10, reported), limit=0.5)['after_limit'] == 0
+
+
+def test_a_stop_seen_only_later_or_ended_by_a_new_motion_is_not_a_stop_latency():
+    # Hidden while it stopped (scans 2-3), seen still at 4 and no longer MOVING: a stop of 0 s.
+    hidden_stop = stop_latencies(walk(0.1, [True, True, False, False, False], [True, True, False, False, True],
+                                      [True, True, False, False, False]))
+    assert hidden_stop['latencies_s'] == [pytest.approx(0.0)]
+    # Sets off again while still reported MOVING: censored, no stop counted.
+    restarted = stop_latencies(walk(0.1, [True, False, False, True, True], [True] * 5, [True] * 5))
+    assert restarted['stops'] == 0 and restarted['median_s'] is None
 
 
 def test_coverage_counts_the_scans_after_the_settling_time_since_the_motion_was_seen():

@@ -20,17 +20,19 @@ def test_seed_lists():
 def test_report_of_hand_made_results():
     results = {'walks': [
         {'robot': 'driving', 'seed': 5, 'onsets': [0.375, 0.2], 'worst_latency_s': 0.375, 'coverage': 0.9,
-         'furniture_scans': 2, 'standing_person_scans': 0},
+         'furniture_scans': 2, 'standing_person_scans': 0, 'stops': [0.25, 0.4]},
         {'robot': 'driving', 'seed': 6, 'onsets': [0.5, None], 'worst_latency_s': None, 'coverage': 0.7,
          'furniture_scans': 1, 'standing_person_scans': 3}],
         'static': [{'robot': 'driving', 'seed': 2, 'per_1000_scans': 0.625, 'scans': 1600}]}
     lines = format_report(results).splitlines()
     assert lines[0].startswith('driving  seed   5  worst latency 0.375 s (onsets 0.375 0.200)')
+    assert lines[0].endswith('MOVING after stops 0.250 0.400 s')
     assert 'onsets 0.500 missed' in lines[1] and 'standing person 3' in lines[1]
     assert 'false MOVING 0.62 per 1000 scans (1600 scans)' in lines[2]
     # The summary keeps the missed start apart from the latencies, and sums the furniture scans.
     assert lines[3] == ('driving robot, 2 walks: worst latency 0.375-0.375 s, 1 with a start missed, '
-                        'mean coverage 0.800, furniture MOVING in 3 scans')
+                        'mean coverage 0.800, furniture MOVING in 3 scans; MOVING after a stop: median 0.325 s, '
+                        'at most 0.400 s, 1 of 2 stops longer than 0.3 s')
     assert len(lines) == 4  # no standing walk, no standing summary
 
 
@@ -54,11 +56,11 @@ def test_a_comparison_lists_the_runs_that_changed_and_both_summaries():
     assert lines[1].startswith('standing seed   7: only after: worst latency missed s')
     assert lines[2] == 'driving  static scene seed   2: 0.62 per 1000 scans -> 0.00 per 1000 scans'
     assert lines[3] == ('standing robot: worst latency 0.300 s, 0 above 0.5 s, mean coverage 0.900, furniture 0, '
-                        'standing person 0 -> worst latency 0.300 s, 1 missed, 0 above 0.5 s, mean coverage 0.900, '
-                        'furniture 0, standing person 0')
+                        'standing person 0; no stop seen -> worst latency 0.300 s, 1 missed, 0 above 0.5 s, mean '
+                        'coverage 0.900, furniture 0, standing person 0; no stop seen')
     assert lines[4] == ('driving robot: worst latency 0.525 s, 1 above 0.5 s, mean coverage 0.900, furniture 0, '
-                        'standing person 18 -> worst latency 0.550 s, 1 above 0.5 s, mean coverage 0.850, '
-                        'furniture 0, standing person 0')
+                        'standing person 18; no stop seen -> worst latency 0.550 s, 1 above 0.5 s, mean coverage '
+                        '0.850, furniture 0, standing person 0; no stop seen')
     assert lines[5:] == ['static scenes before: 0.62 false MOVING per 1000 scans in all',
                          'static scenes after: 0.00 false MOVING per 1000 scans in all']
     assert format_comparison(before, before).splitlines()[0] == 'no run changed'
