@@ -174,6 +174,19 @@ void GroupTracker::update(double stamp, const ScanFeatures& features, const Moti
   people_.resize(people);
 }
 
+// The midpoint's displacements over the last min_observation_time, judged as a MOVING track's
+// (below the holding speed it is STATIC): a person who stops is seen still sooner than the window
+// says. Only a midpoint of two legs in every scan of that time tells: one leg alone stands while
+// the person walks.
+bool GroupTracker::stoppedLately(const GroupTrack& track, double stamp, const MotionClassificationParams& motion) {
+  if (!exceeds(stamp - track.last_single, motion.min_observation_time)) return false;
+  const MotionEstimate recent =
+      track.history.classifySince(motion, stamp - motion.min_observation_time, stamp, track.group.position,
+                                  track.first_seen, track.observations, ObstacleState::Moving, RealSupport::Never,
+                                  false);
+  return recent.state == ObstacleState::Static;
+}
+
 void GroupTracker::recordPart(GroupTrack& track, std::uint32_t id, double stamp) {
   std::vector<std::uint32_t>& part_ids = track.person.part_ids;
   const auto at = std::lower_bound(part_ids.begin(), part_ids.end(), id);
@@ -199,6 +212,7 @@ void GroupTracker::findParts(GroupTrack& track, double stamp, const MotionClassi
     person.first_seen = track.first_seen;
   }
   person.motion = track.group.motion;
+  person.stopped = stoppedLately(track, stamp, motion);
   person.observations = track.observations;
   person.parts.clear();
   for (const std::uint32_t i : track.group.members) {
@@ -304,6 +318,7 @@ void GroupTracker::advance(GroupTrack& track, const Eigen::Vector2d& previous_po
   // The midpoint of the members moves by the mean of their displacements.
   const MemberEvidence members = gatherMembers(group, stamp, motion, objects);
   if (members.moved >= 2) track.last_pair = stamp;
+  if (members.measured < 2) track.last_single = stamp;
   addMidpointStep(track, members, previous_position, stamp);
   track.member_ids.swap(member_ids_);
   track.last_stamp = stamp;

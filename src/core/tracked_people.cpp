@@ -26,7 +26,10 @@ void classifyPerson(const PersonTrack& person, const std::vector<TrackedObject>&
   for (const std::uint32_t i : report.hidden_parts) consider(hidden[i]);
   const bool group_moving = person.motion.state == ObstacleState::Moving;
   // A MOVING group whose parts are not MOVING: on a static surface, or too young to tell.
-  if (most_confident) {
+  if (person.stopped) {
+    track.state = ObstacleState::Static;  // its legs' windows still hold their last steps
+    track.reason = StateReason::Displacement;
+  } else if (most_confident) {
     track.state = ObstacleState::Moving;
     track.reason = StateReason::Parts;
   } else if (group_moving) {
@@ -36,7 +39,7 @@ void classifyPerson(const PersonTrack& person, const std::vector<TrackedObject>&
     track.state = person.motion.state;
     track.reason = person.motion.reason;
   }
-  const bool group_motion = group_moving || !most_confident;
+  const bool group_motion = group_moving || !most_confident || person.stopped;
   track.confidence = group_motion ? person.motion.confidence : most_confident->confidence;
   track.velocity = group_motion ? person.motion.velocity : most_confident->velocity;
   track.velocity_covariance =

@@ -351,6 +351,46 @@ TEST_F(GroupTrackerTest, APersonWhoStopsStaysOnePersonWithItsLegs) {
   EXPECT_NE(groups_.people()[0].motion.state, ObstacleState::Moving);
 }
 
+/// The published state of the one person of the last scan.
+ObstacleState personState(const GroupTracker& groups, const std::vector<TrackedObject>& objects) {
+  std::vector<TrackedPerson> reports;
+  assemblePeople(groups.people(), objects, {}, GroupTrackerParams().max_span, reports);
+  return reports.size() == 1 ? reports[0].track.state : ObstacleState::Unknown;
+}
+
+TEST_F(GroupTrackerTest, APersonWhoStopsIsNotMovingAFifthOfASecondLater) {
+  // Its legs' own windows still hold the last steps for 0.4 s (MOVING by their own tracks), but
+  // the midpoint of both legs has stood still: the person stopped.
+  Walker walker;
+  for (int k = 0; k < 60; ++k) scan((k + 1) * kScanPeriod, walker.step(true));
+  ASSERT_EQ(groups_.people().size(), 1u);
+  ASSERT_EQ(groups_.people()[0].motion.state, ObstacleState::Moving);
+  const double stopped = 60 * kScanPeriod;
+  std::vector<ObstacleState> states;
+  for (int k = 60; k < 60 + static_cast<int>(0.4 / kScanPeriod); ++k) {
+    const std::vector<TrackedObject> objects =
+        scan((k + 1) * kScanPeriod, {{1, walker.left, Eigen::Vector2d::Zero(), ObstacleState::Moving, 1.0},
+                                     {2, walker.right, Eigen::Vector2d::Zero(), ObstacleState::Moving, 1.0}});
+    if ((k + 1) * kScanPeriod - stopped > 0.3) states.push_back(personState(groups_, objects));
+  }
+  ASSERT_FALSE(states.empty());
+  for (const ObstacleState state : states) EXPECT_NE(state, ObstacleState::Moving);
+}
+
+TEST_F(GroupTrackerTest, AWalkerSeenByTheStanceLegAloneIsNotStopped) {
+  // The swinging leg hides behind the other for 0.25 s: the group's midpoint is the stance leg,
+  // which stands, while the person walks on.
+  Walker walker;
+  for (int k = 0; k < 60; ++k) scan((k + 1) * kScanPeriod, walker.step(true));
+  ASSERT_EQ(groups_.people().size(), 1u);
+  for (int k = 60; k < 60 + static_cast<int>(0.25 / kScanPeriod); ++k) {
+    const std::vector<ObjectSays> legs = walker.step(true);
+    const ObjectSays& stance = walker.left_swings ? legs[1] : legs[0];
+    const std::vector<TrackedObject> objects = scan((k + 1) * kScanPeriod, {stance});
+    EXPECT_EQ(personState(groups_, objects), ObstacleState::Moving) << "scan " << k;
+  }
+}
+
 TEST_F(GroupTrackerTest, TwoPeoplePassingEachOtherStayTwoPeople) {
   // Two walkers pass each other 0.8 m apart across, walking in opposite directions, each with
   // legs 0.2 m apart.

@@ -49,6 +49,9 @@ struct PersonTrack {
   std::vector<std::uint32_t> parts;
   /// Ids of the objects that have been its parts within the last gait cycle, ascending.
   std::vector<std::uint32_t> part_ids;
+  /// Its midpoint stood still over the last min_observation_time: the person stopped, whatever
+  /// its legs' windows, which hold their last steps for longer, say.
+  bool stopped = false;
 };
 
 /// Tracks small objects close together as one, a walking person's legs: the group moves by the
@@ -82,6 +85,9 @@ class GroupTracker {
     double last_supported = 0.0;
     /// s, when it last held two members that had moved by their own tracks: a person's two legs.
     double last_pair = -INFINITY;
+    /// s, the last scan in which fewer than two members had a displacement (one leg hidden behind
+    /// the other: the midpoint is the stance leg's, which stands while the person walks).
+    double last_single = -INFINITY;
     std::uint32_t observations = 0;
     MotionHistory history;
     /// Its person while it is one (id 0 before); parts, position and part ids as last seen.
@@ -130,6 +136,7 @@ class GroupTracker {
   static void findParts(GroupTrack& track, double stamp, const MotionClassificationParams& motion,
                         const std::vector<TrackedObject>& objects, TrackIds& ids);
   /// Adds `id` as a part seen at `stamp`, or refreshes it.
+  static bool stoppedLately(const GroupTrack& track, double stamp, const MotionClassificationParams& motion);
   static void recordPart(GroupTrack& track, std::uint32_t id, double stamp);
 
   GroupTrackerParams params_;

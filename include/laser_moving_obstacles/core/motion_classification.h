@@ -177,17 +177,18 @@ class MotionHistory {
   CentroidFit fitCentroid(const WindowMotion& window, const Eigen::Vector2d& position, double stamp,
                           double position_sigma) const;
 
+  /// classify() over the samples newer than `since` (s).
+  MotionEstimate classifySince(const MotionClassificationParams& params, double since, double stamp,
+                               const Eigen::Vector2d& position, double first_seen,
+                               std::uint32_t observations, ObstacleState previous, RealSupport real_support,
+                               bool centroid_corroborates) const;
+
  private:
   /// The index of the oldest sample stamped after `since` (s), beyond the tolerance of durations.h.
   std::size_t firstAfter(double since) const;
   /// The window of the samples from index `first` on; the largest displacement only `with_largest`.
   template <bool with_largest>
   WindowMotion windowFrom(std::size_t first, const Eigen::Vector2d& position) const;
-  /// classify() over the samples newer than `since` (s).
-  MotionEstimate classifySince(const MotionClassificationParams& params, double since, double stamp,
-                               const Eigen::Vector2d& position, double first_seen,
-                               std::uint32_t observations, ObstacleState previous, RealSupport real_support,
-                               bool centroid_corroborates) const;
   /// A velocity changing linearly over a window: v + acceleration (t - mean_time).
   struct VelocityTrend {
     double mean_time = 0.0;  ///< s, duration-weighted mean stamp of the window's samples
