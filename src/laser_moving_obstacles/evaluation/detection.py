@@ -212,7 +212,7 @@ def stop_latencies(pairs, gate=DEFAULT_GATES[0], limit=0.3):
                 stopped_at[true_id] = truth.stamp
             if true_id not in stopped_at:
                 continue
-            near = len(moving_detections) and np.min(
+            near = len(moving_detections) > 0 and np.min(
                 np.hypot(*(moving_detections - truth.positions[t]).T)) <= gate
             if not near:
                 events.append(float(truth.stamp - stopped_at.pop(true_id)))

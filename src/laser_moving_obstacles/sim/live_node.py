@@ -7,8 +7,9 @@ from tf2_msgs.msg import TFMessage
 
 from laser_moving_obstacles.ros_output import STATIC_TF_TOPIC
 
-from .ros_messages import TOPIC_TYPES, MessageFactory, ros_time
+from .ros_messages import TOPIC_TYPES, MessageFactory
 from .simulation import Simulator
+from .stamps import ros_time
 
 
 class LiveSimulator:
