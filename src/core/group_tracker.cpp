@@ -51,16 +51,18 @@ void GroupTracker::formGroups(const ScanFeatures& features, const MotionClassifi
         features.extentWithin(features.objects[object], params_.member_max_extent))
       small_objects_.push_back(i);
   }
-  // Single-link clusters of the small objects' centroids.
+  // Single-link clusters of the small objects' centroids (the same whatever the order of links).
   parent_.resize(objects.size());
   for (std::uint32_t i = 0; i < parent_.size(); ++i) parent_[i] = i;
+  places_.clear();
+  for (const std::uint32_t i : small_objects_) places_.push_back(objects[i].position);
+  grid_.build(places_, params_.link_distance);
   const double link_squared = params_.link_distance * params_.link_distance;
-  for (std::size_t a = 0; a < small_objects_.size(); ++a) {
-    for (std::size_t b = a + 1; b < small_objects_.size(); ++b) {
-      const std::uint32_t i = small_objects_[a], j = small_objects_[b];
-      if ((objects[i].position - objects[j].position).squaredNorm() <= link_squared)
-        parent_[findRoot(parent_, i)] = findRoot(parent_, j);
-    }
+  for (std::uint32_t a = 0; a < small_objects_.size(); ++a) {
+    grid_.forEachCandidate(places_[a], [&](std::uint32_t b) {
+      if (b <= a || (places_[a] - places_[b]).squaredNorm() > link_squared) return;
+      parent_[findRoot(parent_, small_objects_[a])] = findRoot(parent_, small_objects_[b]);
+    });
   }
   // small_objects_ is ascending, so each group's members are too.
   root_group_.assign(objects.size(), -1);
@@ -104,14 +106,19 @@ void GroupTracker::associate(double stamp, const std::vector<TrackedObject>& obj
   // the nearest current group; not in one whose members all stood still, unless it shared one or
   // stood still itself (docs/decisions/0025).
   candidates_.clear();
+  places_.clear();
+  for (const GroupTrack& track : tracks_)
+    places_.push_back(track.group.position + track.group.motion.velocity * (stamp - track.last_stamp));
+  grid_.build(places_, params_.association_distance);
   const double gate_squared = params_.association_distance * params_.association_distance;
   for (std::uint32_t g = 0; g < groups_.size(); ++g) {
-    for (std::uint32_t t = 0; t < tracks_.size(); ++t) {
+    near_tracks_.clear();
+    grid_.forEachCandidate(groups_[g].position, [&](std::uint32_t t) { near_tracks_.push_back(t); });
+    std::sort(near_tracks_.begin(), near_tracks_.end());  // the candidates in one order, for the sort below
+    for (const std::uint32_t t : near_tracks_) {
       const GroupTrack& track = tracks_[t];
       if (groups_[g].all_still && !track.group.all_still && !sharesMember(track, groups_[g], objects)) continue;
-      const Eigen::Vector2d predicted =
-          track.group.position + track.group.motion.velocity * (stamp - track.last_stamp);
-      const double distance_squared = (groups_[g].position - predicted).squaredNorm();
+      const double distance_squared = (groups_[g].position - places_[t]).squaredNorm();
       if (distance_squared <= gate_squared) candidates_.push_back(Candidate{g, t, distance_squared});
     }
   }

@@ -1,8 +1,8 @@
 // Google Benchmark of the detection pipeline on a 1081-beam UTM-30LX-like scan at 40 Hz: the
 // whole pipeline (with the time of everything but ICP as a counter, and as a ratio to the
-// reference of benchmark_perception timed between its scans), laser odometry (MRPT ICP) alone, and
-// the stages after perception alone. Run with --benchmark_repetitions=N
-// --benchmark_report_aggregates_only=true for medians.
+// reference of benchmark_perception timed between its scans), laser odometry (MRPT ICP) alone, the
+// stages after perception alone, and tracking against the number of objects in view (a crowd).
+// Run with --benchmark_repetitions=N --benchmark_report_aggregates_only=true for medians.
 
 #include <benchmark/benchmark.h>
 
@@ -18,6 +18,7 @@
 #include "laser_moving_obstacles/core/object_tracker.h"
 #include "laser_moving_obstacles/core/scan_perception.h"
 #include "polar_reference.h"
+#include "synthetic_crowd.h"
 #include "synthetic_room.h"
 
 namespace lmo = laser_moving_obstacles;
@@ -221,6 +222,42 @@ void BM_MatchingAndTracking(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MatchingAndTracking)->Unit(benchmark::kMicrosecond);
+
+/// Tracking, classification, grouping, people, static-surface checks and hidden objects (the
+/// detector's `tracking` stage) of a standing robot in crowdedHall() with range(0) people: its
+/// time per scan against the objects in view (about 6 per person), to show how it grows.
+void BM_CrowdTracking(benchmark::State& state) {
+  const int people = static_cast<int>(state.range(0));
+  lmo::testing_support::SyntheticScanner scanner;
+  scanner.noise_sigma = 0.01;
+  lmo::ScanPerception perception;
+  std::vector<lmo::ScanFeatures> features;
+  double objects = 0.0;
+  constexpr int kCrowdScans = 200;  // 5 s at 40 Hz
+  for (int scan = 0; scan < kCrowdScans; ++scan) {
+    scanner.seed = static_cast<unsigned>(scan + 1);
+    const auto ranges = scanner.scan(lmo::testing_support::crowdedHall(scan / kRate, people));
+    features.push_back(perception.process(lmo::ScanView(ranges, scanner.geometry)));
+    objects += static_cast<double>(features.back().objects.size());
+  }
+  lmo::MotionDetector detector;
+  std::size_t k = 0;
+  double loop_offset = 0.0;
+  for (auto _ : state) {
+    if (k == features.size()) {
+      k = 0;
+      // A gap longer than max_scan_interval: the detector forgets its tracks, as the people start over.
+      loop_offset += features.size() / kRate + 2.0 * detector.params().max_scan_interval;
+    }
+    const lmo::DetectionResult& result = detector.process(features[k], loop_offset + k / kRate);
+    benchmark::DoNotOptimize(result);
+    state.SetIterationTime(result.timings.tracking);
+    ++k;
+  }
+  state.counters["objects_in_view"] = objects / kCrowdScans;
+  state.SetComplexityN(static_cast<benchmark::IterationCount>(objects / kCrowdScans));
+}
+BENCHMARK(BM_CrowdTracking)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->UseManualTime()->Unit(benchmark::kMicrosecond)->Complexity();
 
 }  // namespace
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "laser_moving_obstacles/core/motion_classification.h"
+#include "laser_moving_obstacles/core/neighbour_grid.h"
 #include "laser_moving_obstacles/core/object_tracker.h"
 #include "laser_moving_obstacles/core/scan_features.h"
 #include "laser_moving_obstacles/core/track_ids.h"
@@ -152,6 +153,9 @@ class GroupTracker {
   std::vector<std::uint32_t> member_ids_;  ///< the current group's object ids, being sorted
   std::vector<std::uint32_t> small_objects_;
   std::vector<Candidate> candidates_;
+  NeighbourGrid grid_;                     ///< of places_
+  std::vector<Eigen::Vector2d> places_;    ///< the small objects', then the tracks' predicted positions
+  std::vector<std::uint32_t> near_tracks_;  ///< of one group, ascending
 };
 
 }  // namespace laser_moving_obstacles

@@ -39,19 +39,21 @@ STATIC_SCENES = ((('standing', 'lab_static_robot_static_scene', 20.0), (11, 12))
                  (('driving', 'lab_moving_robot_static_scene', 40.0), (2, 3, 4, 5, 11, 12, 13)))
 
 
-def _run(world, duration, seed, work, params):
-    """Simulates and processes one run in `work`; returns its scans paired with the ground truth."""
-    stem = os.path.join(work, '%s_%d' % (world, seed))
+def _run(world, duration, seed, work, params, reuse):
+    """Simulates (unless `reuse` finds the simulation in `work` already) and processes one run in
+    `work`; returns its scans paired with the ground truth."""
+    stem = os.path.join(work, '%s_%d_%gs' % (world, seed, duration))
     simulated, run = stem + '_sim.bag', stem + '_run.bag'
-    simulate(world, simulated, duration, seed)
+    if not (reuse and os.path.isfile(simulated)):
+        simulate(world, simulated, duration, seed)
     process(simulated, run, (), params)
     return run_and_truth_pairs(run, simulated, MAX_TIME_DIFFERENCE)
 
 
 def moving_obstacle_run(job):
-    """The figures of one walk: job = (label, world, duration, seed, work, params)."""
-    label, world, duration, seed, work, params = job
-    pairs = _run(world, duration, seed, work, params)
+    """The figures of one walk: job = (label, world, duration, seed, work, params, reuse)."""
+    label, world, duration, seed, work, params, reuse = job
+    pairs = _run(world, duration, seed, work, params, reuse)
     latency = onset_latencies(pairs, GATE)
     structure, standing = moving_reports_on_static_things(pairs, STRUCTURE_CLEARANCE, SETTLE)
     return {'robot': label, 'seed': seed, 'onsets': [event.get('latency_s') for event in latency['events']],
@@ -62,9 +64,10 @@ def moving_obstacle_run(job):
 
 
 def static_scene_run(job):
-    """The false MOVING reports of one static scene: job = (label, world, duration, seed, work, params)."""
-    label, world, duration, seed, work, params = job
-    result = false_moving_in_static_scenes(_run(world, duration, seed, work, params))
+    """The false MOVING reports of one static scene: job = (label, world, duration, seed, work, params,
+    reuse)."""
+    label, world, duration, seed, work, params, reuse = job
+    result = false_moving_in_static_scenes(_run(world, duration, seed, work, params, reuse))
     return {'robot': label, 'seed': seed, 'per_1000_scans': result['per_1000_scans'],
             'scans': result['static_scans']}
 
@@ -79,14 +82,14 @@ def _describe(result):
     return '%s, %s robot, seed %d done' % (kind, result['robot'], result['seed'])
 
 
-def sweep(seeds, work, params, jobs=1, static_scenes=True, duration=None, quiet=True):
+def sweep(seeds, work, params, jobs=1, static_scenes=True, duration=None, quiet=True, reuse=False):
     """Runs every walk of `seeds` from both robots, and the static scenes when asked; `duration`
-    (s) shortens every run; progress on stderr unless `quiet`. Returns {'walks': [...],
-    'static': [...]}, in the order run."""
-    tasks = [(moving_obstacle_run, (label, world, duration or world_duration, seed, work, params))
+    (s) shortens every run; progress on stderr unless `quiet`; `reuse` takes the simulated bags
+    already in `work`. Returns {'walks': [...], 'static': [...]}, in the order run."""
+    tasks = [(moving_obstacle_run, (label, world, duration or world_duration, seed, work, params, reuse))
              for label, world, world_duration in MOVING_WORLDS for seed in seeds]
     if static_scenes:
-        tasks += [(static_scene_run, (label, world, duration or world_duration, seed, work, params))
+        tasks += [(static_scene_run, (label, world, duration or world_duration, seed, work, params, reuse))
                   for (label, world, world_duration), scene_seeds in STATIC_SCENES for seed in scene_seeds]
     progress = Progress('detection_sweep', len(tasks), quiet)
     results = []
@@ -229,6 +232,9 @@ def build_parser():
                         help='seeds of the walks, e.g. 5-12 or 5,7,13-20 (default 5-12)')
     parser.add_argument('--params', help="detector parameter file (default: the package's config/default.yaml)")
     parser.add_argument('--work', help='folder for the bags (default: a temporary folder, removed at the end)')
+    parser.add_argument('--reuse-simulations', action='store_true',
+                        help='take the simulated bags an earlier run left in --work (same seeds and duration) '
+                             'instead of simulating them again: for comparing parameter files or builds')
     parser.add_argument('--jobs', type=int, default=1, help='runs at once (default 1)')
     parser.add_argument('--no-static', action='store_true', help='leave out the static scenes')
     parser.add_argument('--duration', type=float, help='s of every run, shorter for a quick look (default: '
@@ -253,11 +259,15 @@ def main(argv=None):
         except (OSError, ValueError) as error:
             sys.stderr.write('detection_sweep: error: --compare %s: %s\n' % (arguments.compare, error))
             return 2
+    if arguments.reuse_simulations and not arguments.work:
+        sys.stderr.write('detection_sweep: error: --reuse-simulations needs --work\n')
+        return 2
     try:
         if arguments.work:
             os.makedirs(arguments.work, exist_ok=True)
             results = sweep(arguments.seeds, arguments.work, params, max(1, arguments.jobs),
-                            not arguments.no_static, arguments.duration, arguments.quiet)
+                            not arguments.no_static, arguments.duration, arguments.quiet,
+                            arguments.reuse_simulations)
         else:
             with tempfile.TemporaryDirectory(prefix='detection_sweep_') as work:
                 results = sweep(arguments.seeds, work, params, max(1, arguments.jobs),

@@ -89,6 +89,13 @@ def test_a_short_sweep_judges_the_standing_robot_as_the_tests_do(tmp_path):
     assert standing[0]['worst_latency_s'] is not None and standing[0]['worst_latency_s'] <= 0.5, standing
     assert standing[0]['furniture_scans'] == 0
     assert results['static'] == []
+    # Reusing the simulation gives the same figures without simulating again.
+    simulated = sorted(tmp_path.glob('*_sim.bag'))
+    assert len(simulated) == 2  # the standing and the driving robot's walk
+    written = [bag.stat().st_mtime_ns for bag in simulated]
+    again = sweep([5], str(tmp_path), default_params_file(), static_scenes=False, duration=6.0, reuse=True)
+    assert [bag.stat().st_mtime_ns for bag in simulated] == written
+    assert format_comparison(results, again).startswith('no run changed')
 
 
 def test_a_bad_parameter_file_is_an_error_not_a_traceback(tmp_path, capsys):
@@ -102,3 +109,5 @@ def test_a_bad_parameter_file_is_an_error_not_a_traceback(tmp_path, capsys):
                    '--params', str(broken), '--work', str(tmp_path / 'work')])
     assert status == 2
     assert 'detection_sweep: error:' in capsys.readouterr().err
+    assert main(['detection_sweep', '--reuse-simulations']) == 2
+    assert '--reuse-simulations needs --work' in capsys.readouterr().err
