@@ -8,6 +8,7 @@ object that no beam hits is neither a hit nor a false alarm: the detector may st
 """
 import numpy as np
 
+from .loaders import MOVING_STATE
 from .matching import distance_matrix, gated_assignment
 
 DEFAULT_GATES = (0.5, 0.3)   # m, detection matching gates
@@ -273,6 +274,48 @@ def precision_recall_curve(pairs, thresholds, gate=DEFAULT_GATES[0]):
             for threshold in thresholds]
 
 
+def errors_by_state(pairs, gate=DEFAULT_GATES[0]):
+    """Why the detector erred, where its detections carry their states and reasons: each moving
+    object missed by what the detector reported nearest to it within ``gate`` ((state, reason),
+    'moving elsewhere' for a MOVING report matched to another object, or 'nothing'), and each false
+    MOVING report by its reason. Returns {'gate_m', 'missed': {key: count}, 'false_moving':
+    {reason: count}}, keys as in the message (None where the run has no states)."""
+    if not pairs or any(detected.states is None for detected, _ in pairs):
+        return None
+    missed, false_moving = {}, {}
+    for detected, truth in pairs:
+        matches, false_alarms, missed_truth = match_moving(detected, truth, gate)
+        for d in false_alarms:
+            reason = int(detected.reasons[d])
+            false_moving[reason] = false_moving.get(reason, 0) + 1
+        if not missed_truth:
+            continue
+        if len(detected):
+            distances = distance_matrix(truth.positions[missed_truth], detected.positions)
+        for row, t in enumerate(missed_truth):
+            nearest = int(np.argmin(distances[row])) if len(detected) else -1
+            if nearest < 0 or distances[row, nearest] > gate:
+                key = 'nothing'
+            elif detected.moving[nearest]:
+                key = 'moving elsewhere'
+            else:
+                key = (int(detected.states[nearest]), int(detected.reasons[nearest]))
+            missed[key] = missed.get(key, 0) + 1
+    return {'gate_m': gate, 'missed': missed, 'false_moving': false_moving}
+
+
+def labelled_errors(errors, label):
+    """``errors_by_state`` for people and JSON: {'gate_m', 'missed': [{'what', 'count'}],
+    'false_moving': [{'reason', 'count'}]}, most frequent first; ``label(state, reason)`` names a
+    (state, reason) key."""
+    def ordered(counts, name, describe):
+        rows = [{name: describe(key), 'count': count} for key, count in counts.items()]
+        return sorted(rows, key=lambda row: (-row['count'], row[name]))
+    return {'gate_m': errors['gate_m'],
+            'missed': ordered(errors['missed'], 'what', lambda key: key if isinstance(key, str) else label(*key)),
+            'false_moving': ordered(errors['false_moving'], 'reason', lambda reason: label(MOVING_STATE, reason))}
+
+
 def evaluate_detection(pairs, gates=DEFAULT_GATES, mot_gate=DEFAULT_MOT_GATE, thresholds=None):
     """Every detection statistic in one dict."""
     result = {
@@ -285,6 +328,9 @@ def evaluate_detection(pairs, gates=DEFAULT_GATES, mot_gate=DEFAULT_MOT_GATE, th
         'static_scenes': false_moving_in_static_scenes(pairs),
         'velocity': velocity_rmse(pairs, gates[0]),
     }
+    errors = errors_by_state(pairs, gates[0])
+    if errors is not None:
+        result['errors'] = errors
     if thresholds is not None and all(detected.score is not None for detected, _ in pairs):
         result['precision_recall_curve'] = precision_recall_curve(pairs, thresholds, gates[0])
     return result

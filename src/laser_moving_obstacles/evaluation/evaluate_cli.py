@@ -64,7 +64,18 @@ def summary_lines(metrics):
             lines.append('MOVING after a stop: median %.3f s, at most %.3f s (%d stops, %d still MOVING %.1f s '
                          'after)' % (stops['median_s'], stops['max_s'], stops['stops'], stops['after_limit'],
                                      stops['limit_s']))
+        errors = detection.get('errors')
+        if errors and errors['missed']:
+            lines.append('missed, nearest report: %s' % _most_frequent(errors['missed'], 'what'))
+        if errors and errors['false_moving']:
+            lines.append('false MOVING, by reason: %s' % _most_frequent(errors['false_moving'], 'reason'))
     return lines
+
+
+def _most_frequent(rows, name, shown=3):
+    """'283 STATIC displacement, 160 UNKNOWN too young, ...': the first `shown` rows of a count table."""
+    text = ', '.join('%d %s' % (row['count'], row[name]) for row in rows[:shown])
+    return text + (', ...' if len(rows) > shown else '')
 
 
 def main(argv=None):

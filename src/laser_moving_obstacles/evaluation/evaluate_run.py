@@ -7,9 +7,9 @@ import numpy as np
 
 from . import plots
 from laser_moving_obstacles.progress import Progress
-from .detection import DEFAULT_GATES, DEFAULT_MOT_GATE, evaluate_detection
+from .detection import DEFAULT_GATES, DEFAULT_MOT_GATE, evaluate_detection, labelled_errors
 from .loaders import (bag_topics, outlines_in_sensor_frame, read_bag_topics, read_object_csv,
-                      read_tum, sensor_frame_objects, trajectory_from_messages)
+                      read_tum, sensor_frame_objects, state_reason_label, trajectory_from_messages)
 from .objects import ScanObjects, pair_scans
 from .odometry_error import (DEFAULT_MAX_TIME_DIFFERENCE, DEFAULT_SEGMENT_LENGTH,
                              absolute_trajectory_error, relative_error)
@@ -154,6 +154,8 @@ def _detection_metrics(metrics, plot_files, arrays, truth, options, out_dir, pro
                                     'one where nothing moves')
         pairs = pair_scans(detections, truth_objects, options.max_time_difference)
         metrics['detection'] = evaluate_detection(pairs, options.gates, options.mot_gate, options.thresholds)
+        if 'errors' in metrics['detection']:
+            metrics['detection']['errors'] = labelled_errors(metrics['detection']['errors'], state_reason_label)
         if truth.get('all_visible'):
             metrics['notes'].append('ground truth gives no beam counts: every true object counted as visible')
         if options.plots and 'precision_recall_curve' in metrics['detection']:

@@ -11,6 +11,18 @@ from .trajectory import Trajectory
 
 MOVING_STATE = 2
 UNKNOWN_STATE = 0
+NO_REASON = -1  # an obstacle of a bag older than the reasons
+
+
+def state_reason_label(state, reason):
+    """'STATIC displacement', 'UNKNOWN too young', ...: a detection's state and reason in words,
+    from the message's constants (``MovingObstacle.REASON_*``)."""
+    from laser_moving_obstacles.msg import MovingObstacle  # built with the package
+    states = {MovingObstacle.UNKNOWN: 'UNKNOWN', MovingObstacle.STATIC: 'STATIC', MovingObstacle.MOVING: 'MOVING'}
+    reasons = {getattr(MovingObstacle, name): name[len('REASON_'):].lower().replace('_', ' ')
+               for name in dir(MovingObstacle) if name.startswith('REASON_')}
+    words = states.get(state, 'state %d' % state)
+    return words if reason == NO_REASON else '%s %s' % (words, reasons.get(reason, 'reason %d' % reason))
 
 
 def yaw_of(orientation):
@@ -77,9 +89,14 @@ def sensor_frame_objects(array_message, truth=False):
     if hasattr(array_message, 'objects'):
         return _ground_truth_objects(array_message)
     obstacles = array_message.obstacles
-    return _scan_objects(array_message, obstacles, [o.state == MOVING_STATE for o in obstacles],
-                         visible=[o.observations > 0 for o in obstacles] if truth else None,
-                         decided=[o.state != UNKNOWN_STATE for o in obstacles])
+    objects = _scan_objects(array_message, obstacles, [o.state == MOVING_STATE for o in obstacles],
+                            visible=[o.observations > 0 for o in obstacles] if truth else None,
+                            decided=[o.state != UNKNOWN_STATE for o in obstacles])
+    if not truth:
+        objects.states = np.array([o.state for o in obstacles], dtype=int)
+        # Bags of 0.1.0 have no reasons.
+        objects.reasons = np.array([getattr(o, 'reason', NO_REASON) for o in obstacles], dtype=int)
+    return objects
 
 
 def _ground_truth_objects(array_message):

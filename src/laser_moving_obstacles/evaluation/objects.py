@@ -8,8 +8,10 @@ import numpy as np
 class ScanObjects:
     """Objects seen at one scan stamp. Positions and velocities are in the sensor frame (m, m/s;
     velocities of the objects over the ground, expressed in the sensor's axes). For detections,
-    ``moving`` is the MOVING state, ``score`` the displacement over the window (m) and ``decided``
-    false while the state is UNKNOWN. For ground truth, ``visible`` says whether beams hit it."""
+    ``moving`` is the MOVING state, ``score`` the displacement over the window (m), ``decided``
+    false while the state is UNKNOWN, and ``states`` and ``reasons`` the message's state and
+    reason (``MovingObstacle.REASON_*``) where the bag has them. For ground truth, ``visible``
+    says whether beams hit it."""
 
     stamp: float
     ids: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
@@ -19,6 +21,8 @@ class ScanObjects:
     visible: np.ndarray = None
     score: np.ndarray = None
     decided: np.ndarray = None
+    states: np.ndarray = None
+    reasons: np.ndarray = None
 
     def __post_init__(self):
         self.ids = np.asarray(self.ids, dtype=np.int64)
@@ -32,6 +36,8 @@ class ScanObjects:
         self.score = (None if self.score is None else np.asarray(self.score, dtype=float).reshape(count))
         self.decided = (np.ones(count, dtype=bool) if self.decided is None
                         else np.asarray(self.decided, dtype=bool).reshape(count))
+        self.states = None if self.states is None else np.asarray(self.states, dtype=int).reshape(count)
+        self.reasons = None if self.reasons is None else np.asarray(self.reasons, dtype=int).reshape(count)
 
     def __len__(self):
         return len(self.ids)
@@ -40,7 +46,8 @@ class ScanObjects:
         return ScanObjects(
             self.stamp, self.ids[mask], self.positions[mask], self.moving[mask],
             None if self.velocities is None else self.velocities[mask], self.visible[mask],
-            None if self.score is None else self.score[mask], self.decided[mask])
+            None if self.score is None else self.score[mask], self.decided[mask],
+            None if self.states is None else self.states[mask], None if self.reasons is None else self.reasons[mask])
 
 
 def pair_scans(detections, truth, max_time_difference):

@@ -75,7 +75,20 @@ def _detection_lines(detection):
               % (static['settle_s'], number(static['per_1000_scans'], 1), static['static_scans']),
               '| velocity RMSE (m/s) | %s (%d matches) |' % (number(velocity['rmse_m_per_s']), velocity['matches']),
               '']
-    return lines
+    return lines + _error_lines(detection.get('errors'))
+
+
+def _error_lines(errors):
+    """Why the detector erred: what it reported at the moving objects it missed, and the reasons
+    of its false MOVING reports."""
+    if not errors:
+        return []
+    lines = ['### What the detector reported where it erred (gate %.2f m)' % errors['gate_m'], '',
+             '| missed moving object: nearest report | scans |', '|---|---|']
+    lines += ['| %s | %d |' % (row['what'], row['count']) for row in errors['missed']]
+    lines += ['', '| false MOVING report: its reason | reports |', '|---|---|']
+    lines += ['| %s | %d |' % (row['reason'], row['count']) for row in errors['false_moving']]
+    return lines + ['']
 
 
 def _simplification_lines(simplification):

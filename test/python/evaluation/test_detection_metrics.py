@@ -3,8 +3,8 @@ import numpy as np
 import pytest
 
 from laser_moving_obstacles.evaluation.detection import (
-    MotionStarts, clear_mot, evaluate_detection, false_moving_in_static_scenes, moving_coverage,
-    onset_latencies, precision_recall,
+    MotionStarts, clear_mot, errors_by_state, evaluate_detection, false_moving_in_static_scenes, labelled_errors,
+    moving_coverage, onset_latencies, precision_recall,
     precision_recall_curve, stop_latencies, velocity_rmse)
 from laser_moving_obstacles.evaluation.matching import gated_assignment
 from laser_moving_obstacles.evaluation.objects import ScanObjects, pair_scans
@@ -209,3 +209,30 @@ def test_scans_are_paired_by_stamp_within_tolerance():
     truth = [scan(t, [], [], []) for t in (0.001, 0.1005)]
     pairs = pair_scans(detections, truth, 0.005)
     assert [(a.stamp, b.stamp) for a, b in pairs] == [(0.0, 0.001), (0.1, 0.1005)]
+
+
+def test_every_miss_is_told_by_what_was_reported_nearest_and_every_false_report_by_its_reason():
+    STATIC, UNKNOWN, MOVING = 1, 0, 2
+    DISPLACEMENT, TOO_YOUNG, PARTS, FREE_SPACE_ENTRY = 1, 0, 5, 2
+    truth = [scan(t, [1, 2, 3], [[2.0, 0.0], [0.0, 3.0], [-3.0, 0.0]], [True, True, True]) for t in range(4)]
+    detections = []
+    for t in range(4):
+        # Object 1 found; object 2 reported STATIC (displacement) 0.2 m away; object 3 UNKNOWN in
+        # the first two scans and unseen after; a false MOVING report (parts) in every scan, one more
+        # (free space entry) in the last.
+        positions = [[2.1, 0.0], [0.0, 3.2], [5.0, 5.0]]
+        moving, states, reasons = [True, False, True], [MOVING, STATIC, MOVING], [DISPLACEMENT, DISPLACEMENT, PARTS]
+        if t < 2:
+            positions.append([-3.1, 0.0]); moving.append(False); states.append(UNKNOWN); reasons.append(TOO_YOUNG)
+        if t == 3:
+            positions.append([6.0, 6.0]); moving.append(True); states.append(MOVING); reasons.append(FREE_SPACE_ENTRY)
+        detections.append(scan(t, list(range(len(moving))), positions, moving, states=states, reasons=reasons))
+    errors = errors_by_state(list(zip(detections, truth)), 0.5)
+    assert errors['missed'] == {(STATIC, DISPLACEMENT): 4, (UNKNOWN, TOO_YOUNG): 2, 'nothing': 2}
+    assert errors['false_moving'] == {PARTS: 4, FREE_SPACE_ENTRY: 1}
+    named = labelled_errors(errors, lambda state, reason: '%d/%d' % (state, reason))
+    assert named['missed'] == [{'what': '1/1', 'count': 4}, {'what': '0/0', 'count': 2}, {'what': 'nothing', 'count': 2}]
+    assert named['false_moving'] == [{'reason': '2/5', 'count': 4}, {'reason': '2/2', 'count': 1}]
+    # Ground truth read as detections (no states) tells nothing of the sort.
+    assert errors_by_state([(truth[0], truth[0])], 0.5) is None
+    assert 'errors' not in evaluate_detection([(truth[0], truth[0])])

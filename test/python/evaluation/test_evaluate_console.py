@@ -32,3 +32,15 @@ def test_the_curve_has_a_legend_and_the_operating_point(tmp_path, monkeypatch):
     star = axes.get_lines()[1]
     assert list(star.get_xdata()) == [0.796] and list(star.get_ydata()) == [0.956]
     plt.close(figures[0])
+
+
+def test_the_console_names_the_most_frequent_errors():
+    metrics = detection_metrics()
+    metrics['detection']['errors'] = {
+        'gate_m': 0.5,
+        'missed': [{'what': 'STATIC displacement', 'count': 408}, {'what': 'UNKNOWN too young', 'count': 194},
+                   {'what': 'STATIC parts', 'count': 36}, {'what': 'STATIC static surface', 'count': 9}],
+        'false_moving': [{'reason': 'MOVING parts', 'count': 84}]}
+    lines = summary_lines(metrics)
+    assert lines[-2] == 'missed, nearest report: 408 STATIC displacement, 194 UNKNOWN too young, 36 STATIC parts, ...'
+    assert lines[-1] == 'false MOVING, by reason: 84 MOVING parts'

@@ -35,8 +35,9 @@ def in_world(x, y, yaw, local):
     return x + math.cos(yaw) * local[0] - math.sin(yaw) * local[1], y + math.sin(yaw) * local[0] + math.cos(yaw) * local[1]
 
 
-def obstacle(object_id, state, world_xy, observations=3, displacement=0.0, outline=()):
-    message = MovingObstacle(id=object_id, state=state, observations=observations, displacement=displacement)
+def obstacle(object_id, state, world_xy, observations=3, displacement=0.0, outline=(), reason=0):
+    message = MovingObstacle(id=object_id, state=state, observations=observations, displacement=displacement,
+                             reason=reason)
     message.position.x, message.position.y = world_xy
     message.outline = [Point(x=px, y=py) for px, py in outline]
     return message
@@ -72,10 +73,11 @@ def write_bags(tmp_path):
             reported = index >= 14
             wall = [in_world(x, y, yaw, (3.0, v)) for v in (-1.0, 0.0, 1.0)]
             array.obstacles = [obstacle(7, 2 if reported else 1, in_world(x, y, yaw, (2.1, 0.0)),
-                                        displacement=0.5 if reported else 0.05),
+                                        displacement=0.5 if reported else 0.05, reason=MovingObstacle.REASON_DISPLACEMENT),
                                obstacle(8, 1, in_world(x, y, yaw, (3.0, 0.0)), displacement=0.01, outline=wall)]
             if index == 5:
-                array.obstacles.append(obstacle(9, 2, in_world(x, y, yaw, (-3.0, 0.0)), displacement=0.3))
+                array.obstacles.append(obstacle(9, 2, in_world(x, y, yaw, (-3.0, 0.0)), displacement=0.3,
+                                                reason=MovingObstacle.REASON_FREE_SPACE_ENTRY))
             run.write('/moving_obstacles', array, stamp)
             odometry = Odometry()
             odometry.header.stamp = stamp
@@ -104,6 +106,11 @@ def test_evaluation_of_a_known_run(tmp_path):
     assert written['detection']['static_scenes'] == {'settle_s': 0.5, 'static_scans': 10, 'false_moving': 1,
                                                      'per_1000_scans': 100.0}
     assert written['detection']['clear_mot']['id_switches'] == 0
+    # Why: the person reported STATIC by its displacement in the 4 scans it was missed; the false alarm
+    # an entry into free space.
+    assert written['detection']['errors'] == {
+        'gate_m': 0.5, 'missed': [{'what': 'STATIC displacement', 'count': 4}],
+        'false_moving': [{'reason': 'MOVING free space entry', 'count': 1}]}
     assert written['odometry']['laser_odom']['absolute']['rmse_m'] == pytest.approx(0.0, abs=1e-6)
     # the input's own wheel odometry, from the simulator's bag, as the yardstick
     assert written['odometry']['odom (input)']['relative']['translation_percent'] == pytest.approx(10.0, abs=0.5)
@@ -114,6 +121,7 @@ def test_evaluation_of_a_known_run(tmp_path):
     for name in ('trajectory.png', 'objects_over_time.png', 'displacement.png', 'precision_recall.png', 'report.md'):
         assert (out / name).stat().st_size > 1000, name
     assert '| 0.50 | 26 | 1 | 4 |' in (out / 'report.md').read_text()
+    assert '| STATIC displacement | 4 |' in (out / 'report.md').read_text()
     assert loose['on_moving_objects'] == 0   # the false alarm at scan 5 is 5 m from the person
     assert metrics['detection']['precision_recall'][0]['precision'] == pytest.approx(26 / 27)
 
