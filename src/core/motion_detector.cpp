@@ -154,6 +154,11 @@ void MotionDetector::reportFreeSpaceEntries(const ScanFeatures& features, double
     const auto index = static_cast<std::uint32_t>(&object - result_.objects.data());
     const WindowMotion moved = tracker_.displacementsSince(index, compared);
     if (moved.count > 0 && moved.sum.norm() < params_.static_surface_tolerance) continue;
+    // One that split or merged since stands where its displacements over a whole window, through
+    // the split, measured it STATIC.
+    if (moved.count == 0 && object.state == ObstacleState::Static && object.reason == StateReason::Displacement &&
+        reaches(stamp - object.first_seen, params_.tracker.window_duration))
+      continue;
     free_space_entries_.push_back(object.id);  // a young track's entry confirms the next scan's
     if (!exceeds(stamp - object.first_seen, params_.free_space_entry_age)) continue;
     if (points >= kFreeSpaceEntryPointsInOneScan ||
