@@ -1,4 +1,3 @@
-#!/usr/bin/env bash
 # What scripts/demo runs once the workspace is built and sourced: the detector on a built-in
 # simulated scenario (the paper's moving robot with one moving obstacle, Hokuyo UTM-30LX at 40 Hz),
 # printing what it finds scan by scan; then over the real recordings; and the evaluation of a
