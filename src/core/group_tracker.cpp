@@ -58,12 +58,10 @@ void GroupTracker::formGroups(const ScanFeatures& features, const MotionClassifi
   for (const std::uint32_t i : small_objects_) places_.push_back(objects[i].position);
   grid_.build(places_, params_.link_distance);
   const double link_squared = params_.link_distance * params_.link_distance;
-  for (std::uint32_t a = 0; a < small_objects_.size(); ++a) {
-    grid_.forEachCandidate(places_[a], [&](std::uint32_t b) {
-      if (b <= a || (places_[a] - places_[b]).squaredNorm() > link_squared) return;
+  grid_.forEachPair([&](std::uint32_t a, std::uint32_t b) {
+    if ((places_[a] - places_[b]).squaredNorm() <= link_squared)
       parent_[findRoot(parent_, small_objects_[a])] = findRoot(parent_, small_objects_[b]);
-    });
-  }
+  });
   // small_objects_ is ascending, so each group's members are too.
   root_group_.assign(objects.size(), -1);
   for (const std::uint32_t i : small_objects_) {

@@ -35,10 +35,21 @@ bool NeighbourGrid::cellOf(const Eigen::Vector2d& place, std::int64_t& column, s
   return true;
 }
 
+namespace {
+// Column and row, both within +-(2^30 + 1), take 32 bits each, offset to be non-negative.
+constexpr std::int64_t kKeyOffset = std::int64_t{1} << 31;
+}  // namespace
+
 std::uint64_t NeighbourGrid::key(std::int64_t column, std::int64_t row) {
-  // Both within +-(2^30 + 1): 32 bits each, offset to be non-negative.
-  const std::uint64_t offset = std::uint64_t{1} << 31;
-  return ((static_cast<std::uint64_t>(column) + offset) << 32) | ((static_cast<std::uint64_t>(row) + offset) & 0xffffffffu);
+  return (static_cast<std::uint64_t>(column + kKeyOffset) << 32) | static_cast<std::uint64_t>(row + kKeyOffset);
+}
+
+std::int64_t NeighbourGrid::columnOf(std::uint64_t cell_key) {
+  return static_cast<std::int64_t>(cell_key >> 32) - kKeyOffset;
+}
+
+std::int64_t NeighbourGrid::rowOf(std::uint64_t cell_key) {
+  return static_cast<std::int64_t>(cell_key & 0xffffffffu) - kKeyOffset;
 }
 
 std::size_t NeighbourGrid::firstAtOrAfter(std::uint64_t cell_key) const {

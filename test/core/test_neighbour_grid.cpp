@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "laser_moving_obstacles/core/neighbour_grid.h"
@@ -58,6 +59,34 @@ TEST(NeighbourGrid, OffersEveryPositionWithinTheRadiusAsComparingEveryPairWould)
       for (const Eigen::Vector2d& place : some)
         EXPECT_EQ(nearFromGrid(grid, some, place, radius), nearByEveryPair(some, place, radius))
             << count << " positions, radius " << radius << " at " << place.transpose();
+    }
+  }
+}
+
+TEST(NeighbourGrid, OffersEveryPairWithinTheRadiusOnceAsComparingEveryPairWould) {
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> coordinate(-10.0, 10.0);
+  std::vector<Eigen::Vector2d> positions;
+  for (int k = 0; k < 400; ++k) positions.emplace_back(coordinate(random), coordinate(random));
+  positions.emplace_back(std::numeric_limits<double>::quiet_NaN(), 0.0);
+  for (const std::size_t count : {std::size_t{30}, positions.size()}) {
+    const std::vector<Eigen::Vector2d> some(positions.end() - static_cast<std::ptrdiff_t>(count), positions.end());
+    for (const double radius : {0.0, 0.5, 2.0}) {
+      NeighbourGrid grid;
+      grid.build(some, radius);
+      std::vector<std::pair<std::uint32_t, std::uint32_t>> offered, near, expected;
+      grid.forEachPair([&](std::uint32_t a, std::uint32_t b) { offered.emplace_back(a, b); });
+      for (const auto& pair : offered) {
+        ASSERT_LT(pair.first, pair.second);
+        if ((some[pair.first] - some[pair.second]).norm() <= radius) near.push_back(pair);
+      }
+      std::sort(offered.begin(), offered.end());
+      EXPECT_EQ(std::adjacent_find(offered.begin(), offered.end()), offered.end()) << "a pair offered twice";
+      std::sort(near.begin(), near.end());
+      for (std::uint32_t a = 0; a < some.size(); ++a)
+        for (std::uint32_t b = a + 1; b < some.size(); ++b)
+          if ((some[a] - some[b]).norm() <= radius) expected.emplace_back(a, b);
+      EXPECT_EQ(near, expected) << count << " positions, radius " << radius;
     }
   }
 }

@@ -35,6 +35,25 @@ class NeighbourGrid {
     }
   }
 
+  /// Calls visit(a, b), a < b, once for every pair of filed positions that may lie within the
+  /// radius of each other: all of those, and some farther.
+  template <class Visit>
+  void forEachPair(Visit&& visit) const {
+    if (few_) {  // entries_ in index order
+      for (std::size_t a = 0; a < entries_.size(); ++a)
+        for (std::size_t b = a + 1; b < entries_.size(); ++b) visit(entries_[a].index, entries_[b].index);
+      return;
+    }
+    for (const Entry& entry : entries_) {
+      const std::int64_t column = columnOf(entry.key), row = rowOf(entry.key);
+      for (std::int64_t dc = -1; dc <= 1; ++dc) {
+        const std::uint64_t last = key(column + dc, row + 1);
+        for (std::size_t e = firstAtOrAfter(key(column + dc, row - 1)); e < entries_.size() && entries_[e].key <= last; ++e)
+          if (entries_[e].index > entry.index) visit(entry.index, entries_[e].index);
+      }
+    }
+  }
+
  private:
   struct Entry {
     std::uint64_t key;
@@ -44,6 +63,8 @@ class NeighbourGrid {
   /// The cell of `place`; false when it is not finite.
   bool cellOf(const Eigen::Vector2d& place, std::int64_t& column, std::int64_t& row) const;
   static std::uint64_t key(std::int64_t column, std::int64_t row);
+  static std::int64_t columnOf(std::uint64_t cell_key);
+  static std::int64_t rowOf(std::uint64_t cell_key);
   /// The first of entries_ whose key is `cell_key` or more.
   std::size_t firstAtOrAfter(std::uint64_t cell_key) const;
 

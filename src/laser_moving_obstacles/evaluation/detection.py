@@ -284,17 +284,18 @@ def errors_by_state(pairs, gate=DEFAULT_GATES[0]):
         return None
     missed, false_moving = {}, {}
     for detected, truth in pairs:
-        matches, false_alarms, missed_truth = match_moving(detected, truth, gate)
+        _, false_alarms, missed_truth = match_moving(detected, truth, gate)
         for d in false_alarms:
             reason = int(detected.reasons[d])
             false_moving[reason] = false_moving.get(reason, 0) + 1
         if not missed_truth:
             continue
-        if len(detected):
-            distances = distance_matrix(truth.positions[missed_truth], detected.positions)
-        for row, t in enumerate(missed_truth):
-            nearest = int(np.argmin(distances[row])) if len(detected) else -1
-            if nearest < 0 or distances[row, nearest] > gate:
+        if not len(detected):
+            missed['nothing'] = missed.get('nothing', 0) + len(missed_truth)
+            continue
+        distances = distance_matrix(truth.positions[missed_truth], detected.positions)
+        for nearest, distance in zip(distances.argmin(axis=1), distances.min(axis=1)):
+            if distance > gate:
                 key = 'nothing'
             elif detected.moving[nearest]:
                 key = 'moving elsewhere'

@@ -1,6 +1,7 @@
 """Loaders of runs and ground truth: bags (MovingObstacleArray, Odometry, PoseStamped, LaserScan),
 TUM trajectory files and CSV object annotations."""
 import csv
+import functools
 import math
 
 import numpy as np
@@ -14,13 +15,19 @@ UNKNOWN_STATE = 0
 NO_REASON = -1  # an obstacle of a bag older than the reasons
 
 
-def state_reason_label(state, reason):
-    """'STATIC displacement', 'UNKNOWN too young', ...: a detection's state and reason in words,
-    from the message's constants (``MovingObstacle.REASON_*``)."""
+@functools.lru_cache(maxsize=None)
+def _state_and_reason_words():
+    """{state: word}, {reason: words} from the message's constants (``MovingObstacle.REASON_*``)."""
     from laser_moving_obstacles.msg import MovingObstacle  # built with the package
     states = {MovingObstacle.UNKNOWN: 'UNKNOWN', MovingObstacle.STATIC: 'STATIC', MovingObstacle.MOVING: 'MOVING'}
     reasons = {getattr(MovingObstacle, name): name[len('REASON_'):].lower().replace('_', ' ')
                for name in dir(MovingObstacle) if name.startswith('REASON_')}
+    return states, reasons
+
+
+def state_reason_label(state, reason):
+    """'STATIC displacement', 'UNKNOWN too young', ...: a detection's state and reason in words."""
+    states, reasons = _state_and_reason_words()
     words = states.get(state, 'state %d' % state)
     return words if reason == NO_REASON else '%s %s' % (words, reasons.get(reason, 'reason %d' % reason))
 
@@ -89,14 +96,11 @@ def sensor_frame_objects(array_message, truth=False):
     if hasattr(array_message, 'objects'):
         return _ground_truth_objects(array_message)
     obstacles = array_message.obstacles
-    objects = _scan_objects(array_message, obstacles, [o.state == MOVING_STATE for o in obstacles],
-                            visible=[o.observations > 0 for o in obstacles] if truth else None,
-                            decided=[o.state != UNKNOWN_STATE for o in obstacles])
-    if not truth:
-        objects.states = np.array([o.state for o in obstacles], dtype=int)
-        # Bags of 0.1.0 have no reasons.
-        objects.reasons = np.array([getattr(o, 'reason', NO_REASON) for o in obstacles], dtype=int)
-    return objects
+    states = None if truth else [o.state for o in obstacles]
+    reasons = None if truth else [getattr(o, 'reason', NO_REASON) for o in obstacles]  # none in 0.1.0 bags
+    return _scan_objects(array_message, obstacles, [o.state == MOVING_STATE for o in obstacles],
+                         visible=[o.observations > 0 for o in obstacles] if truth else None,
+                         decided=[o.state != UNKNOWN_STATE for o in obstacles], states=states, reasons=reasons)
 
 
 def _ground_truth_objects(array_message):
@@ -105,7 +109,7 @@ def _ground_truth_objects(array_message):
                          visible=[o.beams > 0 for o in objects], decided=None)
 
 
-def _scan_objects(array_message, objects, moving, visible, decided):
+def _scan_objects(array_message, objects, moving, visible, decided, states=None, reasons=None):
     """ScanObjects of the positions, velocities and displacements of objects (of the array), in
     the array's sensor frame."""
     sensor_pose = _sensor_pose(array_message)
@@ -114,7 +118,7 @@ def _scan_objects(array_message, objects, moving, visible, decided):
     return ScanObjects(
         array_message.header.stamp.to_sec(), [o.id for o in objects], world_to_sensor(positions, sensor_pose),
         moving, velocities=world_to_sensor(velocities, (0.0, 0.0, sensor_pose[2])), visible=visible,
-        score=[o.displacement for o in objects], decided=decided)
+        score=[o.displacement for o in objects], decided=decided, states=states, reasons=reasons)
 
 
 def outlines_in_sensor_frame(array_message):
