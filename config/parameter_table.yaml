@@ -250,6 +250,13 @@ groups:
         range: '(0, inf)'
         field: detection.free_space_entry_age
         meaning: how much earlier the scan compared for a free-space entry is; a reported entry holds this long
+      - name: moving_confirmation_time
+        type: double
+        unit: s
+        default: 0.05
+        range: '[0, inf)'
+        field: detection.moving_confirmation_time
+        meaning: an object that is no person is reported MOVING once its track has been MOVING this long (0, at once)
 
   - name: classification
     title: Classification (eq. 16 and the default rule)

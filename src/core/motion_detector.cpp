@@ -70,6 +70,7 @@ void MotionDetector::forgetTracks() {
   static_surfaces_.reset();
   motion_support_.reset();
   hidden_.reset();
+  confirmation_.reset();
   previous_points_.clear();
   free_space_entries_.clear();
   previous_free_space_entries_.clear();
@@ -246,9 +247,14 @@ const DetectionResult& MotionDetector::process(const ScanFeatures& features, dou
     result_.hidden_objects = hidden_.update(stamp, result_.objects, params_.hidden, &visibility);
     assemblePeople(groups_.people(), result_.objects, result_.hidden_objects, params_.groups.max_span,
                    result_.people);
+    const double unseen_memory = std::max({params_.tracker.gait_cycle_duration, params_.tracker.lost_track_memory,
+                                           params_.hidden.memory});
+    confirmation_.update(stamp, params_.moving_confirmation_time, unseen_memory, result_.people, result_.objects,
+                         result_.hidden_objects);
   } else {
     groups_.reset();  // eq. 16 classifies objects alone
     hidden_.reset();
+    confirmation_.reset();
     result_.hidden_objects.clear();
     result_.people.clear();
   }

@@ -188,8 +188,10 @@ TEST(MotionDetector, ALegEnteringSpaceSeenEmptyIsMovingBeforeItsDisplacementsTel
   const double without_rule = swingLatency(without, false_without);
   EXPECT_EQ(false_with, 0);
   EXPECT_EQ(false_without, 0);
-  // One free_space_entry_age after the swing starts it has left the place the scan saw it in.
-  EXPECT_LE(with_rule, MotionDetectorParams().free_space_entry_age + 0.05);
+  // One free_space_entry_age after the swing starts it has left the place the scan saw it in; a
+  // lone leg is reported once its motion is confirmed.
+  const MotionDetectorParams defaults;
+  EXPECT_LE(with_rule, defaults.free_space_entry_age + defaults.moving_confirmation_time + 0.05);
   EXPECT_LT(with_rule, without_rule);
 }
 
@@ -202,7 +204,8 @@ TEST(MotionDetector, ANarrowLegSeenByTwoBeamsIsMovingOnEnteringSpaceSeenEmpty) {
   const double without_rule = swingLatency(without, false_without, 0.015);
   EXPECT_EQ(false_with, 0);
   EXPECT_EQ(false_without, 0);
-  EXPECT_LE(with_rule, MotionDetectorParams().free_space_entry_age + 0.075);
+  const MotionDetectorParams defaults;
+  EXPECT_LE(with_rule, defaults.free_space_entry_age + defaults.moving_confirmation_time + 0.075);
   EXPECT_LT(with_rule, without_rule);
 }
 

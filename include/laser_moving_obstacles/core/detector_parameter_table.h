@@ -37,6 +37,7 @@ inline constexpr ParameterSpec kDetectorParameterSpecs[] = {
     {"static_surface_tolerance", "matching", ParameterType::Double, "m", 0.03, "0.03", {0.0, -1, true}, {kInfinity, -1, false}, "[0, inf)", "how far from that earlier surface a point may be, plus 3 sigmas of a range difference"},
     {"free_space_entry_fraction", "matching", ParameterType::Double, "-", 0.75, "0.75", {0.0, -1, false}, {kInfinity, -1, false}, "(0, inf)", "an object this much where two earlier scans saw through is MOVING (above 1, never)"},
     {"free_space_entry_age", "matching", ParameterType::Double, "s", 0.1, "0.1", {0.0, -1, false}, {kInfinity, -1, false}, "(0, inf)", "how much earlier the scan compared for a free-space entry is; a reported entry holds this long"},
+    {"moving_confirmation_time", "matching", ParameterType::Double, "s", 0.05, "0.05", {0.0, -1, true}, {kInfinity, -1, false}, "[0, inf)", "an object that is no person is reported MOVING once its track has been MOVING this long (0, at once)"},
     {"paper_mode", "classification", ParameterType::Bool, "-", 0.0, "false", {0.0, -1, true}, {0.0, -1, true}, "", "eq. 16 as in the paper, in scan counts; false, the rate-independent rule"},
     {"paper_min_observations", "classification", ParameterType::Int, "scans", 5.0, "5", {1.0, -1, true}, {kInfinity, -1, false}, "[1, inf)", "dim(O) of eq. 16"},
     {"paper_window_scans", "classification", ParameterType::Int, "scans", 10.0, "10", {1.0, -1, true}, {kInfinity, -1, false}, "[1, inf)", "the window of eq. 16"},
@@ -60,14 +61,14 @@ inline constexpr ParameterSpec kDetectorParameterSpecs[] = {
     {"group_objects", "groups", ParameterType::Bool, "-", 1.0, "true", {0.0, -1, true}, {0.0, -1, true}, "", "the legs of a person move as one, and are published as one obstacle"},
     {"group_member_max_extent", "groups", ParameterType::Double, "m", 0.45, "0.45", {0.0, -1, false}, {kInfinity, -1, false}, "(0, inf)", "larger objects (bounding-box diagonal of their beams) are never grouped"},
     {"group_link_distance", "groups", ParameterType::Double, "m", 0.5, "0.5", {0.0, -1, false}, {kInfinity, -1, false}, "(0, inf)", "small objects with nearer centroids form a group"},
-    {"group_max_span", "groups", ParameterType::Double, "m", 0.8, "0.8", {0.0, 51, true}, {kInfinity, -1, false}, "[group_link_distance, inf)", "a group whose members spread wider is not one person"},
+    {"group_max_span", "groups", ParameterType::Double, "m", 0.8, "0.8", {0.0, 52, true}, {kInfinity, -1, false}, "[group_link_distance, inf)", "a group whose members spread wider is not one person"},
     {"group_association_distance", "groups", ParameterType::Double, "m", 0.6, "0.6", {0.0, -1, false}, {kInfinity, -1, false}, "(0, inf)", "a group continues the previous one whose predicted position is this near"},
     {"group_memory", "groups", ParameterType::Double, "s", 0.3, "0.3", {0.0, -1, true}, {kInfinity, -1, false}, "[0, inf)", "a lost group waits this long to be continued; young members hold it MOVING as long"},
     {"icp_max_iterations", "odometry", ParameterType::Int, "-", 100.0, "100", {1.0, -1, true}, {100000.0, -1, true}, "[1, 100000]", "MRPT CICP maxIterations"},
     {"icp_initial_match_distance", "odometry", ParameterType::Double, "m", 0.75, "0.75", {0.0, -1, false}, {kInfinity, -1, false}, "(0, inf)", "CICP thresholdDist, the capture range"},
     {"icp_initial_match_angle", "odometry", ParameterType::Double, "rad", 0.002617993877991494, "0.15 deg", {0.0, -1, true}, {3.141592653589793, -1, true}, "[0, pi]", "CICP thresholdAng"},
     {"icp_threshold_decay", "odometry", ParameterType::Double, "-", 0.5, "0.5", {0.0, -1, false}, {1.0, -1, false}, "(0, 1)", "CICP ALFA"},
-    {"icp_final_match_distance", "odometry", ParameterType::Double, "m", 0.03, "0.03", {0.0, -1, false}, {0.0, 56, true}, "(0, icp_initial_match_distance]", "CICP smallestThresholdDist"},
+    {"icp_final_match_distance", "odometry", ParameterType::Double, "m", 0.03, "0.03", {0.0, -1, false}, {0.0, 57, true}, "(0, icp_initial_match_distance]", "CICP smallestThresholdDist"},
     {"icp_decimation", "odometry", ParameterType::Int, "-", 1.0, "1", {1.0, -1, true}, {kInfinity, -1, false}, "[1, inf)", "CICP corresponding_points_decimation, at least"},
     {"icp_max_points", "odometry", ParameterType::Int, "points", 250.0, "250", {0.0, -1, true}, {kInfinity, -1, false}, "[0, inf)", "the decimation grows so that at most this many points look for a match (0, off)"},
     {"icp_point_to_line_iterations", "odometry", ParameterType::Int, "steps", 0.0, "0", {0.0, -1, true}, {1000.0, -1, true}, "[0, 1000]", "Gauss-Newton steps of the point-to-line refinement after MRPT's alignment (0, off)"},
@@ -131,6 +132,7 @@ void forEachParameter(DetectorParams& params, Visitor&& visit) {
   visit("static_surface_tolerance", params.detection.static_surface_tolerance);
   visit("free_space_entry_fraction", params.detection.free_space_entry_fraction);
   visit("free_space_entry_age", params.detection.free_space_entry_age);
+  visit("moving_confirmation_time", params.detection.moving_confirmation_time);
   {
     bool paper_mode = params.detection.tracker.mode == ClassificationMode::PaperFaithful;
     visit("paper_mode", paper_mode);

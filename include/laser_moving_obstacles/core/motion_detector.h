@@ -10,6 +10,7 @@
 #include "laser_moving_obstacles/core/hidden_obstacles.h"
 #include "laser_moving_obstacles/core/laser_odometry.h"
 #include "laser_moving_obstacles/core/motion_support.h"
+#include "laser_moving_obstacles/core/moving_confirmation.h"
 #include "laser_moving_obstacles/core/object_tracker.h"
 #include "laser_moving_obstacles/core/pose2.h"
 #include "laser_moving_obstacles/core/range_noise_model.h"
@@ -40,6 +41,9 @@ struct MotionDetectorParams {
   double free_space_entry_fraction = 0.75;
   /// s, how much earlier that scan is; the object's track must be older.
   double free_space_entry_age = 0.1;
+  /// s, an object that is no person is reported MOVING once its track has been MOVING this long
+  /// (MovingConfirmation, docs/decisions/0043; 0: at once).
+  double moving_confirmation_time = 0.05;
   /// The scanner's range noise, the perception's (set by the pipeline, not a parameter of its own).
   RangeNoiseModel range_noise;
 };
@@ -118,6 +122,7 @@ class MotionDetector {
   GroupTracker groups_;
   StaticSurfaceCheck static_surfaces_;
   HiddenObstacles hidden_;
+  MovingConfirmation confirmation_;
   DetectionResult result_;
   std::vector<SignificantPoint> previous_points_;
   // Ids of the tracks that entered space seen empty in this scan and in the one before.
