@@ -40,7 +40,7 @@ static_surface_fraction: 0.5  # a MOVING object this much on a surface an earlie
 static_surface_tolerance: 0.03  # m: how far from that earlier surface a point may be, plus 3 sigmas of a range difference
 free_space_entry_fraction: 0.75  # an object this much where two earlier scans saw through is MOVING (above 1, never)
 free_space_entry_age: 0.1  # s: how much earlier the scan compared for a free-space entry is; a reported entry holds this long
-moving_confirmation_time: 0.05  # s: an object that is no person is reported MOVING once its track has been MOVING this long (0, at once)
+moving_confirmation_time: 0.025  # s: an object, or a person made of one object, is reported MOVING once its track has been MOVING this long (0, at once)
 
 # Classification (eq. 16 and the default rule)
 paper_mode: false  # eq. 16 as in the paper, in scan counts; false, the rate-independent rule

@@ -253,10 +253,10 @@ groups:
       - name: moving_confirmation_time
         type: double
         unit: s
-        default: 0.05
+        default: 0.025
         range: '[0, inf)'
         field: detection.moving_confirmation_time
-        meaning: an object that is no person is reported MOVING once its track has been MOVING this long (0, at once)
+        meaning: an object, or a person made of one object, is reported MOVING once its track has been MOVING this long (0, at once)
 
   - name: classification
     title: Classification (eq. 16 and the default rule)

@@ -1,7 +1,7 @@
 uint8 UNKNOWN=0                 # seen too few times to decide
 uint8 STATIC=1
 uint8 MOVING=2
-uint8 REASON_TOO_YOUNG=0         # UNKNOWN: tracked, or its displacements measured, too briefly to tell
+uint8 REASON_TOO_YOUNG=0         # UNKNOWN: tracked, measured or moving too briefly to tell
 uint8 REASON_DISPLACEMENT=1      # its significant points' displacement over the window (eqs. 11-16)
 uint8 REASON_FREE_SPACE_ENTRY=2  # MOVING: it lies where earlier scans saw through
 uint8 REASON_STATIC_SURFACE=3    # STATIC: it lies where earlier scans saw a surface

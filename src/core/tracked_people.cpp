@@ -59,6 +59,7 @@ void assemblePeople(const std::vector<PersonTrack>& person_tracks, const std::ve
     TrackedPerson& report = people[count];
     report.parts = person.parts;  // ascending, as the group's members
     report.hidden_parts.clear();
+    report.recent_parts = person.part_ids.size();
     assert(std::is_sorted(report.parts.begin(), report.parts.end()));
     assert(std::all_of(report.parts.begin(), report.parts.end(), [&](std::uint32_t i) { return i < objects.size(); }));
     Eigen::Vector2d seen = Eigen::Vector2d::Zero();

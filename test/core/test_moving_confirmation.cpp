@@ -7,7 +7,7 @@
 namespace laser_moving_obstacles {
 namespace {
 
-constexpr double kConfirmationTime = 0.05;  // s
+constexpr double kConfirmationTime = 0.05;  // s, longer than the default to test scans closer
 constexpr double kMemory = 1.2;             // s
 constexpr double kInterval = 0.1;           // s, a 10 Hz scanner
 
@@ -80,6 +80,48 @@ TEST(MovingConfirmation, APersonsPartIsMovingAtOnceAndConfirmedOnItsOwnLater) {
   EXPECT_EQ(objects[1].state, ObstacleState::Unknown);
   // The leg goes on alone: its track's motion has lasted long enough.
   EXPECT_EQ(reported(confirmation, 1.1, 3, ObstacleState::Moving), ObstacleState::Moving);
+}
+
+/// A MOVING person made of the object 3 (index 0 of the scan), whose parts within the last gait
+/// cycle were `recent_parts` objects.
+TrackedPerson personOfObjectZero(std::size_t recent_parts) {
+  TrackedPerson person;
+  person.track = object(20, ObstacleState::Moving);
+  person.track.reason = StateReason::Parts;
+  person.parts = {0};
+  person.recent_parts = recent_parts;
+  return person;
+}
+
+TEST(MovingConfirmation, APersonOfOneObjectIsUnknownWithItsPartUntilTheNextScan) {
+  MovingConfirmation confirmation;
+  for (const double stamp : {1.0, 1.1}) {
+    std::vector<TrackedPerson> people = {personOfObjectZero(1)};
+    std::vector<TrackedObject> objects = {object(3, ObstacleState::Moving)}, hidden;
+    confirmation.update(stamp, kConfirmationTime, kMemory, people, objects, hidden);
+    const ObstacleState expected = stamp < 1.05 ? ObstacleState::Unknown : ObstacleState::Moving;
+    EXPECT_EQ(people[0].track.state, expected) << stamp;
+    EXPECT_EQ(objects[0].state, expected) << stamp;
+  }
+}
+
+TEST(MovingConfirmation, APersonOfTwoObjectsIsMovingAtOnce) {
+  MovingConfirmation confirmation;
+  std::vector<TrackedPerson> people = {personOfObjectZero(2)};
+  std::vector<TrackedObject> objects = {object(3, ObstacleState::Moving)}, hidden;
+  confirmation.update(1.0, kConfirmationTime, kMemory, people, objects, hidden);
+  EXPECT_EQ(people[0].track.state, ObstacleState::Moving);
+  EXPECT_EQ(objects[0].state, ObstacleState::Moving);
+}
+
+TEST(MovingConfirmation, APersonOfAnObjectWhoseTrackIsConfirmedIsMovingAtOnce) {
+  MovingConfirmation confirmation;
+  reported(confirmation, 1.0, 3, ObstacleState::Moving);
+  reported(confirmation, 1.1, 3, ObstacleState::Moving);
+  std::vector<TrackedPerson> people = {personOfObjectZero(1)};
+  std::vector<TrackedObject> objects = {object(3, ObstacleState::Moving)}, hidden;
+  confirmation.update(1.2, kConfirmationTime, kMemory, people, objects, hidden);
+  EXPECT_EQ(people[0].track.state, ObstacleState::Moving);
 }
 
 TEST(MovingConfirmation, AnUnconfirmedHiddenObjectIsNotReportedAndThePeoplesHiddenPartsFollow) {

@@ -12,7 +12,7 @@ enum class ObstacleState : std::uint8_t { Unknown = 0, Static = 1, Moving = 2 };
 
 /// The main evidence for a track's state, as laser_moving_obstacles/MovingObstacle's REASON_*.
 enum class StateReason : std::uint8_t {
-  TooYoung = 0,        ///< UNKNOWN: tracked, or its displacements measured, too briefly to tell
+  TooYoung = 0,        ///< UNKNOWN: tracked, measured or moving (MovingConfirmation) too briefly to tell
   Displacement = 1,    ///< its significant points' displacement over the window (eqs. 11-16)
   FreeSpaceEntry = 2,  ///< MOVING: it lies where earlier scans saw through (MotionDetector)
   StaticSurface = 3,   ///< STATIC: it lies where earlier scans saw a surface (MotionDetector)

@@ -41,9 +41,10 @@ struct MotionDetectorParams {
   double free_space_entry_fraction = 0.75;
   /// s, how much earlier that scan is; the object's track must be older.
   double free_space_entry_age = 0.1;
-  /// s, an object that is no person is reported MOVING once its track has been MOVING this long
-  /// (MovingConfirmation, docs/decisions/0043; 0: at once).
-  double moving_confirmation_time = 0.05;
+  /// s, an object, or a person made of one object, is reported MOVING once its track has been
+  /// MOVING this long: the next scan of a scanner up to 40 Hz (MovingConfirmation,
+  /// docs/decisions/0043; 0: at once).
+  double moving_confirmation_time = 0.025;
   /// The scanner's range noise, the perception's (set by the pipeline, not a parameter of its own).
   RangeNoiseModel range_noise;
 };

@@ -14,6 +14,8 @@ struct TrackedPerson {
   TrackedObject track;
   std::vector<std::uint32_t> parts;         ///< indices into the scan's objects, ascending
   std::vector<std::uint32_t> hidden_parts;  ///< indices into the hidden objects, ascending
+  /// How many objects have been its parts within the last gait cycle (PersonTrack::part_ids).
+  std::size_t recent_parts = 0;
 };
 
 /// The people of one scan from the GroupTracker's `person_tracks`, the scan's `objects` in their
