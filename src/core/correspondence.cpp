@@ -6,6 +6,8 @@
 #include <limits>
 #include <nanoflann.hpp>
 
+#include "laser_moving_obstacles/core/one_to_one_assignment.h"
+
 namespace laser_moving_obstacles {
 
 namespace {
@@ -140,14 +142,11 @@ const std::vector<SignificantPointPair>& SignificantPointMatcher::match(
               if (a.current != b.current) return a.current < b.current;
               return a.previous < b.previous;
             });
-  previous_used_.assign(previous.size(), 0);
-  current_used_.assign(current.size(), 0);
-  for (const SignificantPointPair& candidate : candidates_) {
-    if (previous_used_[candidate.previous] || current_used_[candidate.current]) continue;
-    previous_used_[candidate.previous] = 1;
-    current_used_[candidate.current] = 1;
-    pairs_.push_back(candidate);
-  }
+  assignOneToOne(
+      candidates_, previous.size(), current.size(), previous_used_, current_used_,
+      [](const SignificantPointPair& pair) { return pair.previous; },
+      [](const SignificantPointPair& pair) { return pair.current; },
+      [&](const SignificantPointPair& pair) { pairs_.push_back(pair); });
   return pairs_;
 }
 

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "laser_moving_obstacles/core/durations.h"
+#include "laser_moving_obstacles/core/one_to_one_assignment.h"
 
 namespace laser_moving_obstacles {
 
@@ -123,12 +124,11 @@ void GroupTracker::associate(double stamp, const std::vector<TrackedObject>& obj
   std::sort(candidates_.begin(), candidates_.end(),
             [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
   group_track_.assign(groups_.size(), -1);
-  track_continued_.assign(tracks_.size(), 0);
-  for (const Candidate& candidate : candidates_) {
-    if (group_track_[candidate.group] >= 0 || track_continued_[candidate.track]) continue;
-    group_track_[candidate.group] = static_cast<std::int32_t>(candidate.track);
-    track_continued_[candidate.track] = 1;
-  }
+  assignOneToOne(
+      candidates_, groups_.size(), tracks_.size(), group_continues_, track_continued_,
+      [](const Candidate& candidate) { return candidate.group; },
+      [](const Candidate& candidate) { return candidate.track; },
+      [&](const Candidate& candidate) { group_track_[candidate.group] = static_cast<std::int32_t>(candidate.track); });
 }
 
 void GroupTracker::update(double stamp, const ScanFeatures& features, const MotionClassificationParams& motion,

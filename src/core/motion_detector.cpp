@@ -191,6 +191,36 @@ void MotionDetector::collectMovingBeams(const ScanFeatures& features) {
   std::sort(result_.moving_beams.begin(), result_.moving_beams.end());
 }
 
+DetectorReset MotionDetector::restartIfNeeded(double stamp) {
+  if (!has_previous_) return DetectorReset::FirstScan;
+  if (stamp < previous_stamp_) {
+    reset();
+    return DetectorReset::TimeWentBackwards;
+  }
+  if (stamp - previous_stamp_ > params_.max_scan_interval) {
+    forgetTracks();
+    return DetectorReset::LongGap;
+  }
+  return DetectorReset::None;
+}
+
+// The default rule's evidence after the tracks' own classification, in the order of detection.md's
+// "Why an object has its state".
+void MotionDetector::addEvidence(const ScanFeatures& features, double stamp) {
+  reportFreeSpaceEntries(features, stamp);
+  checkStaticSurfaces(features, stamp, false);
+  groups_.update(stamp, features, params_.tracker, result_.objects, tracker_.ids());
+  checkStaticSurfaces(features, stamp, true);
+  const ScanVisibility visibility(features, result_.odometry.pose);
+  result_.hidden_objects = hidden_.update(stamp, result_.objects, params_.hidden, &visibility);
+  assemblePeople(groups_.people(), result_.objects, result_.hidden_objects, params_.groups.max_span,
+                 result_.people);
+  const double unseen_memory =
+      std::max({params_.tracker.gait_cycle_duration, params_.tracker.lost_track_memory, params_.hidden.memory});
+  confirmation_.update(stamp, params_.moving_confirmation_time, unseen_memory, result_.people, result_.objects,
+                       result_.hidden_objects);
+}
+
 const DetectionResult& MotionDetector::process(const ScanFeatures& features, double stamp,
                                                const std::optional<Pose2>& prior_motion) {
   // The pipeline refuses non-finite stamps and priors before they reach the core.
@@ -203,15 +233,7 @@ const DetectionResult& MotionDetector::process(const ScanFeatures& features, dou
     result_.skipped = true;
     return result_;
   }
-  if (!has_previous_) {
-    result_.reset = DetectorReset::FirstScan;
-  } else if (stamp < previous_stamp_) {
-    reset();
-    result_.reset = DetectorReset::TimeWentBackwards;
-  } else if (stamp - previous_stamp_ > params_.max_scan_interval) {
-    forgetTracks();
-    result_.reset = DetectorReset::LongGap;
-  }
+  result_.reset = restartIfNeeded(stamp);
   const double interval = has_previous_ ? stamp - previous_stamp_ : 0.0;
 
   const Clock::time_point start = Clock::now();
@@ -239,18 +261,7 @@ const DetectionResult& MotionDetector::process(const ScanFeatures& features, dou
   result_.objects = tracker_.update(stamp, result_.odometry.pose, features, previous_points_, pairs,
                                     displacements);
   if (params_.tracker.mode == ClassificationMode::RateIndependent) {
-    reportFreeSpaceEntries(features, stamp);
-    checkStaticSurfaces(features, stamp, false);
-    groups_.update(stamp, features, params_.tracker, result_.objects, tracker_.ids());
-    checkStaticSurfaces(features, stamp, true);
-    const ScanVisibility visibility(features, result_.odometry.pose);
-    result_.hidden_objects = hidden_.update(stamp, result_.objects, params_.hidden, &visibility);
-    assemblePeople(groups_.people(), result_.objects, result_.hidden_objects, params_.groups.max_span,
-                   result_.people);
-    const double unseen_memory = std::max({params_.tracker.gait_cycle_duration, params_.tracker.lost_track_memory,
-                                           params_.hidden.memory});
-    confirmation_.update(stamp, params_.moving_confirmation_time, unseen_memory, result_.people, result_.objects,
-                         result_.hidden_objects);
+    addEvidence(features, stamp);
   } else {
     groups_.reset();  // eq. 16 classifies objects alone
     hidden_.reset();

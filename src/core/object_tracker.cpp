@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "laser_moving_obstacles/core/durations.h"
+#include "laser_moving_obstacles/core/one_to_one_assignment.h"
 
 namespace laser_moving_obstacles {
 
@@ -167,12 +168,10 @@ void ObjectTracker::countVotes(const ScanFeatures& current,
 
 void ObjectTracker::assignContinuations(std::size_t object_count) {
   object_track_.assign(object_count, -1);
-  track_taken_.assign(tracks_.size(), 0);
-  for (const Vote& vote : votes_) {
-    if (object_track_[vote.object] >= 0 || track_taken_[vote.track]) continue;
-    object_track_[vote.object] = static_cast<std::int32_t>(vote.track);
-    track_taken_[vote.track] = 1;
-  }
+  assignOneToOne(
+      votes_, object_count, tracks_.size(), object_continues_, track_taken_,
+      [](const Vote& vote) { return vote.object; }, [](const Vote& vote) { return vote.track; },
+      [&](const Vote& vote) { object_track_[vote.object] = static_cast<std::int32_t>(vote.track); });
 }
 
 void ObjectTracker::buildNextTracks(double stamp, const Pose2& sensor_pose, const ScanFeatures& current,

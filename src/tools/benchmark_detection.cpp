@@ -56,6 +56,29 @@ const std::vector<lmo::ScanFeatures>& perceived() {
   return features;
 }
 
+/// Plays `count` recorded scans at kRate round and round, from scan `first`, with stamps that keep
+/// increasing: each round starts `gap` (s) after the last scan of the one before.
+class ScanLoop {
+ public:
+  ScanLoop(std::size_t count, std::size_t first = 0, double gap = 1.0 / kRate)
+      : count_(count), first_(first), gap_(gap), index_(first) {}
+  std::size_t index() const { return index_; }
+  double stamp() const { return offset_ + static_cast<double>(index_) / kRate; }
+  /// Moves to the next scan; true when that starts a new round.
+  bool advance() {
+    if (++index_ < count_) return false;
+    offset_ += static_cast<double>(count_ - 1) / kRate + gap_;
+    index_ = first_;
+    return true;
+  }
+
+ private:
+  std::size_t count_, first_;
+  double gap_;
+  std::size_t index_;
+  double offset_ = 0.0;
+};
+
 /// The reference (benchmark_perception's BM_PointsOnly) is timed this many times after each scan
 /// of the full pipeline, on that scan.
 constexpr int kReferenceRuns = 16;
@@ -104,18 +127,14 @@ void BM_FullPipeline(benchmark::State& state) {
   lmo::MotionDetector detector;
   const auto& scans = sequence();
   lmo::testing_support::PolarReference reference(geometry(), scans.front().size());
-  std::size_t k = 0;
-  double loop_offset = 0.0;
+  ScanLoop loop(scans.size());
   StageSums stages;
   for (auto _ : state) {
-    if (k == scans.size()) {  // keep stamps increasing over repetitions of the sequence
-      k = 0;
-      loop_offset += scans.size() / kRate;
-    }
+    const std::size_t k = loop.index();
     const auto start = std::chrono::steady_clock::now();
     const auto& features = perception.process(lmo::ScanView(scans[k], geometry()));
     const double perception_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const lmo::DetectionResult& result = detector.process(features, loop_offset + k / kRate);
+    const lmo::DetectionResult& result = detector.process(features, loop.stamp());
     benchmark::DoNotOptimize(result);
     stages.add(perception_time, result.timings);
     state.PauseTiming();
@@ -127,7 +146,7 @@ void BM_FullPipeline(benchmark::State& state) {
     stages.reference += std::chrono::duration<double>(std::chrono::steady_clock::now() - reference_start).count();
     stages.reference_runs += kReferenceRuns;
     state.ResumeTiming();
-    ++k;
+    loop.advance();
   }
   stages.report(state);
 }
@@ -173,15 +192,10 @@ BENCHMARK(BM_DenseFullPipeline)->RangeMultiplier(4)->Range(1 << 12, 1 << 18)->Un
 void BM_LaserOdometry(benchmark::State& state) {
   lmo::LaserOdometry odometry;
   const auto& features = perceived();
-  std::size_t k = 0;
-  double loop_offset = 0.0;
+  ScanLoop loop(features.size());
   for (auto _ : state) {
-    if (k == features.size()) {
-      k = 0;
-      loop_offset += features.size() / kRate;
-    }
-    benchmark::DoNotOptimize(odometry.update(features[k].points, loop_offset + k / kRate));
-    ++k;
+    benchmark::DoNotOptimize(odometry.update(features[loop.index()].points, loop.stamp()));
+    loop.advance();
   }
 }
 BENCHMARK(BM_LaserOdometry)->Unit(benchmark::kMicrosecond);
@@ -197,17 +211,10 @@ void BM_MatchingAndTracking(benchmark::State& state) {
   lmo::ObjectTracker tracker;
   lmo::GroupTracker groups;
   std::vector<lmo::TrackedObject> objects;
-  std::size_t k = 1;
-  double loop_offset = 0.0;
+  ScanLoop loop(features.size(), 1);
   for (auto _ : state) {
-    if (k == features.size()) {
-      k = 1;
-      loop_offset += features.size() / kRate;
-      tracker.reset();
-      groups.reset();
-      support.reset();
-    }
-    const double stamp = loop_offset + k / kRate;
+    const std::size_t k = loop.index();
+    const double stamp = loop.stamp();
     const auto& previous = features[k - 1].significant_points;
     const auto& pairs = matcher.match(previous, lmo::Pose2(), features[k].significant_points, 0.21,
                                       lmo::PointRoles::Same);
@@ -218,7 +225,11 @@ void BM_MatchingAndTracking(benchmark::State& state) {
     objects = tracker.update(stamp, lmo::Pose2(), features[k], previous, pairs, displacements);
     groups.update(stamp, features[k], tracker.params(), objects, tracker.ids());
     benchmark::DoNotOptimize(objects.data());
-    ++k;
+    if (loop.advance()) {
+      tracker.reset();
+      groups.reset();
+      support.reset();
+    }
   }
 }
 BENCHMARK(BM_MatchingAndTracking)->Unit(benchmark::kMicrosecond);
@@ -241,18 +252,14 @@ void BM_CrowdTracking(benchmark::State& state) {
     objects += static_cast<double>(features.back().objects.size());
   }
   lmo::MotionDetector detector;
-  std::size_t k = 0;
-  double loop_offset = 0.0;
+  // A gap longer than max_scan_interval between rounds: the detector forgets its tracks, as the
+  // people start over.
+  ScanLoop loop(features.size(), 0, 1.0 / kRate + 2.0 * detector.params().max_scan_interval);
   for (auto _ : state) {
-    if (k == features.size()) {
-      k = 0;
-      // A gap longer than max_scan_interval: the detector forgets its tracks, as the people start over.
-      loop_offset += features.size() / kRate + 2.0 * detector.params().max_scan_interval;
-    }
-    const lmo::DetectionResult& result = detector.process(features[k], loop_offset + k / kRate);
+    const lmo::DetectionResult& result = detector.process(features[loop.index()], loop.stamp());
     benchmark::DoNotOptimize(result);
     state.SetIterationTime(result.timings.tracking);
-    ++k;
+    loop.advance();
   }
   state.counters["objects_in_view"] = objects / kCrowdScans;
   state.SetComplexityN(static_cast<benchmark::IterationCount>(objects / kCrowdScans));

@@ -147,6 +147,7 @@ class GroupTracker {
   std::vector<ObjectGroup> groups_;
   std::vector<PersonTrack> people_;
   std::vector<std::int32_t> group_track_;  ///< per current group: continued track, or -1
+  std::vector<std::uint8_t> group_continues_;  ///< per current group
   std::vector<std::uint8_t> track_continued_;  ///< per track
   std::vector<std::uint32_t> parent_;      ///< union-find over objects
   std::vector<std::int32_t> root_group_;   ///< per object: the group of its root, or -1

@@ -111,6 +111,11 @@ class MotionDetector {
   void reportFreeSpaceEntries(const ScanFeatures& features, double stamp);
   /// Forgets tracks, groups and the scans kept for comparison; the odometry goes on.
   void forgetTracks();
+  /// Restarts on the first scan, when time went backwards or after a long gap; says which.
+  DetectorReset restartIfNeeded(double stamp);
+  /// The evidence of the default rule after the tracks' classification: free-space entries, static
+  /// surfaces, groups, hidden objects, people and the confirmation of motion.
+  void addEvidence(const ScanFeatures& features, double stamp);
   /// result_.moving_beams: the beams of the MOVING objects and of the parts of MOVING people.
   void collectMovingBeams(const ScanFeatures& features);
 

@@ -129,6 +129,7 @@ class ObjectTracker {
   std::vector<std::uint8_t> lost_recovered_;  ///< per lost track
   std::vector<Vote> votes_;
   std::vector<std::int32_t> object_track_;  ///< per current object: continued track, or -1
+  std::vector<std::uint8_t> object_continues_;  ///< per current object
   std::vector<std::uint8_t> track_taken_;
   std::vector<std::uint8_t> reshaped_objects_;  ///< per current object: split or merged this scan
   std::vector<std::uint32_t> object_votes_;     ///< per current object: tracks it has pairs with
