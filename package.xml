@@ -55,6 +55,7 @@
   <test_depend>rosnode</test_depend>
   <test_depend>rosgraph</test_depend>
   <test_depend>python3-catkin-lint</test_depend>
+  <test_depend>xvfb</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelets.xml"/>

@@ -38,6 +38,7 @@ DEBIAN_NAMES = {
     'gtest': ['libgtest-dev'],
     'benchmark': ['libbenchmark-dev'],
     'python3-catkin-lint': ['catkin-lint'],
+    'xvfb': ['xvfb'],
 }
 
 # What building and running the scripts takes besides the package's dependencies.
