@@ -12,16 +12,17 @@ namespace laser_moving_obstacles {
 /// its default. Names and units: README and config/default.yaml.
 DetectorParams loadDetectorParams(const ros::NodeHandle& private_nh);
 
-/// The settings the node reads itself (kNodeSettingSpecs), each defaulting as the table says; a
-/// number outside its range is logged, naming it, and its default used.
+/// The settings the node reads itself (kNodeSettingSpecs). Their defaults are the table's, which
+/// loadNodeSettings gives each one not set; a number outside its range is logged, naming it, and
+/// its default used. (The members hold no defaults of their own.)
 struct NodeSettings {
   std::string odom_frame;
   std::string base_frame;
-  bool use_wheel_odometry = false;
-  bool publish_tf = false;
-  double tf_ownership_wait = 0.0;  ///< s
-  double tf_wait = 0.0;            ///< s
-  double marker_lifetime = 0.0;    ///< s
+  bool use_wheel_odometry{};
+  bool publish_tf{};
+  double tf_ownership_wait{};  ///< s
+  double tf_wait{};            ///< s
+  double marker_lifetime{};    ///< s
 };
 NodeSettings loadNodeSettings(const ros::NodeHandle& private_nh, const std::string& node_name);
 
